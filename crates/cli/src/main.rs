@@ -1,0 +1,66 @@
+//! `vclight`: adaptive traffic-signal control with deep reinforcement learning.
+//!
+//! Each subcommand lives in its own module under [`cmd`]. Errors travel as `anyhow`
+//! errors to `main`, which prints them on one line; errors a user caused by their input
+//! (an infeasible partition, a malformed config) exit with code 2, everything else 1.
+
+mod cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Adaptive traffic-signal control with deep RL: variable-cell-length road partition,
+/// 3-channel state, DQN/PPO, the paper's testbed, evaluation and deployment.
+#[derive(Parser, Debug)]
+#[command(name = "vclight", version, about, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Partition a detection range into cells (the paper's Table 3).
+    Partition(cmd::partition::Args),
+    /// Generate random-walk demand on the testbed.
+    Demand(cmd::demand::Args),
+}
+
+/// An error caused by the user's input: reported on one line, exit code 2.
+#[derive(Debug)]
+pub struct InputError(pub String);
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for InputError {}
+
+fn main() -> ExitCode {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_env("VCLIGHT_LOG")
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn")),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Partition(a) => cmd::partition::run(a),
+        Command::Demand(a) => cmd::demand::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let msg: Vec<String> = e.chain().map(|c| c.to_string()).collect();
+            eprintln!("error: {}", msg.join(": "));
+            if e.downcast_ref::<InputError>().is_some() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
+        }
+    }
+}

@@ -1,0 +1,358 @@
+//! Detections → the paper's 3-channel state (§2.2, SPEC §3).
+//!
+//! The encoder takes plain detections (each vehicle's distance from the stop line, speed
+//! and length), never simulator objects, so the same code serves simulation and
+//! deployment. Its output is a `[3, lanes, cells]` array, row-major:
+//! - channel 0: vehicle count (a vehicle is counted in the cell holding its front);
+//! - channel 1: mean speed of the vehicles counted in the cell (m/s, 0 when empty);
+//! - channel 2: space occupancy = Σ length of the vehicle parts inside the cell / cell
+//!   length (a vehicle straddling a boundary contributes the part inside each cell).
+//!
+//! A vehicle occupies distances `[front, front + length)`; only vehicles whose front is
+//! within `[0, range)` are seen, and only the parts of them inside the range count.
+//!
+//! [`Normaliser`] implements eq. 6, `x / x_maxhist`, per channel.
+
+use crate::partition::Partition;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Number of state channels.
+pub const N_CHANNELS: usize = 3;
+
+/// One detected vehicle on one lane.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Detection {
+    /// Distance of the front bumper upstream of the stop line (m).
+    pub distance_m: f64,
+    /// Speed (m/s).
+    pub speed_mps: f64,
+    /// Vehicle length (m).
+    pub length_m: f64,
+}
+
+/// A detection or frame the encoder refuses.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum FrameError {
+    /// The frame does not have one entry per tensor row.
+    #[error("frame has {got} lanes, expected {want}")]
+    LaneCount {
+        /// Lanes given.
+        got: usize,
+        /// Lanes expected.
+        want: usize,
+    },
+    /// A number that must be finite and non-negative is not.
+    #[error("lane {lane} vehicle {vehicle}: {field} must be finite and {expect}, got {value}")]
+    BadValue {
+        /// Lane row.
+        lane: usize,
+        /// Vehicle index within the lane.
+        vehicle: usize,
+        /// Which field.
+        field: &'static str,
+        /// What it must be.
+        expect: &'static str,
+        /// What it is.
+        value: f64,
+    },
+}
+
+impl Detection {
+    /// Checks that every field is finite, distance and speed non-negative and length
+    /// positive; `lane` and `vehicle` only name the detection in the error.
+    pub fn validate(&self, lane: usize, vehicle: usize) -> Result<(), FrameError> {
+        let bad = |field, expect, value| {
+            Err(FrameError::BadValue {
+                lane,
+                vehicle,
+                field,
+                expect,
+                value,
+            })
+        };
+        if !(self.distance_m.is_finite() && self.distance_m >= 0.0) {
+            return bad("distance_m", "non-negative", self.distance_m);
+        }
+        if !(self.speed_mps.is_finite() && self.speed_mps >= 0.0) {
+            return bad("speed_mps", "non-negative", self.speed_mps);
+        }
+        if !(self.length_m.is_finite() && self.length_m > 0.0) {
+            return bad("length_m", "positive", self.length_m);
+        }
+        Ok(())
+    }
+}
+
+/// A `[3, lanes, cells]` state, row-major, raw (not normalised) unless said otherwise.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StateTensor {
+    /// Number of lane rows.
+    pub lanes: usize,
+    /// Number of cells per lane.
+    pub cells: usize,
+    /// `3 · lanes · cells` values, index `(c · lanes + l) · cells + k`.
+    pub data: Vec<f32>,
+}
+
+impl StateTensor {
+    /// An all-zero tensor.
+    pub fn zeros(lanes: usize, cells: usize) -> Self {
+        Self {
+            lanes,
+            cells,
+            data: vec![0.0; N_CHANNELS * lanes * cells],
+        }
+    }
+
+    /// Flat index of `(channel, lane, cell)`.
+    #[inline]
+    pub fn idx(&self, channel: usize, lane: usize, cell: usize) -> usize {
+        (channel * self.lanes + lane) * self.cells + cell
+    }
+
+    /// Value at `(channel, lane, cell)`.
+    pub fn get(&self, channel: usize, lane: usize, cell: usize) -> f32 {
+        self.data[self.idx(channel, lane, cell)]
+    }
+
+    /// The values of one channel.
+    pub fn channel(&self, c: usize) -> &[f32] {
+        let n = self.lanes * self.cells;
+        &self.data[c * n..(c + 1) * n]
+    }
+}
+
+/// Encodes one lane's detections into row `lane` of `out` (which must be zeroed there).
+/// Vehicles with non-finite or out-of-range fronts are ignored; use
+/// [`Detection::validate`] first where bad input must be an error.
+pub fn encode_lane(out: &mut StateTensor, lane: usize, vehicles: &[Detection], p: &Partition) {
+    debug_assert_eq!(out.cells, p.n_cells());
+    let range = p.range_m();
+    let cells = out.cells;
+    let base_count = out.idx(0, lane, 0);
+    let base_speed = out.idx(1, lane, 0);
+    let base_occ = out.idx(2, lane, 0);
+    for v in vehicles {
+        let Some(k) = p.cell_of(v.distance_m) else {
+            continue;
+        };
+        out.data[base_count + k] += 1.0;
+        out.data[base_speed + k] += v.speed_mps as f32;
+        // Spread the body [front, front + length) ∩ [0, range) over the cells.
+        let rear = (v.distance_m + v.length_m.max(0.0)).min(range);
+        let mut j = k;
+        while j < cells {
+            let (s, e) = p.cell_bounds(j);
+            if s >= rear {
+                break;
+            }
+            let part = rear.min(e) - v.distance_m.max(s);
+            if part > 0.0 {
+                out.data[base_occ + j] += (part / (e - s)) as f32;
+            }
+            j += 1;
+        }
+    }
+    for k in 0..cells {
+        let n = out.data[base_count + k];
+        if n > 0.0 {
+            out.data[base_speed + k] /= n;
+        }
+    }
+}
+
+/// Encodes a frame (one detection list per tensor row) with one partition for all
+/// lanes.
+pub fn encode<L: AsRef<[Detection]>>(lanes: &[L], p: &Partition) -> StateTensor {
+    let mut out = StateTensor::zeros(lanes.len(), p.n_cells());
+    for (l, v) in lanes.iter().enumerate() {
+        encode_lane(&mut out, l, v.as_ref(), p);
+    }
+    out
+}
+
+/// Encodes a frame whose lanes each have their own partition (a sensor per approach
+/// with its own range); every partition must have the same number of cells.
+pub fn encode_with<L: AsRef<[Detection]>>(lanes: &[L], partitions: &[&Partition]) -> StateTensor {
+    assert_eq!(lanes.len(), partitions.len(), "one partition per lane");
+    let cells = partitions.first().map_or(1, |p| p.n_cells());
+    let mut out = StateTensor::zeros(lanes.len(), cells);
+    for (l, (v, p)) in lanes.iter().zip(partitions).enumerate() {
+        assert_eq!(p.n_cells(), cells, "partitions differ in cell count");
+        encode_lane(&mut out, l, v.as_ref(), p);
+    }
+    out
+}
+
+/// The smallest maximum a channel starts at, so that normalising never divides by zero.
+pub const NORMALISER_FLOOR: f32 = 1e-6;
+
+/// Per-channel historical maxima (eq. 6): updated while training, frozen for
+/// evaluation and deployment, saved with the model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Normaliser {
+    /// Historical maximum of each channel.
+    pub maxima: [f32; N_CHANNELS],
+    /// When frozen, [`Normaliser::observe`] changes nothing.
+    pub frozen: bool,
+    /// Clip normalised values to at most 1 (values above a frozen maximum, e.g. a model
+    /// trained at 300 m run at 500 m, where the last cell is longer).
+    pub clip: bool,
+}
+
+impl Default for Normaliser {
+    fn default() -> Self {
+        Self {
+            maxima: [NORMALISER_FLOOR; N_CHANNELS],
+            frozen: false,
+            clip: true,
+        }
+    }
+}
+
+impl Normaliser {
+    /// Raises each channel's maximum to the largest value in `raw` (unless frozen).
+    pub fn observe(&mut self, raw: &StateTensor) {
+        if self.frozen {
+            return;
+        }
+        for c in 0..N_CHANNELS {
+            let m = raw.channel(c).iter().copied().fold(0.0f32, f32::max);
+            if m > self.maxima[c] {
+                self.maxima[c] = m;
+            }
+        }
+    }
+
+    /// Writes `raw / maxima` into `out` (same shape), clipped to 1 when configured.
+    pub fn normalise_into(&self, raw: &StateTensor, out: &mut [f32]) {
+        assert_eq!(out.len(), raw.data.len());
+        let n = raw.lanes * raw.cells;
+        for c in 0..N_CHANNELS {
+            let m = self.maxima[c].max(NORMALISER_FLOOR);
+            for (o, &x) in out[c * n..(c + 1) * n].iter_mut().zip(raw.channel(c)) {
+                let v = x / m;
+                *o = if self.clip { v.min(1.0) } else { v };
+            }
+        }
+    }
+
+    /// `raw / maxima` as a new tensor.
+    pub fn normalise(&self, raw: &StateTensor) -> StateTensor {
+        let mut out = StateTensor::zeros(raw.lanes, raw.cells);
+        self.normalise_into(raw, &mut out.data);
+        out
+    }
+
+    /// Merges another normaliser's maxima (parallel environments), taking the larger.
+    pub fn merge(&mut self, other: &Normaliser) {
+        if self.frozen {
+            return;
+        }
+        for c in 0..N_CHANNELS {
+            self.maxima[c] = self.maxima[c].max(other.maxima[c]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn d(distance_m: f64, speed_mps: f64, length_m: f64) -> Detection {
+        Detection {
+            distance_m,
+            speed_mps,
+            length_m,
+        }
+    }
+
+    /// FCL 4 × 25 m over 100 m, one lane:
+    /// - car A front 3 m, 0 m/s, 5 m long: cell 0, body [3, 8) → occ0 += 5/25 = 0.2
+    /// - car B front 22 m, 2 m/s, 5 m: cell 0, body [22, 27) → occ0 += 3/25, occ1 += 2/25
+    /// - truck C front 40 m, 10 m/s, 12 m: cell 1, body [40, 52) → occ1 += 10/25, occ2 += 2/25
+    /// - car D front 98 m, 14 m/s, 5 m: cell 3, body [98, 100) inside range → occ3 += 2/25
+    /// - car E front 100 m: beyond the range, ignored.
+    ///
+    /// count = [2, 1, 0, 1]; speed = [(0+2)/2, 10, 0, 14] = [1, 10, 0, 14];
+    /// occ = [0.2+0.12, 0.08+0.4, 0.08, 0.08] = [0.32, 0.48, 0.08, 0.08].
+    #[test]
+    fn fcl_hand_built_frame() {
+        let p = Partition::fcl(100.0, 4).unwrap();
+        let lane = vec![
+            d(3.0, 0.0, 5.0),
+            d(22.0, 2.0, 5.0),
+            d(40.0, 10.0, 12.0),
+            d(98.0, 14.0, 5.0),
+            d(100.0, 5.0, 5.0),
+        ];
+        let t = encode(&[lane], &p);
+        assert_eq!(t.channel(0), &[2.0, 1.0, 0.0, 1.0]);
+        assert_eq!(t.channel(1), &[1.0, 10.0, 0.0, 14.0]);
+        let want = [0.32, 0.48, 0.08, 0.08];
+        for (g, w) in t.channel(2).iter().zip(want) {
+            assert!((g - w).abs() < 1e-6, "{g} vs {w}");
+        }
+    }
+
+    /// VCL at d = 500, n = 10: cell 0 is [0, 7), cell 1 [7, 22.6).
+    /// A 12 m bus with its front at 5 m covers [5, 17): 2 m of cell 0 (2/7) and 10 m of
+    /// cell 1 (10/15.6); it is counted in cell 0. A car on the second lane at exactly
+    /// 7 m lies in cell 1 (boundaries belong to the next cell).
+    #[test]
+    fn vcl_straddling_and_boundary() {
+        let p = Partition::vcl(500.0, 10, 7.0).unwrap();
+        let t = encode(&[vec![d(5.0, 3.0, 12.0)], vec![d(7.0, 1.5, 5.0)]], &p);
+        assert_eq!(t.get(0, 0, 0), 1.0);
+        assert_eq!(t.get(1, 0, 0), 3.0);
+        let l1 = p.cell_bounds(1).1 - p.cell_bounds(1).0;
+        assert!((t.get(2, 0, 0) - 2.0 / 7.0).abs() < 1e-6);
+        assert!((t.get(2, 0, 1) as f64 - 10.0 / l1).abs() < 1e-6);
+        assert_eq!(t.get(0, 1, 0), 0.0);
+        assert_eq!(t.get(0, 1, 1), 1.0);
+        assert_eq!(t.get(1, 1, 1), 1.5);
+        assert!((t.get(2, 1, 1) as f64 - 5.0 / l1).abs() < 1e-6);
+    }
+
+    #[test]
+    fn one_cell_per_lane_and_shape() {
+        let p = Partition::lane(300.0).unwrap();
+        let t = encode(&vec![vec![d(10.0, 4.0, 5.0), d(20.0, 6.0, 5.0)]; 12], &p);
+        assert_eq!((t.lanes, t.cells, t.data.len()), (12, 1, 36));
+        assert_eq!(t.get(0, 11, 0), 2.0);
+        assert_eq!(t.get(1, 11, 0), 5.0);
+        assert!((t.get(2, 11, 0) - 10.0 / 300.0).abs() < 1e-7);
+    }
+
+    #[test]
+    fn normaliser_observe_freeze_clip() {
+        let p = Partition::fcl(100.0, 4).unwrap();
+        let t = encode(&[vec![d(3.0, 8.0, 5.0), d(4.0, 2.0, 5.0)]], &p);
+        let mut n = Normaliser::default();
+        n.observe(&t);
+        assert_eq!(n.maxima, [2.0, 5.0, 0.4]);
+        let out = n.normalise(&t);
+        assert_eq!(out.channel(0), &[1.0, 0.0, 0.0, 0.0]);
+        n.frozen = true;
+        let t2 = encode(&[vec![d(3.0, 10.0, 5.0); 4]], &p);
+        n.observe(&t2);
+        assert_eq!(n.maxima, [2.0, 5.0, 0.4]);
+        assert_eq!(n.normalise(&t2).channel(0)[0], 1.0);
+        n.clip = false;
+        assert_eq!(n.normalise(&t2).channel(0)[0], 2.0);
+        let empty = StateTensor::zeros(1, 4);
+        let z = Normaliser::default().normalise(&empty);
+        assert!(z.data.iter().all(|v| *v == 0.0));
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        let e = d(-1.0, 0.0, 5.0).validate(3, 1).unwrap_err();
+        assert!(e.to_string().contains("distance_m"), "{e}");
+        assert!(d(1.0, f64::NAN, 5.0).validate(0, 0).is_err());
+        assert!(d(1.0, 1.0, 0.0).validate(0, 0).is_err());
+        assert!(d(1.0, 1.0, 4.0).validate(0, 0).is_ok());
+    }
+}
