@@ -24,6 +24,8 @@ enum Command {
     Partition(cmd::partition::Args),
     /// Generate random-walk demand on the testbed.
     Demand(cmd::demand::Args),
+    /// Simulate the testbed under a classical controller.
+    Simulate(cmd::simulate::Args),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Partition(a) => cmd::partition::run(a),
         Command::Demand(a) => cmd::demand::run(a),
+        Command::Simulate(a) => cmd::simulate::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

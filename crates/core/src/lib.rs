@@ -8,14 +8,18 @@
 //! - [`reward`]: the paper's weighted reward;
 //! - [`testbed`]: the paper's 13-node network as data;
 //! - [`demand`]: random-walk trips and demand sampling;
-//! - [`backend`]: the contract every simulator implements.
+//! - [`backend`]: the contract every simulator implements;
+//! - [`control`]: the fixed-time plan and running signal plans on a backend;
+//! - [`metrics`]: node-9 metrics over a measurement window.
 //!
 //! Plain Rust types only: tensors live in `vclight-rl`.
 
 pub mod backend;
+pub mod control;
 pub mod demand;
 pub mod guard;
 pub mod junction;
+pub mod metrics;
 pub mod partition;
 pub mod reward;
 pub mod state;

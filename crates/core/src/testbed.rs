@@ -116,8 +116,12 @@ pub struct Edge {
     pub speed_mps: f64,
     /// Priority at unsignalised junctions (higher = major road).
     pub priority: i32,
-    /// Lane length (m).
+    /// Lane length (m): the node spacing minus both offsets.
     pub length_m: f64,
+    /// Distance from the upstream node's centre to where the lanes start (m).
+    pub start_offset_m: f64,
+    /// Distance from where the lanes end to the downstream node's centre (m).
+    pub end_offset_m: f64,
 }
 
 /// A lane-to-lane connection through a junction.
@@ -267,12 +271,16 @@ impl Testbed {
                 speed_mps: config.speed_mps,
                 priority: if is_arterial(from.0, to.0) { 3 } else { 1 },
                 length_m: 0.0,
+                start_offset_m: 0.0,
+                end_offset_m: 0.0,
             });
         }
         for i in 0..tb.edges.len() {
             let (from, to) = (tb.edges[i].from, tb.edges[i].to);
-            let len = s - tb.clearance(from, i) - tb.clearance(to, i);
-            tb.edges[i].length_m = len;
+            let (c0, c1) = (tb.clearance(from, i), tb.clearance(to, i));
+            tb.edges[i].start_offset_m = c0;
+            tb.edges[i].end_offset_m = c1;
+            tb.edges[i].length_m = s - c0 - c1;
             let lanes = tb.lane_use(i);
             tb.edges[i].lanes = lanes;
         }
@@ -471,6 +479,23 @@ impl Testbed {
     /// The connections leaving edge `e`.
     pub fn connections_from(&self, e: EdgeId) -> impl Iterator<Item = &Connection> {
         self.connections.iter().filter(move |c| c.from_edge == e)
+    }
+
+    /// The compass side of `to` as seen from `from` (N when it lies north, …).
+    pub fn side(&self, from: NodeId, to: NodeId) -> Approach {
+        let (a, b) = (self.node(from), self.node(to));
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        if dy.abs() >= dx.abs() {
+            if dy > 0.0 {
+                Approach::N
+            } else {
+                Approach::S
+            }
+        } else if dx > 0.0 {
+            Approach::E
+        } else {
+            Approach::W
+        }
     }
 
     /// The edges of a node route (consecutive nodes must be adjacent).
