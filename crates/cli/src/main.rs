@@ -26,6 +26,10 @@ enum Command {
     Demand(cmd::demand::Args),
     /// Simulate the testbed under a classical controller.
     Simulate(cmd::simulate::Args),
+    /// Write the testbed and its demand as SUMO files.
+    Export(cmd::export::Args),
+    /// Measure speed.
+    Bench(cmd::bench::Args),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -53,6 +57,8 @@ fn main() -> ExitCode {
         Command::Partition(a) => cmd::partition::run(a),
         Command::Demand(a) => cmd::demand::run(a),
         Command::Simulate(a) => cmd::simulate::run(a),
+        Command::Export(a) => cmd::export::run(a),
+        Command::Bench(a) => cmd::bench::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

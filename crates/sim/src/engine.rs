@@ -2,14 +2,15 @@
 //!
 //! One step is 1 s and has SUMO's order of work, each sub-phase reading only what the
 //! previous ones produced (fixed-step, two-phase updates as in CityFlow's `nextStep`):
-//! 1. **approach**: every vehicle within its look-ahead of the next junction picks the
-//!    lane it will take after the junction and registers its approach (arrival and
-//!    leave times) on the link, as SUMO's `setApproaching`;
+//! 1. **approach**: every vehicle within its look-ahead of the next junction registers
+//!    its approach (arrival and leave times) on the link, as SUMO's `setApproaching`;
 //! 2. **plan**: every vehicle's next speed from the state at the start of the step
 //!    (Krauss: lane limit, leaders across lanes and junctions, red/yellow, yielding at
 //!    minor links, no entry without room behind the junction), then dawdling;
-//! 3. **move**: all vehicles advance `pos += v` at once; lane changes at junctions,
-//!    arrivals, stop-line crossings; waiting time, halting and fuel; jam teleports;
+//! 3. **move**: all vehicles advance `pos += v` at once, landing on the target lane of
+//!    the connection they take (as in SUMO); arrivals, stop-line crossings; waiting
+//!    time, halting and fuel; then strategic lane changes toward a lane that leads to
+//!    the next edge, where the gaps are secure; jam teleports;
 //! 4. **insert**: pending trips enter their source edge where there is room.
 //!
 //! Static data ([`Network`]) is apart from this state. Nothing is allocated per step
@@ -46,6 +47,11 @@ pub struct SimConfig {
     pub gap_acceptance_s: f64,
     /// Waiting time after which a minor vehicle is fully impatient (s).
     pub time_to_impatience_s: f64,
+    /// Overrides every vehicle type's driver imperfection σ (0 makes runs free of
+    /// dawdling, for scripted checks); `None` keeps the types' values.
+    pub sigma: Option<f64>,
+    /// Overrides the speed-factor deviation (0: every vehicle drives at the limit).
+    pub speed_dev: Option<f64>,
 }
 
 impl Default for SimConfig {
@@ -56,6 +62,8 @@ impl Default for SimConfig {
             minor_visibility_m: 4.5,
             gap_acceptance_s: 1.0,
             time_to_impatience_s: 180.0,
+            sigma: None,
+            speed_dev: None,
         }
     }
 }
@@ -80,6 +88,7 @@ struct Veh {
     length: f64,
     min_gap: f64,
     factor: f64,
+    speed_dev: f64,
     route_start: u32,
     route_len: u16,
     route_idx: u16,
@@ -97,6 +106,27 @@ struct ApproachRec {
     arrival: f64,
     arrival_braking: f64,
     leave: f64,
+}
+
+/// A read-only view of a running vehicle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleView {
+    /// Current lane.
+    pub lane: LaneIdx,
+    /// Front position from the lane start (m).
+    pub pos: f64,
+    /// Speed (m/s).
+    pub speed: f64,
+    /// Speed change over the last step (m/s²).
+    pub accel: f64,
+    /// Length (m).
+    pub length: f64,
+    /// minGap (m).
+    pub min_gap: f64,
+    /// vclight's waiting time on the current edge (s).
+    pub waiting_s: f64,
+    /// SUMO's consecutive waiting time (s).
+    pub consecutive_waiting_s: f64,
 }
 
 /// Totals over a run.
@@ -172,12 +202,13 @@ impl Engine {
                     decel: vt.decel,
                     emergency_decel: vt.emergency_decel,
                     tau: vt.tau,
-                    sigma: vt.sigma,
+                    sigma: cfg.sigma.unwrap_or(vt.sigma),
                     max_speed: vt.max_speed,
                 },
                 length: vt.length_m,
                 min_gap: vt.min_gap,
                 factor: 1.0,
+                speed_dev: vt.speed_dev,
                 route_start: routes.len() as u32,
                 route_len: edges.len() as u16,
                 route_idx: 0,
@@ -265,6 +296,21 @@ impl Engine {
             .collect()
     }
 
+    /// One vehicle's kinematic state, or `None` when it is not on the network.
+    pub fn vehicle(&self, id: u32) -> Option<VehicleView> {
+        let x = self.vehs.get(id as usize)?;
+        (x.state == VehState::Running).then_some(VehicleView {
+            lane: x.lane,
+            pos: x.pos,
+            speed: x.speed,
+            accel: x.accel,
+            length: x.length,
+            min_gap: x.min_gap,
+            waiting_s: x.wait_edge,
+            consecutive_waiting_s: x.wait_consec,
+        })
+    }
+
     /// Vehicles in each state: `(not yet due, pending insertion, running, teleporting, done)`.
     pub fn state_counts(&self) -> (usize, usize, usize, usize, usize) {
         let mut c = (0, 0, 0, 0, 0);
@@ -325,6 +371,7 @@ impl Engine {
         self.register_approaches();
         self.plan();
         self.move_all(t_new);
+        self.change_lanes();
         self.teleport_stuck(t_new);
         self.time = t_new;
         self.insert_pending();
@@ -371,13 +418,6 @@ impl Engine {
                 }
                 let link = x.next_link;
                 let lk = &self.net.links[link as usize];
-                if x.next_lane == NONE {
-                    let to_edge = lk.to_edge;
-                    let after = self.route_edge(x, x.route_idx + 2);
-                    let target = self.choose_lane(to_edge, after);
-                    self.vehs[v].next_lane = target;
-                }
-                let x = &self.vehs[v];
                 let can_brake =
                     seen > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
                 let will_pass = match lk.control {
@@ -432,10 +472,14 @@ impl Engine {
             .lane_max(x, lane)
             .max(krauss::min_next_speed(&x.p, x.speed));
         let mut v_pos = krauss::max_next_speed(&x.p, x.speed).min(lane_max);
+        let look = self.lookahead(x, lane_max);
         if qi > 0 {
             let l = &self.vehs[q[qi - 1] as usize];
             let gap = l.pos - l.length - x.pos - x.min_gap;
-            v_pos = v_pos.min(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+            // Beyond the look-ahead (SUMO's own horizon) a leader cannot bind.
+            if gap < look {
+                v_pos = v_pos.min(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+            }
         }
         let seen = info.length - x.pos;
         if info.internal.is_some() {
@@ -444,7 +488,14 @@ impl Engine {
             }
             return v_pos;
         }
-        if x.next_link == NONE || seen > self.lookahead(x, lane_max) {
+        if x.next_link == NONE {
+            if x.route_idx + 1 < x.route_len {
+                // On a lane that does not lead on: wait at its end for a lane change.
+                v_pos = v_pos.min(krauss::stop_speed(&x.p, x.speed, (seen - 0.1).max(0.0)));
+            }
+            return v_pos;
+        }
+        if seen > look {
             return v_pos;
         }
         let lk = &self.net.links[x.next_link as usize];
@@ -706,11 +757,6 @@ impl Engine {
                     });
                 }
                 let link = x.next_link;
-                if x.next_lane == NONE {
-                    let to = self.net.links[link as usize].to_edge;
-                    let after = self.route_edge(x, x.route_idx + 2);
-                    self.vehs[vi].next_lane = self.choose_lane(to, after);
-                }
                 let x = &mut self.vehs[vi];
                 x.pos -= len;
                 x.lane = self.net.links[link as usize].via;
@@ -722,14 +768,95 @@ impl Engine {
                 x.lane = next;
                 x.route_idx += 1;
                 x.wait_edge = 0.0;
-                x.next_lane = NONE;
                 let after = self.route_edge(&self.vehs[vi], self.vehs[vi].route_idx + 1);
-                self.vehs[vi].next_link =
-                    after.map_or(NONE, |a| self.net.link_to(next, a).unwrap_or(NONE));
+                let link = after.map_or(NONE, |a| self.net.link_to(next, a).unwrap_or(NONE));
+                self.set_next_link(vi, link);
             }
         }
         let x = &self.vehs[vi];
         self.transfers.push((x.lane, x.pos, v));
+    }
+
+    /// Sets the link a vehicle takes at the end of its lane and the lane it then lands
+    /// on (the connection's target lane, as in SUMO).
+    fn set_next_link(&mut self, vi: usize, link: LinkIdx) {
+        let x = &mut self.vehs[vi];
+        x.next_link = link;
+        x.next_lane = if link == NONE {
+            NONE
+        } else {
+            self.net.links[link as usize].to_lane
+        };
+    }
+
+    /// Strategic lane changes after the move: a vehicle on a lane without a link to its
+    /// next edge moves one lane toward one that has it, when the gaps to the new leader
+    /// and follower are secure (SUMO's `getSecureGap`). Speed-gain and keep-right
+    /// changes are off (SPEC §9).
+    fn change_lanes(&mut self) {
+        for lane in 0..self.lane_q.len() {
+            if self.net.lanes[lane].internal.is_some() {
+                continue;
+            }
+            let mut qi = 0;
+            while qi < self.lane_q[lane].len() {
+                let v = self.lane_q[lane][qi] as usize;
+                let x = &self.vehs[v];
+                if x.next_link != NONE || x.route_idx + 1 >= x.route_len {
+                    qi += 1;
+                    continue;
+                }
+                let after = self.route_edge(x, x.route_idx + 1).expect("next edge");
+                let edge = self.net.lanes[lane].edge;
+                let me = self.net.lanes[lane].index as i32;
+                let wanted = self.net.edge_lanes[edge.index()]
+                    .iter()
+                    .filter(|&&l| self.net.link_to(l, after).is_some())
+                    .map(|&l| self.net.lanes[l as usize].index as i32)
+                    .min_by_key(|&i| (i - me).abs())
+                    .expect("some lane continues");
+                let target_index = if wanted > me { me + 1 } else { me - 1 };
+                let target = self.net.edge_lanes[edge.index()][target_index as usize];
+                if self.secure_on(target, v) {
+                    self.lane_q[lane].remove(qi);
+                    self.enqueue(target, v as u32);
+                    let link = self.net.link_to(target, after).unwrap_or(NONE);
+                    self.set_next_link(v, link);
+                } else {
+                    qi += 1;
+                }
+            }
+        }
+    }
+
+    /// Whether vehicle `v` fits on lane `target` at its position with secure gaps.
+    fn secure_on(&self, target: LaneIdx, v: usize) -> bool {
+        let x = &self.vehs[v];
+        for &u in &self.lane_q[target as usize] {
+            let o = &self.vehs[u as usize];
+            if o.pos >= x.pos {
+                // A leader: its back must be a secure gap ahead of our front.
+                let gap = o.pos - o.length - x.pos;
+                let need = (krauss::brake_gap(x.speed, x.p.decel, x.p.tau)
+                    - krauss::brake_gap(o.speed, x.p.decel.max(o.p.decel), 0.0))
+                .max(0.0)
+                    + x.min_gap;
+                if gap < need {
+                    return false;
+                }
+            } else {
+                // A follower: our back must be a secure gap ahead of its front.
+                let gap = x.pos - x.length - o.pos;
+                let need = (krauss::brake_gap(o.speed, o.p.decel, o.p.tau)
+                    - krauss::brake_gap(x.speed, o.p.decel.max(x.p.decel), 0.0))
+                .max(0.0)
+                    + o.min_gap;
+                if gap < need {
+                    return false;
+                }
+            }
+        }
+        true
     }
 
     fn arrive(&mut self, vi: usize, t_new: f64) {
@@ -794,11 +921,15 @@ impl Engine {
             let v = self.next_trip;
             let src = self.routes[self.vehs[v].route_start as usize];
             // Speed factor ~ N(1, speedDev) truncated to [0.2, 2] by rejection, drawn once.
-            let dev = 0.1;
-            let f = loop {
-                let f = 1.0 + dev * normal(&mut self.rng);
-                if (0.2..=2.0).contains(&f) {
-                    break f;
+            let dev = self.cfg.speed_dev.unwrap_or(self.vehs[v].speed_dev);
+            let f = if dev == 0.0 {
+                1.0
+            } else {
+                loop {
+                    let f = 1.0 + dev * normal(&mut self.rng);
+                    if (0.2..=2.0).contains(&f) {
+                        break f;
+                    }
                 }
             };
             self.vehs[v].factor = f;
@@ -857,9 +988,9 @@ impl Engine {
         x.accel = 0.0;
         x.wait_consec = 0.0;
         x.wait_edge = 0.0;
-        x.next_lane = NONE;
-        x.next_link = next_link;
         x.lane = lane;
+        self.set_next_link(v as usize, next_link);
+        let x = &mut self.vehs[v as usize];
         self.lane_q[lane as usize].push_back(v);
         if insertion {
             x.inserted = t;

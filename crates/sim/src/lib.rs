@@ -16,6 +16,9 @@ pub mod fuel;
 pub mod krauss;
 pub mod network;
 
+#[cfg(test)]
+mod tests;
+
 pub use engine::{Engine, SimConfig, Totals};
 
 use vclight_core::backend::{Backend, BackendError, Observation, Scenario};

@@ -6,8 +6,8 @@
 //! with its own internal lane (the path across the junction), like SUMO's `:node_k_i`
 //! lanes. Internal lane geometry: the path starts where the incoming lane ends (lane
 //! centre, `(i + ½)·w` right of the road axis) and ends where the outgoing lane starts;
-//! straight paths are the segment between them, turns a quarter ellipse through the
-//! corner of the two lane axes. Turn speeds follow netconvert's rule
+//! straight paths are the segment between them (plus netconvert's junction margin, see
+//! [`THROUGH_EXTRA_M`]), turns a quarter ellipse through the corner of the two lane axes. Turn speeds follow netconvert's rule
 //! (`junctions.limit-turn-speed` 5.5 m/s²): `v = sqrt(5.5 · r)` with
 //! `r = length / (angle − 15°) + w/4`.
 //!
@@ -22,6 +22,14 @@
 
 use vclight_core::junction::{Approach, IncomingLane, Turn, N_INCOMING_LANES};
 use vclight_core::testbed::{EdgeId, NodeId, NodeKind, Testbed, CONTROLLED_NODE};
+
+/// netconvert's junction polygon reaches past the crossing road by about its corner
+/// radius on each side, which lengthens straight paths: measured on SUMO 1.28's build
+/// of this testbed, 4-leg priority junctions add ≈ 4 m per side (through 22.36 m
+/// across a 14 m road, 29.0 m across 21 m) and node 9 ≈ 7.5 m (36.21 m across 21 m).
+pub const THROUGH_EXTRA_M: f64 = 4.2;
+/// See [`THROUGH_EXTRA_M`]; node 9's value.
+pub const THROUGH_EXTRA_TLS_M: f64 = 7.5;
 
 /// Index of a lane (normal or internal) in [`Network::lanes`].
 pub type LaneIdx = u32;
@@ -200,10 +208,18 @@ impl Network {
                 node.y + oy * to.start_offset_m - ox * off_out,
             );
             let (length, speed) = match c.turn {
-                Turn::Through => (
-                    ((q.0 - p.0).powi(2) + (q.1 - p.1).powi(2)).sqrt().max(0.1),
-                    (from.speed_mps + to.speed_mps) / 2.0,
-                ),
+                Turn::Through => {
+                    let ext = if node.kind == NodeKind::TrafficLight {
+                        THROUGH_EXTRA_TLS_M
+                    } else {
+                        THROUGH_EXTRA_M
+                    };
+                    let straight = ((q.0 - p.0).powi(2) + (q.1 - p.1).powi(2)).sqrt();
+                    (
+                        (straight + 2.0 * ext).max(0.1),
+                        (from.speed_mps + to.speed_mps) / 2.0,
+                    )
+                }
                 _ => {
                     // Legs to the corner of the two lane axes.
                     let l1 = ((q.0 - p.0) * dx + (q.1 - p.1) * dy).abs();

@@ -1,5 +1,7 @@
 //! The subcommands, one module each.
 
+pub mod bench;
 pub mod demand;
+pub mod export;
 pub mod partition;
 pub mod simulate;
