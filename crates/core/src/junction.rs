@@ -345,6 +345,30 @@ pub fn pedestrian_min_green(crossing_m: f64, walk_speed_mps: f64) -> f64 {
     crossing_m / walk_speed_mps
 }
 
+/// The paper's pedestrian walking speed (m/s).
+pub const PEDESTRIAN_SPEED_MPS: f64 = 1.1;
+
+/// The warning for a configured green below the pedestrian minimum, or `None` when the
+/// green is long enough. vclight warns and does not refuse: the paper's own 15 s green
+/// is below the 19.1 s its testbed's 21 m crossings need.
+pub fn pedestrian_warning(green_s: f64, crossing_m: f64) -> Option<String> {
+    let min = pedestrian_min_green(crossing_m, PEDESTRIAN_SPEED_MPS);
+    (green_s < min).then(|| {
+        format!(
+            "green of {green_s} s is below the pedestrian minimum green of {min:.1} s \
+             ({crossing_m} m crossing at {PEDESTRIAN_SPEED_MPS} m/s); continuing as configured"
+        )
+    })
+}
+
+/// Logs [`pedestrian_warning`] once per process (training calls this every episode).
+pub fn warn_pedestrian_once(green_s: f64, crossing_m: f64) {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    if let Some(w) = pedestrian_warning(green_s, crossing_m) {
+        ONCE.call_once(|| tracing::warn!("{w}"));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -427,5 +451,8 @@ mod tests {
         // 4 incoming + 2 outgoing lanes × 3.5 m = 21 m; 21 / 1.1 = 19.09 s > 15 s.
         let g = pedestrian_min_green(21.0, 1.1);
         assert!((g - 19.0909).abs() < 1e-3);
+        let w = pedestrian_warning(15.0, 21.0).unwrap();
+        assert!(w.contains("19.1"), "{w}");
+        assert!(pedestrian_warning(20.0, 21.0).is_none());
     }
 }

@@ -498,6 +498,14 @@ impl Testbed {
         }
     }
 
+    /// Length of a pedestrian crossing over the road of approach `a` at node 9: all
+    /// its lanes, in and out (SPEC §4): 6 × 3.5 = 21 m on the testbed.
+    pub fn crossing_length_m(&self, a: Approach) -> f64 {
+        let lanes =
+            self.edge(self.approach_edge(a)).lanes.len() + self.edge(self.exit_edge(a)).lanes.len();
+        lanes as f64 * self.config.lane_width_m
+    }
+
     /// The edges of a node route (consecutive nodes must be adjacent).
     pub fn route_edges(&self, nodes: &[NodeId]) -> Option<Vec<EdgeId>> {
         nodes
@@ -541,6 +549,7 @@ mod tests {
             3
         );
         assert!(tb.edges.iter().all(|e| e.speed_mps == 20.0));
+        assert_eq!(tb.crossing_length_m(Approach::N), 21.0);
     }
 
     #[test]

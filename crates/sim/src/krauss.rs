@@ -9,6 +9,14 @@
 //! - follow speed = stop speed for `gap + brakeGap(v_leader, max(b, b_leader), 0)`;
 //! - dawdle: `r ~ U[0,1)`, `v' −= σ·v'·r` if `v' < a` else `v' −= σ·a·r`.
 
+/// `floor` for non-negative finite `x` by truncation: the baseline x86-64 target has no
+/// SSE4.1 `roundsd`, so `f64::floor` is a library call on the hot path.
+#[inline]
+fn floor_nonneg(x: f64) -> f64 {
+    debug_assert!(x >= 0.0 || x.is_nan());
+    (x as i64) as f64
+}
+
 /// SUMO's NUMERICAL_EPS.
 pub const NUMERICAL_EPS: f64 = 0.001;
 
@@ -35,7 +43,7 @@ pub fn brake_gap(v: f64, b: f64, tau: f64) -> f64 {
     if v <= 0.0 {
         return 0.0;
     }
-    let k = (v / b).floor();
+    let k = floor_nonneg(v / b);
     (k * v - b * k * (k + 1.0) / 2.0) + v * tau
 }
 
@@ -49,7 +57,8 @@ pub fn max_safe_stop_speed(gap: f64, b: f64, tau: f64) -> f64 {
     let s = 1.0;
     let bb = b;
     let n = (0.5 - (tau - 0.5 * (s * s + 4.0 * (s * (2.0 * g / bb - tau) + tau * tau)).sqrt()) / s)
-        .floor();
+        .max(0.0);
+    let n = floor_nonneg(n);
     let h = 0.5 * n * (n - 1.0) * bb * s + n * bb * tau;
     let v = n * bb + (g - h) / (n * s + tau);
     v.max(0.0)
@@ -118,7 +127,7 @@ pub fn free_speed(decel: f64, dist: f64, target: f64) -> f64 {
     let b = decel;
     let y = ((((b + 2.0 * v).powi(2) + 8.0 * b * dist).sqrt() - b) * 0.5 - v) / b;
     let y = y.max(0.0);
-    let yf = y.floor();
+    let yf = floor_nonneg(y);
     let exact = (yf * yf + yf) * 0.5 * b + yf * v + if y > yf { v } else { 0.0 };
     ((dist - exact).max(0.0) / (yf + 1.0)) + yf * decel + target
 }
