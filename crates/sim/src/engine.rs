@@ -25,8 +25,10 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use vclight_core::backend::{Arrival, Crossing, Observation, VehicleObs, HALTING_SPEED_MPS};
+use vclight_core::control::{steps_of, FixedTime};
 use vclight_core::demand::Trip;
-use vclight_core::junction::{SignalState, N_INCOMING_LANES};
+use vclight_core::guard::PhaseGuard;
+use vclight_core::junction::{lane_signals, SignalState, N_INCOMING_LANES};
 use vclight_core::testbed::{EdgeId, Testbed};
 
 const NONE: u32 = u32::MAX;
@@ -309,6 +311,26 @@ impl Engine {
             waiting_s: x.wait_edge,
             consecutive_waiting_s: x.wait_consec,
         })
+    }
+
+    /// Runs the paper's fixed-time plan (SPEC §8, through the core phase guard) until
+    /// `until_s`, calling `on_step` after every step.
+    pub fn run_fixed_time(&mut self, until_s: f64, mut on_step: impl FnMut(&Engine)) {
+        let guard = PhaseGuard::new(Default::default()).expect("default guard");
+        let mut ctl = FixedTime::paper(guard);
+        while self.time < until_s {
+            let plan = ctl.next_plan().expect("fixed plan");
+            for iv in &plan.intervals {
+                self.set_signals(&lane_signals(&iv.signals));
+                for _ in 0..steps_of(iv.duration_s) {
+                    if self.time >= until_s {
+                        return;
+                    }
+                    self.step();
+                    on_step(self);
+                }
+            }
+        }
     }
 
     /// Vehicles in each state: `(not yet due, pending insertion, running, teleporting, done)`.

@@ -160,40 +160,25 @@ fn conservation_and_no_overlap_at_2000() {
     )
     .unwrap();
     let mut e = Engine::new(&tb, &d.trips, 11, SimConfig::default()).unwrap();
-    let mut fixed = vclight_core::control::FixedTime::paper(
-        vclight_core::guard::PhaseGuard::new(Default::default()).unwrap(),
-    );
     let mut arrived_last_10min = 0;
     let mut step = 0;
     let (mut pairs, mut close) = (0usize, 0usize);
-    'outer: loop {
-        let plan = fixed.next_plan().unwrap();
-        for iv in &plan.intervals {
-            e.set_signals(&lane_signals(&iv.signals));
-            for _ in 0..vclight_core::control::steps_of(iv.duration_s) {
-                if e.time() >= 3600.0 {
-                    break 'outer;
-                }
-                e.step();
-                step += 1;
-                let (p, c) = check_invariants(&e, step);
-                pairs += p;
-                close += c;
-                let (not_yet, pending, running, teleporting, done) = e.state_counts();
-                let t = e.totals();
-                assert_eq!(
-                    not_yet + pending + running + teleporting + done,
-                    d.trips.len()
-                );
-                assert_eq!(t.departed as usize, running + teleporting + done);
-                assert_eq!(t.arrived as usize, done);
-                assert_eq!(e.observation().running as usize, running);
-                if e.time() > 3000.0 {
-                    arrived_last_10min += e.observation().arrived.len();
-                }
-            }
+    let n_trips = d.trips.len();
+    e.run_fixed_time(3600.0, |e| {
+        step += 1;
+        let (p, c) = check_invariants(e, step);
+        pairs += p;
+        close += c;
+        let (not_yet, pending, running, teleporting, done) = e.state_counts();
+        let t = e.totals();
+        assert_eq!(not_yet + pending + running + teleporting + done, n_trips);
+        assert_eq!(t.departed as usize, running + teleporting + done);
+        assert_eq!(t.arrived as usize, done);
+        assert_eq!(e.observation().running as usize, running);
+        if e.time() > 3000.0 {
+            arrived_last_10min += e.observation().arrived.len();
         }
-    }
+    });
     assert!(
         arrived_last_10min > 150,
         "only {arrived_last_10min} arrivals in the last 10 minutes"
@@ -227,18 +212,7 @@ fn light_demand_never_jams() {
     )
     .unwrap();
     let mut e = Engine::new(&tb, &d.trips, 5, SimConfig::default()).unwrap();
-    let mut fixed = vclight_core::control::FixedTime::paper(
-        vclight_core::guard::PhaseGuard::new(Default::default()).unwrap(),
-    );
-    while e.time() < 3600.0 {
-        let plan = fixed.next_plan().unwrap();
-        for iv in &plan.intervals {
-            e.set_signals(&lane_signals(&iv.signals));
-            for _ in 0..vclight_core::control::steps_of(iv.duration_s) {
-                e.step();
-            }
-        }
-    }
+    e.run_fixed_time(3600.0, |_| {});
     assert_eq!(e.totals().teleports, 0);
     assert!(e.finished(), "{:?}", e.state_counts());
 }

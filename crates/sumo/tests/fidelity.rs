@@ -6,10 +6,7 @@
 //! Needs SUMO; skipped when it is missing unless `VCLIGHT_REQUIRE_SUMO=1` (set by
 //! `scripts/test`), which turns a missing SUMO into a failure.
 
-use vclight_core::control::{steps_of, FixedTime};
 use vclight_core::demand::{generate, DemandConfig};
-use vclight_core::guard::PhaseGuard;
-use vclight_core::junction::lane_signals;
 use vclight_core::testbed::{Testbed, CONTROLLED_NODE};
 use vclight_sim::{Engine, SimConfig};
 use vclight_sumo::export::{export_scenario, run_sumo, RunOptions};
@@ -25,27 +22,16 @@ struct Figures {
 
 fn native(tb: &Testbed, trips: &[vclight_core::demand::Trip], seed: u64) -> Figures {
     let mut e = Engine::new(tb, trips, seed, SimConfig::default()).unwrap();
-    let mut ctl = FixedTime::paper(PhaseGuard::new(Default::default()).unwrap());
     let (mut crossed, mut wait, mut travel, mut arrived) = (0usize, 0.0, 0.0, 0usize);
-    'run: loop {
-        let plan = ctl.next_plan().unwrap();
-        for iv in &plan.intervals {
-            e.set_signals(&lane_signals(&iv.signals));
-            for _ in 0..steps_of(iv.duration_s) {
-                if e.time() >= 3600.0 {
-                    break 'run;
-                }
-                e.step();
-                let o = e.observation();
-                crossed += o.crossings.len();
-                wait += o.crossings.iter().map(|c| c.waiting_s).sum::<f64>();
-                for a in &o.arrived {
-                    arrived += 1;
-                    travel += a.arrived_s - a.inserted_s;
-                }
-            }
+    e.run_fixed_time(3600.0, |e| {
+        let o = e.observation();
+        crossed += o.crossings.len();
+        wait += o.crossings.iter().map(|c| c.waiting_s).sum::<f64>();
+        for a in &o.arrived {
+            arrived += 1;
+            travel += a.arrived_s - a.inserted_s;
         }
-    }
+    });
     Figures {
         throughput: crossed as f64,
         mean_wait: wait / crossed as f64,
