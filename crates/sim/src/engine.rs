@@ -18,7 +18,7 @@
 //! in a fixed order, so the same seed gives the same run bit for bit.
 
 use crate::fuel::fuel_ml_per_step;
-use crate::krauss::{self, Params};
+use crate::krauss::{self, FastMinMax, Params};
 use crate::network::{ConflictKind, Control, LaneIdx, LinkIdx, Network};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -101,6 +101,10 @@ struct Veh {
     depart: f64,
     inserted: f64,
     junction_entry: f64,
+    /// This step's lane limit (never below comfortable braking), set in phase 1.
+    lmax: f64,
+    /// This step's look-ahead distance, set in phase 1.
+    look: f64,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -151,7 +155,8 @@ pub struct Engine {
     cfg: SimConfig,
     vehs: Vec<Veh>,
     routes: Vec<EdgeId>,
-    lane_q: Vec<VecDeque<u32>>,
+    /// Vehicles of each lane, front (nearest the lane end) first.
+    lane_q: Vec<Vec<u32>>,
     signals: [SignalState; N_INCOMING_LANES],
     time: f64,
     rng: ChaCha8Rng,
@@ -221,6 +226,8 @@ impl Engine {
                 depart: t.depart_s,
                 inserted: f64::NAN,
                 junction_entry: 0.0,
+                lmax: 0.0,
+                look: 0.0,
             });
             routes.extend(edges);
         }
@@ -233,7 +240,7 @@ impl Engine {
             next_speed: vec![0.0; vehs.len()],
             vehs,
             routes,
-            lane_q: vec![VecDeque::new(); n_lanes],
+            lane_q: vec![Vec::new(); n_lanes],
             signals: [SignalState::Red; N_INCOMING_LANES],
             time: 0.0,
             rng: ChaCha8Rng::seed_from_u64(seed),
@@ -377,7 +384,7 @@ impl Engine {
 
     /// Back position of the last vehicle on a lane, or the lane length when empty.
     fn free_space(&self, l: LaneIdx) -> f64 {
-        match self.lane_q[l as usize].back() {
+        match self.lane_q[l as usize].last() {
             Some(&v) => {
                 let x = &self.vehs[v as usize];
                 x.pos - x.length
@@ -400,13 +407,8 @@ impl Engine {
         self.build_observation();
     }
 
-    fn lookahead(&self, x: &Veh, lane_max: f64) -> f64 {
-        let max_v = krauss::max_next_speed(&x.p, x.speed).min(lane_max);
-        max_v + krauss::brake_gap(max_v, x.p.decel, x.p.tau)
-    }
-
     fn lane_max(&self, x: &Veh, lane: LaneIdx) -> f64 {
-        (self.net.lanes[lane as usize].speed * x.factor).min(x.p.max_speed)
+        (self.net.lanes[lane as usize].speed * x.factor).mn(x.p.max_speed)
     }
 
     /// Phase 1: target lanes after the junction and approach registrations.
@@ -418,11 +420,18 @@ impl Engine {
             let info = &self.net.lanes[lane];
             for qi in 0..self.lane_q[lane].len() {
                 let v = self.lane_q[lane][qi] as usize;
+                let x = &mut self.vehs[v];
+                let lmax = (info.speed * x.factor)
+                    .mn(x.p.max_speed)
+                    .mx(krauss::min_next_speed(&x.p, x.speed));
+                let max_v = krauss::max_next_speed(&x.p, x.speed).mn(lmax);
+                x.lmax = lmax;
+                x.look = max_v + krauss::brake_gap(max_v, x.p.decel, x.p.tau);
                 let x = &self.vehs[v];
                 if let Some(link) = info.internal {
                     // On the junction: committed, leaves when its back clears the path.
                     let rest = info.length - x.pos + x.length;
-                    let leave = self.time + rest / x.speed.max(0.5);
+                    let leave = self.time + rest / x.speed.mx(0.5);
                     self.approaches[link as usize].push(ApproachRec {
                         arrival: x.junction_entry,
                         arrival_braking: x.junction_entry,
@@ -434,8 +443,8 @@ impl Engine {
                     continue;
                 }
                 let seen = info.length - x.pos;
-                let lane_max = self.lane_max(x, lane as LaneIdx);
-                if seen > self.lookahead(x, lane_max) {
+                let lane_max = x.lmax;
+                if seen > x.look {
                     continue;
                 }
                 let link = x.next_link;
@@ -454,11 +463,11 @@ impl Engine {
                     continue;
                 }
                 let via = &self.net.lanes[lk.via as usize];
-                let v_link = lane_max.min(via.speed * x.factor);
+                let v_link = lane_max.mn(via.speed * x.factor);
                 let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
                 let cross = arrival_time(
                     via.length + x.length,
-                    v_link.min(x.speed.max(v_link)),
+                    v_link.mn(x.speed.mx(v_link)),
                     x.p.accel,
                     via.speed * x.factor,
                 );
@@ -490,30 +499,28 @@ impl Engine {
         let x = &self.vehs[v];
         let info = &self.net.lanes[lane as usize];
         let q = &self.lane_q[lane as usize];
-        let lane_max = self
-            .lane_max(x, lane)
-            .max(krauss::min_next_speed(&x.p, x.speed));
-        let mut v_pos = krauss::max_next_speed(&x.p, x.speed).min(lane_max);
-        let look = self.lookahead(x, lane_max);
+        let lane_max = x.lmax;
+        let mut v_pos = krauss::max_next_speed(&x.p, x.speed).mn(lane_max);
+        let look = x.look;
         if qi > 0 {
             let l = &self.vehs[q[qi - 1] as usize];
             let gap = l.pos - l.length - x.pos - x.min_gap;
             // Beyond the look-ahead (SUMO's own horizon) a leader cannot bind.
             if gap < look {
-                v_pos = v_pos.min(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+                v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
             }
         }
         let seen = info.length - x.pos;
         if info.internal.is_some() {
             if qi == 0 {
-                v_pos = v_pos.min(self.beyond(x, x.next_lane, seen, v));
+                v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen, v));
             }
             return v_pos;
         }
         if x.next_link == NONE {
             if x.route_idx + 1 < x.route_len {
                 // On a lane that does not lead on: wait at its end for a lane change.
-                v_pos = v_pos.min(krauss::stop_speed(&x.p, x.speed, (seen - 0.1).max(0.0)));
+                v_pos = v_pos.mn(krauss::stop_speed(&x.p, x.speed, (seen - 0.1).mx(0.0)));
             }
             return v_pos;
         }
@@ -544,7 +551,7 @@ impl Engine {
             let offset = if minor {
                 0.1
             } else {
-                self.cfg.stop_line_gap_m.min(seen)
+                self.cfg.stop_line_gap_m.mn(seen)
             };
             if minor && seen > self.cfg.minor_visibility_m {
                 stop = Some(0.1);
@@ -556,22 +563,22 @@ impl Engine {
             }
         }
         if let Some(off) = stop {
-            return v_pos.min(krauss::stop_speed(&x.p, x.speed, (seen - off).max(0.0)));
+            return v_pos.mn(krauss::stop_speed(&x.p, x.speed, (seen - off).mx(0.0)));
         }
         let via = &self.net.lanes[lk.via as usize];
-        v_pos = v_pos.min(
+        v_pos = v_pos.mn(
             krauss::free_speed(x.p.decel, seen, via.speed * x.factor)
-                .max(krauss::min_next_speed(&x.p, x.speed)),
+                .mx(krauss::min_next_speed(&x.p, x.speed)),
         );
         if qi == 0 {
             // Leaders on the junction path and beyond it.
             let vq = &self.lane_q[lk.via as usize];
-            if let Some(&u) = vq.back() {
+            if let Some(&u) = vq.last() {
                 let l = &self.vehs[u as usize];
                 let gap = seen + l.pos - l.length - x.min_gap;
-                v_pos = v_pos.min(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+                v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
             } else if x.next_lane != NONE {
-                v_pos = v_pos.min(self.beyond(x, x.next_lane, seen + via.length, v));
+                v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen + via.length, v));
             }
         }
         v_pos
@@ -585,10 +592,10 @@ impl Engine {
             return f64::INFINITY;
         }
         let mut v_pos = f64::INFINITY;
-        if let Some(&u) = self.lane_q[target as usize].back() {
+        if let Some(&u) = self.lane_q[target as usize].last() {
             let l = &self.vehs[u as usize];
             let gap = dist + l.pos - l.length - x.min_gap;
-            v_pos = v_pos.min(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+            v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
         }
         let edge = self.net.lanes[target as usize].edge;
         for &lk in &self.net.edge_incoming_links[edge.index()] {
@@ -605,7 +612,7 @@ impl Engine {
                 let rest = via_len - l.pos;
                 if rest < dist - 1e-9 {
                     let gap = dist - rest - l.length - x.min_gap;
-                    v_pos = v_pos.min(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+                    v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
                 }
             }
         }
@@ -616,12 +623,12 @@ impl Engine {
     fn blocked_by_foes(&self, x: &Veh, lane_max: f64, seen: f64) -> bool {
         let lk = &self.net.links[x.next_link as usize];
         let via = &self.net.lanes[lk.via as usize];
-        let v_link = lane_max.min(via.speed * x.factor);
+        let v_link = lane_max.mn(via.speed * x.factor);
         let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
         let leave = arrival
             + arrival_time(
                 via.length + x.length,
-                x.speed.min(v_link),
+                x.speed.mn(v_link),
                 x.p.accel,
                 via.speed * x.factor,
             );
@@ -669,7 +676,7 @@ impl Engine {
         if target == NONE {
             return true;
         }
-        let mut space = match self.lane_q[target as usize].back() {
+        let mut space = match self.lane_q[target as usize].last() {
             Some(&u) => {
                 let l = &self.vehs[u as usize];
                 if l.speed < 1.0 {
@@ -695,6 +702,7 @@ impl Engine {
     /// Phase 3: move everybody.
     fn move_all(&mut self, t_new: f64) {
         self.transfers.clear();
+        let mut fuel = 0.0;
         for lane in 0..self.lane_q.len() {
             let len = self.net.lanes[lane].length;
             let n = self.lane_q[lane].len();
@@ -709,11 +717,22 @@ impl Engine {
                 if x.pos >= len {
                     leaving += 1;
                 }
+                if nv <= HALTING_SPEED_MPS {
+                    x.wait_consec += 1.0;
+                } else {
+                    x.wait_consec = 0.0;
+                }
+                if nv < HALTING_SPEED_MPS {
+                    x.wait_edge += 1.0;
+                }
+                fuel += fuel_ml_per_step(nv, x.accel);
             }
-            for _ in 0..leaving {
-                let v = self.lane_q[lane].pop_front().expect("leaving vehicle");
+            self.totals.vehicle_steps += n as u64;
+            for k in 0..leaving {
+                let v = self.lane_q[lane][k];
                 self.advance(v, t_new);
             }
+            self.lane_q[lane].drain(..leaving);
         }
         // Enter the new lanes, keeping every lane ordered front first.
         let mut tr = std::mem::take(&mut self.transfers);
@@ -723,23 +742,7 @@ impl Engine {
             self.enqueue(lane, v);
         }
         self.transfers = tr;
-        // Per-vehicle bookkeeping on the final lanes.
-        for lane in 0..self.lane_q.len() {
-            for qi in 0..self.lane_q[lane].len() {
-                let v = self.lane_q[lane][qi] as usize;
-                let x = &mut self.vehs[v];
-                if x.speed <= HALTING_SPEED_MPS {
-                    x.wait_consec += 1.0;
-                } else {
-                    x.wait_consec = 0.0;
-                }
-                if x.speed < HALTING_SPEED_MPS {
-                    x.wait_edge += 1.0;
-                }
-                self.obs.network_fuel_ml += fuel_ml_per_step(x.speed, x.accel);
-                self.totals.vehicle_steps += 1;
-            }
-        }
+        self.obs.network_fuel_ml += fuel;
     }
 
     /// Inserts `v` into `lane` at its position, keeping the lane sorted front first.
@@ -860,8 +863,8 @@ impl Engine {
                 // A leader: its back must be a secure gap ahead of our front.
                 let gap = o.pos - o.length - x.pos;
                 let need = (krauss::brake_gap(x.speed, x.p.decel, x.p.tau)
-                    - krauss::brake_gap(o.speed, x.p.decel.max(o.p.decel), 0.0))
-                .max(0.0)
+                    - krauss::brake_gap(o.speed, x.p.decel.mx(o.p.decel), 0.0))
+                .mx(0.0)
                     + x.min_gap;
                 if gap < need {
                     return false;
@@ -870,8 +873,8 @@ impl Engine {
                 // A follower: our back must be a secure gap ahead of its front.
                 let gap = x.pos - x.length - o.pos;
                 let need = (krauss::brake_gap(o.speed, o.p.decel, o.p.tau)
-                    - krauss::brake_gap(x.speed, o.p.decel.max(x.p.decel), 0.0))
-                .max(0.0)
+                    - krauss::brake_gap(x.speed, o.p.decel.mx(x.p.decel), 0.0))
+                .mx(0.0)
                     + o.min_gap;
                 if gap < need {
                     return false;
@@ -901,13 +904,13 @@ impl Engine {
             if self.net.lanes[lane].internal.is_some() {
                 continue;
             }
-            let Some(&v) = self.lane_q[lane].front() else {
+            let Some(&v) = self.lane_q[lane].first() else {
                 continue;
             };
             if self.vehs[v as usize].wait_consec <= self.cfg.time_to_teleport_s {
                 continue;
             }
-            self.lane_q[lane].pop_front();
+            self.lane_q[lane].remove(0);
             self.totals.teleports += 1;
             self.obs.teleports += 1;
             let x = &mut self.vehs[v as usize];
@@ -985,7 +988,7 @@ impl Engine {
         let lane = self.choose_lane(edge, after);
         let pos = x.length + 0.1;
         let lane_max = self.lane_max(x, lane);
-        let speed = match self.lane_q[lane as usize].back() {
+        let speed = match self.lane_q[lane as usize].last() {
             Some(&u) => {
                 let l = &self.vehs[u as usize];
                 let gap = l.pos - l.length - pos - x.min_gap;
@@ -993,11 +996,11 @@ impl Engine {
                     return false;
                 }
                 let safe = krauss::max_safe_stop_speed(
-                    gap + krauss::brake_gap(l.speed, x.p.decel.max(l.p.decel), 0.0),
+                    gap + krauss::brake_gap(l.speed, x.p.decel.mx(l.p.decel), 0.0),
                     x.p.decel,
                     x.p.tau,
                 );
-                lane_max.min(safe)
+                lane_max.mn(safe)
             }
             None => lane_max,
         };
@@ -1013,7 +1016,7 @@ impl Engine {
         x.lane = lane;
         self.set_next_link(v as usize, next_link);
         let x = &mut self.vehs[v as usize];
-        self.lane_q[lane as usize].push_back(v);
+        self.lane_q[lane as usize].push(v);
         if insertion {
             x.inserted = t;
             self.totals.departed += 1;
@@ -1037,7 +1040,7 @@ impl Engine {
                 }
                 out.push(VehicleObs {
                     id: v,
-                    distance_m: (len - x.pos).max(0.0),
+                    distance_m: (len - x.pos).mx(0.0),
                     speed_mps: x.speed,
                     length_m: x.length,
                     waiting_s: x.wait_edge,
@@ -1066,9 +1069,9 @@ fn arrival_time(d: f64, v0: f64, a: f64, vmax: f64) -> f64 {
     if d <= 0.0 {
         return 0.0;
     }
-    let vmax = vmax.max(0.1);
+    let vmax = vmax.mx(0.1);
     if v0 >= vmax {
-        return d / v0.max(0.1);
+        return d / v0.mx(0.1);
     }
     let t_acc = (vmax - v0) / a;
     let d_acc = (v0 + vmax) / 2.0 * t_acc;

@@ -9,12 +9,47 @@
 //! - follow speed = stop speed for `gap + brakeGap(v_leader, max(b, b_leader), 0)`;
 //! - dawdle: `r ~ U[0,1)`, `v' −= σ·v'·r` if `v' < a` else `v' −= σ·a·r`.
 
-/// `floor` for non-negative finite `x` by truncation: the baseline x86-64 target has no
-/// SSE4.1 `roundsd`, so `f64::floor` is a library call on the hot path.
+/// `floor` for `0 ≤ x < 2⁵²`: the baseline x86-64 target has no SSE4.1 `roundsd`, so
+/// `f64::floor` is a library call, and `as i64` adds saturation checks. Adding and
+/// subtracting 2⁵² rounds to an integer; one comparison turns that into floor.
 #[inline]
 fn floor_nonneg(x: f64) -> f64 {
-    debug_assert!(x >= 0.0 || x.is_nan());
-    (x as i64) as f64
+    debug_assert!((0.0..4.0e15).contains(&x), "floor_nonneg({x})");
+    const TWO52: f64 = 4_503_599_627_370_496.0;
+    let r = (x + TWO52) - TWO52;
+    if r > x {
+        r - 1.0
+    } else {
+        r
+    }
+}
+
+/// `min` and `max` without NaN handling (the models never produce NaN): plain
+/// comparisons compile to one instruction where `f64::min` needs a NaN fix-up.
+pub trait FastMinMax {
+    /// The smaller of the two.
+    fn mn(self, other: Self) -> Self;
+    /// The larger of the two.
+    fn mx(self, other: Self) -> Self;
+}
+
+impl FastMinMax for f64 {
+    #[inline(always)]
+    fn mn(self, other: f64) -> f64 {
+        if other < self {
+            other
+        } else {
+            self
+        }
+    }
+    #[inline(always)]
+    fn mx(self, other: f64) -> f64 {
+        if other > self {
+            other
+        } else {
+            self
+        }
+    }
 }
 
 /// SUMO's NUMERICAL_EPS.
@@ -57,11 +92,11 @@ pub fn max_safe_stop_speed(gap: f64, b: f64, tau: f64) -> f64 {
     let s = 1.0;
     let bb = b;
     let n = (0.5 - (tau - 0.5 * (s * s + 4.0 * (s * (2.0 * g / bb - tau) + tau * tau)).sqrt()) / s)
-        .max(0.0);
+        .mx(0.0);
     let n = floor_nonneg(n);
     let h = 0.5 * n * (n - 1.0) * bb * s + n * bb * tau;
     let v = n * bb + (g - h) / (n * s + tau);
-    v.max(0.0)
+    v.mx(0.0)
 }
 
 /// Speed to keep a safe distance to a leader at `gap` (back of leader minus minGap)
@@ -70,23 +105,23 @@ pub fn max_safe_stop_speed(gap: f64, b: f64, tau: f64) -> f64 {
 #[inline]
 pub fn follow_speed(p: &Params, v: f64, gap: f64, v_leader: f64, b_leader: f64) -> f64 {
     let x = max_safe_stop_speed(
-        gap + brake_gap(v_leader, p.decel.max(b_leader), 0.0),
+        gap + brake_gap(v_leader, p.decel.mx(b_leader), 0.0),
         p.decel,
         p.tau,
     );
     let x = if (v - x) > p.decel + NUMERICAL_EPS {
         // Emergency: decelerate just enough (×1.2), at least decel.
         let e = emergency_decel_needed(gap, v, v_leader, b_leader, p.emergency_decel) * 1.2;
-        let safe = e.max(p.decel).min(v - x);
-        (v - safe).max(0.0)
+        let safe = e.mx(p.decel).mn(v - x);
+        (v - safe).mx(0.0)
     } else {
         x
     };
-    x.min(max_next_speed(p, v))
+    x.mn(max_next_speed(p, v))
 }
 
 fn emergency_decel_needed(gap: f64, v: f64, v_leader: f64, b_leader: f64, emergency: f64) -> f64 {
-    let b1 = 0.5 * v * v / (gap + 0.5 * v_leader * v_leader / b_leader).max(1e-9);
+    let b1 = 0.5 * v * v / (gap + 0.5 * v_leader * v_leader / b_leader).mx(1e-9);
     if b1 <= b_leader {
         return b1;
     }
@@ -101,19 +136,19 @@ fn emergency_decel_needed(gap: f64, v: f64, v_leader: f64, b_leader: f64, emerge
 /// headway), capped at the next reachable speed.
 #[inline]
 pub fn stop_speed(p: &Params, v: f64, gap: f64) -> f64 {
-    max_safe_stop_speed(gap, p.decel, 1.0).min(max_next_speed(p, v))
+    max_safe_stop_speed(gap, p.decel, 1.0).mn(max_next_speed(p, v))
 }
 
 /// `min(v + accel, max_speed)`.
 #[inline]
 pub fn max_next_speed(p: &Params, v: f64) -> f64 {
-    (v + p.accel).min(p.max_speed)
+    (v + p.accel).mn(p.max_speed)
 }
 
 /// `max(v − decel, 0)`: the slowest speed reachable with comfortable braking.
 #[inline]
 pub fn min_next_speed(p: &Params, v: f64) -> f64 {
-    (v - p.decel).max(0.0)
+    (v - p.decel).mx(0.0)
 }
 
 /// The speed to have now so as to reach `target` after `dist` metres braking with
@@ -126,10 +161,10 @@ pub fn free_speed(decel: f64, dist: f64, target: f64) -> f64 {
     }
     let b = decel;
     let y = ((((b + 2.0 * v).powi(2) + 8.0 * b * dist).sqrt() - b) * 0.5 - v) / b;
-    let y = y.max(0.0);
+    let y = y.mx(0.0);
     let yf = floor_nonneg(y);
     let exact = (yf * yf + yf) * 0.5 * b + yf * v + if y > yf { v } else { 0.0 };
-    ((dist - exact).max(0.0) / (yf + 1.0)) + yf * decel + target
+    ((dist - exact).mx(0.0) / (yf + 1.0)) + yf * decel + target
 }
 
 /// Final speed of a step: clamps the safe speed `v_pos` (already limited by the lane)
@@ -137,13 +172,13 @@ pub fn free_speed(decel: f64, dist: f64, target: f64) -> f64 {
 /// then dawdles with `r ∈ [0,1)`.
 #[inline]
 pub fn finalize(p: &Params, v: f64, v_pos: f64, r: f64) -> f64 {
-    let v_min_emergency = (v - p.emergency_decel).max(0.0);
-    let v_min = min_next_speed(p, v).min(v_pos.max(v_min_emergency));
+    let v_min_emergency = (v - p.emergency_decel).mx(0.0);
+    let v_min = min_next_speed(p, v).mn(v_pos.mx(v_min_emergency));
     // SUMO: min(max(laneMax, vPos), maxNext, vPos); v_pos already holds the lane limit.
-    let v_max = max_next_speed(p, v).min(v_pos);
-    let v_max = v_max.max(v_min);
+    let v_max = max_next_speed(p, v).mn(v_pos);
+    let v_max = v_max.mx(v_min);
     let d = dawdle(v_max, p.sigma, p.accel, r);
-    d.max(v_min)
+    d.mx(v_min)
 }
 
 /// Krauss dawdling: lowers `s` by a random share of `min(s, accel)`·σ.
@@ -154,7 +189,7 @@ pub fn dawdle(s: f64, sigma: f64, accel: f64, r: f64) -> f64 {
     } else {
         s - sigma * accel * r
     };
-    s.max(0.0)
+    s.mx(0.0)
 }
 
 #[cfg(test)]
