@@ -45,7 +45,12 @@ pub struct SimConfig {
     /// Distance from which a vehicle at a minor link can see the foes (m); farther
     /// away it approaches as if to stop (netconvert's default visibility).
     pub minor_visibility_m: f64,
-    /// Gap a minor vehicle keeps to foes before and after them (s; `jmTimegapMinor`).
+    /// Gap a minor vehicle keeps to foes before and after them (s). SUMO's
+    /// `jmTimegapMinor` is 1 s, but SUMO also lets a minor left turn wait inside the
+    /// junction (its internal junction) so the lane behind it keeps flowing; the native
+    /// model waits at the stop line instead, and 0.5 s gives the same node-9 throughput,
+    /// waiting and travel times as SUMO 1.28 on the testbed (mean of seeds 1–3 at 1000
+    /// and 2000 veh/h, fixed time: see the SUMO parity test).
     pub gap_acceptance_s: f64,
     /// Waiting time after which a minor vehicle is fully impatient (s).
     pub time_to_impatience_s: f64,
@@ -62,7 +67,7 @@ impl Default for SimConfig {
             time_to_teleport_s: 300.0,
             stop_line_gap_m: 1.0,
             minor_visibility_m: 4.5,
-            gap_acceptance_s: 1.0,
+            gap_acceptance_s: 0.5,
             time_to_impatience_s: 180.0,
             sigma: None,
             speed_dev: None,
@@ -135,6 +140,20 @@ pub struct VehicleView {
     pub consecutive_waiting_s: f64,
 }
 
+/// Per-edge totals over a run, as SUMO's edge data (`entered`, `left`, `waitingTime`,
+/// `sampledSeconds`): for comparing the backends edge by edge.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct EdgeStats {
+    /// Vehicles that entered the edge from a junction (insertions not counted).
+    pub entered: u64,
+    /// Vehicles that left it into a junction.
+    pub left: u64,
+    /// Σ steps vehicles on it had speed < 0.1 m/s.
+    pub waiting_s: f64,
+    /// Σ steps vehicles were on it.
+    pub sampled_s: f64,
+}
+
 /// Totals over a run.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Totals {
@@ -146,6 +165,8 @@ pub struct Totals {
     pub teleports: u64,
     /// Σ over steps of running vehicles.
     pub vehicle_steps: u64,
+    /// Pairs of vehicles that swapped lanes to resolve a mutual block.
+    pub swaps: u64,
 }
 
 /// The simulation state.
@@ -169,6 +190,7 @@ pub struct Engine {
     transfers: Vec<(LaneIdx, f64, u32)>,
     obs: Observation,
     totals: Totals,
+    edge_stats: Vec<EdgeStats>,
 }
 
 impl Engine {
@@ -251,6 +273,7 @@ impl Engine {
             transfers: Vec::new(),
             obs: Observation::empty(),
             totals: Totals::default(),
+            edge_stats: vec![EdgeStats::default(); tb.edges.len()],
         };
         // Right turns are never signalled; everything else starts red.
         for (k, s) in e.signals.iter_mut().enumerate() {
@@ -276,6 +299,11 @@ impl Engine {
     /// Totals so far.
     pub fn totals(&self) -> Totals {
         self.totals
+    }
+
+    /// Per-edge totals so far, by edge index.
+    pub fn edge_stats(&self) -> &[EdgeStats] {
+        &self.edge_stats
     }
 
     /// The last observation.
@@ -566,10 +594,8 @@ impl Engine {
             return v_pos.mn(krauss::stop_speed(&x.p, x.speed, (seen - off).mx(0.0)));
         }
         let via = &self.net.lanes[lk.via as usize];
-        v_pos = v_pos.mn(
-            krauss::free_speed(x.p.decel, seen, via.speed * x.factor)
-                .mx(krauss::min_next_speed(&x.p, x.speed)),
-        );
+        v_pos = v_pos.mn(krauss::free_speed(x.p.decel, seen, via.speed * x.factor)
+            .mx(krauss::min_next_speed(&x.p, x.speed)));
         if qi == 0 {
             // Leaders on the junction path and beyond it.
             let vq = &self.lane_q[lk.via as usize];
@@ -707,6 +733,7 @@ impl Engine {
             let len = self.net.lanes[lane].length;
             let n = self.lane_q[lane].len();
             let mut leaving = 0;
+            let mut halting = 0u32;
             for qi in 0..n {
                 let v = self.lane_q[lane][qi] as usize;
                 let nv = self.next_speed[v];
@@ -724,10 +751,17 @@ impl Engine {
                 }
                 if nv < HALTING_SPEED_MPS {
                     x.wait_edge += 1.0;
+                    halting += 1;
                 }
                 fuel += fuel_ml_per_step(nv, x.accel);
             }
             self.totals.vehicle_steps += n as u64;
+            if self.net.lanes[lane].internal.is_none() {
+                let es = &mut self.edge_stats[self.net.lanes[lane].edge.index()];
+                es.sampled_s += n as f64;
+                es.waiting_s += halting as f64;
+                es.left += leaving as u64;
+            }
             for k in 0..leaving {
                 let v = self.lane_q[lane][k];
                 self.advance(v, t_new);
@@ -792,6 +826,7 @@ impl Engine {
                 x.pos -= len;
                 x.lane = next;
                 x.route_idx += 1;
+                self.edge_stats[self.net.lanes[next as usize].edge.index()].entered += 1;
                 x.wait_edge = 0.0;
                 let after = self.route_edge(&self.vehs[vi], self.vehs[vi].route_idx + 1);
                 let link = after.map_or(NONE, |a| self.net.link_to(next, a).unwrap_or(NONE));
@@ -842,11 +877,31 @@ impl Engine {
                     .expect("some lane continues");
                 let target_index = if wanted > me { me + 1 } else { me - 1 };
                 let target = self.net.edge_lanes[edge.index()][target_index as usize];
-                if self.secure_on(target, v) {
+                if self.secure_on(target, v, None) {
                     self.lane_q[lane].remove(qi);
                     self.enqueue(target, v as u32);
                     let link = self.net.link_to(target, after).unwrap_or(NONE);
                     self.set_next_link(v, link);
+                } else if let Some(u) = self.swap_partner(lane as LaneIdx, target, v) {
+                    // Both want each other's lane and block each other: swap them, as
+                    // SUMO's lane changer does, instead of a deadlock at the lane end.
+                    let ui = self.lane_q[target as usize]
+                        .iter()
+                        .position(|&w| w == u)
+                        .expect("partner");
+                    self.lane_q[target as usize].remove(ui);
+                    self.lane_q[lane].remove(qi);
+                    self.enqueue(target, v as u32);
+                    self.enqueue(lane as LaneIdx, u);
+                    let link = self.net.link_to(target, after).unwrap_or(NONE);
+                    self.set_next_link(v, link);
+                    let ux = &self.vehs[u as usize];
+                    let u_after = self
+                        .route_edge(ux, ux.route_idx + 1)
+                        .expect("partner's next edge");
+                    let link = self.net.link_to(lane as LaneIdx, u_after).unwrap_or(NONE);
+                    self.set_next_link(u as usize, link);
+                    self.totals.swaps += 1;
                 } else {
                     qi += 1;
                 }
@@ -854,10 +909,43 @@ impl Engine {
         }
     }
 
-    /// Whether vehicle `v` fits on lane `target` at its position with secure gaps.
-    fn secure_on(&self, target: LaneIdx, v: usize) -> bool {
+    /// A vehicle beside `v` on `target` that wants to change into `v`'s lane `lane`,
+    /// such that the two fit once swapped.
+    fn swap_partner(&self, lane: LaneIdx, target: LaneIdx, v: usize) -> Option<u32> {
+        let x = &self.vehs[v];
+        let my_index = self.net.lanes[lane as usize].index as i32;
+        let t_index = self.net.lanes[target as usize].index as i32;
+        let edge = self.net.lanes[lane as usize].edge;
+        self.lane_q[target as usize].iter().copied().find(|&u| {
+            let o = &self.vehs[u as usize];
+            if o.next_link != NONE
+                || o.route_idx + 1 >= o.route_len
+                || (o.pos - x.pos).abs() > x.length + o.length
+            {
+                return false;
+            }
+            let after = self.route_edge(o, o.route_idx + 1).expect("next edge");
+            let wanted = self.net.edge_lanes[edge.index()]
+                .iter()
+                .filter(|&&l| self.net.link_to(l, after).is_some())
+                .map(|&l| self.net.lanes[l as usize].index as i32)
+                .min_by_key(|&i| (i - t_index).abs());
+            let toward_me =
+                wanted.is_some_and(|w| (w - t_index).signum() == (my_index - t_index).signum());
+            toward_me
+                && self.secure_on(target, v, Some(u))
+                && self.secure_on(lane, u as usize, Some(v as u32))
+        })
+    }
+
+    /// Whether vehicle `v` fits on lane `target` at its position with secure gaps,
+    /// ignoring vehicle `exclude`.
+    fn secure_on(&self, target: LaneIdx, v: usize, exclude: Option<u32>) -> bool {
         let x = &self.vehs[v];
         for &u in &self.lane_q[target as usize] {
+            if Some(u) == exclude {
+                continue;
+            }
             let o = &self.vehs[u as usize];
             if o.pos >= x.pos {
                 // A leader: its back must be a secure gap ahead of our front.
@@ -870,12 +958,20 @@ impl Engine {
                     return false;
                 }
             } else {
-                // A follower: our back must be a secure gap ahead of its front.
+                // A follower: our back must be a secure gap ahead of its front. A vehicle
+                // waiting at the lane end for this change (urgent, as SUMO's strategic
+                // changes) only needs the follower to be able to stop in time.
                 let gap = x.pos - x.length - o.pos;
-                let need = (krauss::brake_gap(o.speed, o.p.decel, o.p.tau)
-                    - krauss::brake_gap(x.speed, o.p.decel.mx(x.p.decel), 0.0))
-                .mx(0.0)
-                    + o.min_gap;
+                let urgent = x.speed < HALTING_SPEED_MPS
+                    && self.net.lanes[x.lane as usize].length - x.pos < 2.0 * x.length;
+                let need = if urgent {
+                    krauss::brake_gap(o.speed, o.p.emergency_decel, 0.0) + o.min_gap
+                } else {
+                    (krauss::brake_gap(o.speed, o.p.decel, o.p.tau)
+                        - krauss::brake_gap(x.speed, o.p.decel.mx(x.p.decel), 0.0))
+                    .mx(0.0)
+                        + o.min_gap
+                };
                 if gap < need {
                     return false;
                 }

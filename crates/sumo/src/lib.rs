@@ -3,11 +3,17 @@
 //! - [`export`]: the testbed and its demand as SUMO plain XML, built with `netconvert`,
 //!   plus routes and a `.sumocfg` a user can open in `sumo-gui`;
 //! - [`locate`]: finding the SUMO binaries (`SUMO_HOME`, `PATH`, the pip package);
-//! - [`output`]: reading SUMO's tripinfo and edge-data outputs.
+//! - [`output`]: reading SUMO's tripinfo and edge-data outputs;
+//! - [`traci`]: the TraCI client;
+//! - [`backend`]: [`SumoBackend`], SUMO behind the core `Backend` trait.
 
+pub use backend::{SumoBackend, SumoConfig};
+
+pub mod backend;
 pub mod export;
 pub mod locate;
 pub mod output;
+pub mod traci;
 
 use thiserror::Error;
 

@@ -6,7 +6,8 @@ use std::time::Instant;
 /// Arguments of `vclight bench`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// What to measure: `sim` (native simulator, one hour at 2000 veh/h, fixed time).
+    /// What to measure: `sim` (native simulator, one hour at 2000 veh/h, fixed time)
+    /// or `sumo` (the SUMO backend reading the full state each step, beside bare `sumo`).
     target: String,
     /// Repetitions (the median is reported).
     #[arg(long, default_value_t = 7)]
@@ -21,8 +22,14 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
-    if a.target != "sim" {
-        return Err(crate::InputError(format!("unknown bench target {:?} (sim)", a.target)).into());
+    match a.target.as_str() {
+        "sim" => {}
+        "sumo" => return bench_sumo(&a),
+        other => {
+            return Err(
+                crate::InputError(format!("unknown bench target {other:?} (sim or sumo)")).into(),
+            )
+        }
     }
     let mut walls = Vec::new();
     let mut steps = 0;
@@ -77,5 +84,69 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         );
         let _ = std::fs::remove_dir_all(&dir);
     }
+    Ok(())
+}
+
+/// The SUMO backend over TraCI (fixed time, full state every step) beside bare `sumo`
+/// on the same files.
+fn bench_sumo(a: &Args) -> anyhow::Result<()> {
+    let sc = crate::cmd::simulate::scenario(a.flow, 3600.0, 1, 0.1)?;
+    let tools = vclight_sumo::locate::SumoTools::find()?;
+    let mut backend =
+        vclight_sumo::SumoBackend::with_tools(vclight_sumo::SumoConfig::default(), tools.clone());
+    let mut walls = Vec::new();
+    for k in 0..a.runs.clamp(1, 3) {
+        let t = Instant::now();
+        let s = crate::cmd::simulate::run_fixed(&mut backend, &sc, 3600.0, sc.trips.len())?;
+        walls.push(t.elapsed().as_secs_f64());
+        eprintln!(
+            "backend run {}: {:.2} s ({} vehicle-steps)",
+            k + 1,
+            walls[k],
+            s.vehicle_steps
+        );
+    }
+    let dir = backend.run_dir().cloned().expect("run folder");
+    drop(backend);
+    let mut bare = Vec::new();
+    for _ in 0..walls.len() {
+        let t = Instant::now();
+        let out = std::process::Command::new(tools.tool("sumo"))
+            .args([
+                "-c",
+                "run.sumocfg",
+                "--end",
+                "3600",
+                "--no-step-log",
+                "true",
+            ])
+            .current_dir(&dir)
+            .output()?;
+        anyhow::ensure!(
+            out.status.success(),
+            "bare sumo failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        bare.push(t.elapsed().as_secs_f64());
+    }
+    walls.sort_by(f64::total_cmp);
+    bare.sort_by(f64::total_cmp);
+    let (w, b) = (walls[walls.len() / 2], bare[bare.len() / 2]);
+    println!(
+        "SUMO backend ({}), one hour at {} veh/h, fixed time, full state each step:",
+        tools.version()?,
+        a.flow
+    );
+    println!(
+        "  backend (load + export + run): {:.2} s = {:.0} steps/s",
+        w,
+        3600.0 / w
+    );
+    println!(
+        "  bare sumo on the same files:   {:.2} s = {:.0} steps/s",
+        b,
+        3600.0 / b
+    );
+    println!("  backend / bare time: {:.2}", w / b);
     Ok(())
 }

@@ -73,13 +73,8 @@ pub struct SimSummary {
     pub wall_s: f64,
 }
 
-/// Runs the testbed with fixed-time control on the native backend.
-pub fn simulate_native(
-    flow: f64,
-    duration: f64,
-    seed: u64,
-    heavy_share: f64,
-) -> anyhow::Result<SimSummary> {
+/// The testbed scenario for a flow, horizon, seed and heavy share.
+pub fn scenario(flow: f64, duration: f64, seed: u64, heavy_share: f64) -> anyhow::Result<Scenario> {
     let tb = Arc::new(Testbed::paper());
     let cfg = DemandConfig {
         flow_veh_h: flow,
@@ -88,14 +83,22 @@ pub fn simulate_native(
         ..DemandConfig::default()
     };
     let demand = generate(&tb, &cfg, seed).map_err(|e| InputError(e.to_string()))?;
-    let n_trips = demand.trips.len();
-    let scenario = Scenario {
+    Ok(Scenario {
         testbed: tb,
         trips: Arc::new(demand.trips),
         seed,
-    };
-    let mut backend = NativeBackend::default();
-    run_fixed(&mut backend, &scenario, duration, n_trips)
+    })
+}
+
+/// Runs the testbed with fixed-time control on the native backend.
+pub fn simulate_native(
+    flow: f64,
+    duration: f64,
+    seed: u64,
+    heavy_share: f64,
+) -> anyhow::Result<SimSummary> {
+    let s = scenario(flow, duration, seed, heavy_share)?;
+    run_fixed(&mut NativeBackend::default(), &s, duration, s.trips.len())
 }
 
 /// Runs fixed-time control on any backend for `duration` seconds.
@@ -150,8 +153,8 @@ pub fn run_fixed<B: Backend>(
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
-    if a.backend != "native" {
-        return Err(InputError(format!("unknown backend {:?} (native)", a.backend)).into());
+    if a.backend != "native" && a.backend != "sumo" {
+        return Err(InputError(format!("unknown backend {:?} (native or sumo)", a.backend)).into());
     }
     if a.controller != "fixed" {
         return Err(InputError(format!("unknown controller {:?} (fixed)", a.controller)).into());
@@ -159,7 +162,13 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if !(a.duration.is_finite() && a.duration > 0.0) {
         return Err(InputError(format!("--duration must be positive, got {}", a.duration)).into());
     }
-    let s = simulate_native(a.flow, a.duration, a.seed, a.heavy_share)?;
+    let s = if a.backend == "sumo" {
+        let sc = scenario(a.flow, a.duration, a.seed, a.heavy_share)?;
+        let mut b = vclight_sumo::SumoBackend::new(vclight_sumo::SumoConfig::default())?;
+        run_fixed(&mut b, &sc, a.duration, sc.trips.len())?
+    } else {
+        simulate_native(a.flow, a.duration, a.seed, a.heavy_share)?
+    };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&s)?);
     } else {
