@@ -5,6 +5,8 @@
 //! (an infeasible partition, a malformed config) exit with code 2, everything else 1.
 
 mod cmd;
+mod eval;
+mod plot;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -30,6 +32,10 @@ enum Command {
     Export(cmd::export::Args),
     /// Measure speed.
     Bench(cmd::bench::Args),
+    /// Evaluate controllers on the paper's protocol (grid of flows × runs).
+    Evaluate(cmd::evaluate::Args),
+    /// Join the outputs of sharded evaluations.
+    Merge(cmd::evaluate::MergeArgs),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -59,6 +65,8 @@ fn main() -> ExitCode {
         Command::Simulate(a) => cmd::simulate::run(a),
         Command::Export(a) => cmd::export::run(a),
         Command::Bench(a) => cmd::bench::run(a),
+        Command::Evaluate(a) => cmd::evaluate::run(a),
+        Command::Merge(a) => cmd::evaluate::merge(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -129,3 +129,105 @@ fn bad_arguments_are_clear_errors() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("flow_veh_h"));
 }
+
+fn read(p: &std::path::Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+#[test]
+fn evaluate_small_grid_writes_everything_and_shards_merge_to_the_same() {
+    let tmp = tempfile::tempdir().unwrap();
+    let base = [
+        "evaluate",
+        "--controller",
+        "fixed,max-pressure",
+        "--flows",
+        "800,1600",
+        "--runs",
+        "2",
+        "--duration",
+        "900",
+        "--warmup",
+        "300",
+        "--seed",
+        "7",
+    ];
+    let full = tmp.path().join("full");
+    let out = vclight(&[&base[..], &["--out", full.to_str().unwrap()]].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for f in [
+        "config.toml",
+        "runs.csv",
+        "summary.csv",
+        "summary.md",
+        "plots/cumulative_queue_veh_s.png",
+        "plots/fuel_l.png",
+    ] {
+        assert!(full.join(f).is_file(), "missing {f}");
+    }
+    let runs = read(&full.join("runs.csv"));
+    let mut lines = runs.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "controller,flow,seed,cumulative_queue_veh_s,cumulative_waiting_s,mean_waiting_per_vehicle_s,mean_travel_time_s,throughput,fuel_l"
+    );
+    assert_eq!(lines.count(), 8);
+    let summary = read(&full.join("summary.csv"));
+    assert!(summary
+        .starts_with("controller,flow,cumulative_queue_veh_s_mean,cumulative_queue_veh_s_std,"));
+    assert_eq!(summary.lines().count(), 5);
+    assert_eq!(
+        std::fs::read_dir(full.join("timelines")).unwrap().count(),
+        8
+    );
+    // Three shards, merged, give the same runs and summary.
+    let mut dirs = Vec::new();
+    for i in 0..3 {
+        let d = tmp.path().join(format!("shard{i}"));
+        let shard = format!("{i}/3");
+        let out = vclight(
+            &[
+                &base[..],
+                &["--out", d.to_str().unwrap(), "--shard", &shard],
+            ]
+            .concat(),
+        );
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        dirs.push(d);
+    }
+    let merged = tmp.path().join("merged");
+    let mut args = vec!["merge", "--out", merged.to_str().unwrap()];
+    args.extend(dirs.iter().map(|d| d.to_str().unwrap()));
+    let out = vclight(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(read(&merged.join("runs.csv")), runs);
+    assert_eq!(read(&merged.join("summary.csv")), summary);
+    // A rerun resumes: nothing is redone, the outputs stay the same.
+    let out = vclight(&[&base[..], &["--out", full.to_str().unwrap()]].concat());
+    assert!(out.status.success());
+    assert_eq!(read(&full.join("runs.csv")), runs);
+}
+
+#[test]
+fn evaluate_refuses_bad_input() {
+    let out = vclight(&["evaluate", "--controller", "psychic", "--out", "/tmp/never"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("psychic"));
+    let out = vclight(&["evaluate", "--range", "50", "--out", "/tmp/never"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("143.55"));
+    let out = vclight(&["evaluate", "--shard", "3/3", "--out", "/tmp/never"]);
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -9,6 +9,8 @@
 //! - [`testbed`]: the paper's 13-node network as data;
 //! - [`demand`]: random-walk trips and demand sampling;
 //! - [`backend`]: the contract every simulator implements;
+//! - [`env`]: the signal-control environment over any backend;
+//! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
 //! - [`control`]: the fixed-time plan and running signal plans on a backend;
 //! - [`metrics`]: node-9 metrics over a measurement window.
 //!
@@ -16,7 +18,9 @@
 
 pub mod backend;
 pub mod control;
+pub mod controllers;
 pub mod demand;
+pub mod env;
 pub mod guard;
 pub mod junction;
 pub mod metrics;
@@ -53,4 +57,7 @@ pub enum Error {
     /// The simulation backend failed.
     #[error(transparent)]
     Backend(#[from] BackendError),
+    /// A configuration value is out of its domain.
+    #[error("configuration: {0}")]
+    Config(String),
 }

@@ -62,6 +62,8 @@ pub struct MetricsAccumulator {
     pub all_travel_s: f64,
     /// Halting vehicles at node 9 in the last observation.
     pub last_queue: u32,
+    /// Jam teleports anywhere, window or not.
+    pub teleports: u64,
 }
 
 impl MetricsAccumulator {
@@ -79,6 +81,7 @@ impl MetricsAccumulator {
             self.all_arrived += 1;
             self.all_travel_s += a.arrived_s - a.inserted_s;
         }
+        self.teleports += o.teleports as u64;
         let q: u32 = o.incoming_halting.iter().sum();
         self.last_queue = q;
         if o.time_s <= self.from_s {

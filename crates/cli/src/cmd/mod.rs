@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod demand;
+pub mod evaluate;
 pub mod export;
 pub mod partition;
 pub mod simulate;

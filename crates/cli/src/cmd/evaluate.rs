@@ -1,0 +1,152 @@
+//! `vclight evaluate` and `vclight merge`: the paper's evaluation protocol.
+
+use crate::eval::{self, BackendBox, EvalConfig, Job, Shard};
+use crate::InputError;
+use std::path::PathBuf;
+use vclight_core::env::EnvConfig;
+use vclight_core::partition::PartitionSpec;
+
+/// Arguments of `vclight evaluate`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Controllers, comma-separated: fixed, webster, actuated, max-pressure, sotl.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "fixed,webster,actuated,max-pressure"
+    )]
+    controller: Vec<String>,
+    /// Demand levels (veh/h), comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "500,1000,1500,2000,2500,3000"
+    )]
+    flows: Vec<f64>,
+    /// Runs per flow.
+    #[arg(long, default_value_t = 10)]
+    runs: usize,
+    /// Simulated seconds per run.
+    #[arg(long, default_value_t = 7200.0)]
+    duration: f64,
+    /// Warm-up (s) before measuring, under the same controller.
+    #[arg(long, default_value_t = 1800.0)]
+    warmup: f64,
+    /// Base seed (evaluation seeds are derived from it and disjoint from training seeds).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Detection range (m) of what the controllers see.
+    #[arg(long, default_value_t = 500.0)]
+    range: f64,
+    /// Simulation backend: native or sumo.
+    #[arg(long, default_value = "native")]
+    backend: String,
+    /// Heavy-vehicle share of the demand.
+    #[arg(long, default_value_t = 0.1)]
+    heavy_share: f64,
+    /// Output folder.
+    #[arg(long, default_value = "runs/evaluate")]
+    out: PathBuf,
+    /// Run only slice i of N of the grid (0-based), e.g. 0/4; join with `vclight merge`.
+    #[arg(long)]
+    shard: Option<Shard>,
+    /// Parallel workers (default: all cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
+/// Arguments of `vclight merge`.
+#[derive(clap::Args, Debug)]
+pub struct MergeArgs {
+    /// Shard output folders.
+    #[arg(required = true)]
+    dirs: Vec<PathBuf>,
+    /// Where to write the merged outputs (default: the first folder).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+/// Runs `vclight evaluate`.
+pub fn run(a: Args) -> anyhow::Result<()> {
+    for c in &a.controller {
+        if !vclight_core::controllers::NAMES.contains(&c.as_str()) {
+            return Err(InputError(format!(
+                "unknown controller {c:?} (one of {})",
+                vclight_core::controllers::NAMES.join(", ")
+            ))
+            .into());
+        }
+    }
+    if a.flows.is_empty() || a.flows.iter().any(|f| !(f.is_finite() && *f >= 0.0)) {
+        return Err(InputError("--flows must be non-negative numbers".into()).into());
+    }
+    if a.runs == 0 {
+        return Err(InputError("--runs must be at least 1".into()).into());
+    }
+    let env = EnvConfig {
+        partition: PartitionSpec::default(),
+        range_m: a.range,
+        horizon_s: a.duration,
+        warmup_s: a.warmup,
+        ..EnvConfig::default()
+    };
+    env.validate().map_err(|e| InputError(e.to_string()))?;
+    let cfg = EvalConfig {
+        controllers: a.controller.clone(),
+        flows: a.flows.clone(),
+        runs: a.runs,
+        seed: a.seed,
+        backend: a.backend.clone(),
+        heavy_share: a.heavy_share,
+        env,
+    };
+    let workers = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let sumo_dir = a.out.join("sumo-runs");
+    let backend = move |_: &Job| -> anyhow::Result<Box<dyn BackendBox>> {
+        make_backend(&cfg_backend(&a.backend), &sumo_dir)
+    };
+    let t = std::time::Instant::now();
+    eval::evaluate(
+        &cfg,
+        &a.out,
+        a.shard,
+        workers,
+        &eval::classical_factory,
+        &backend,
+    )?;
+    eprintln!(
+        "evaluated {} runs in {:.1} s; outputs in {}",
+        cfg.jobs().len(),
+        t.elapsed().as_secs_f64(),
+        a.out.display()
+    );
+    Ok(())
+}
+
+fn cfg_backend(name: &str) -> String {
+    name.to_string()
+}
+
+/// A fresh backend of the given name.
+pub fn make_backend(name: &str, sumo_dir: &std::path::Path) -> anyhow::Result<Box<dyn BackendBox>> {
+    match name {
+        "native" => Ok(Box::new(vclight_sim::NativeBackend::default())),
+        "sumo" => Ok(Box::new(vclight_sumo::SumoBackend::new(
+            vclight_sumo::SumoConfig {
+                work_dir: Some(sumo_dir.to_path_buf()),
+                ..Default::default()
+            },
+        )?)),
+        other => Err(InputError(format!("unknown backend {other:?} (native or sumo)")).into()),
+    }
+}
+
+/// Runs `vclight merge`.
+pub fn merge(a: MergeArgs) -> anyhow::Result<()> {
+    let out = a.out.clone().unwrap_or_else(|| a.dirs[0].clone());
+    eval::merge(&a.dirs, &out)?;
+    eprintln!("merged {} folders into {}", a.dirs.len(), out.display());
+    Ok(())
+}

@@ -1,0 +1,410 @@
+//! The signal-control environment: the one contract between simulators and
+//! controllers (RL agents and classical controllers alike).
+//!
+//! Generic over any [`Backend`]. [`Env::reset`] loads a scenario; [`Env::step`] runs
+//! the phase guard's timed signal sequence for a phase with the configured fixed green
+//! (the RL action, yellow first when the phase changes) and [`Env::step_for`] with a
+//! green the caller chooses (classical controllers). Each returns the next state (the
+//! core encoder's `[3, 12, cells]` raw features for the configured partition and
+//! detection range), the reward (SPEC §5, measured at the end of the interval over all
+//! 16 incoming lanes, full length) and an info record. Plain Rust types only.
+//!
+//! Reward inputs: W is the mean of vclight's waiting times of the vehicles on the
+//! incoming lanes at the end of the interval, V their mean speed, and F the fuel burnt
+//! on the incoming lanes during the interval divided by the number of distinct vehicles
+//! seen there during it.
+
+use crate::backend::{Backend, BackendError, Observation, Scenario, N_EXIT_LANES};
+use crate::control::steps_of;
+use crate::guard::{GuardConfig, IntervalKind, PhaseGuard, Running};
+use crate::junction::{controlled_lane, lane_signals, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES};
+use crate::metrics::MetricsAccumulator;
+use crate::partition::{Partition, PartitionSpec};
+use crate::reward::{reward, RewardConfig, RewardInputs};
+use crate::state::{encode_lane, Detection, StateTensor};
+use serde::{Deserialize, Serialize};
+
+/// Environment settings (saved beside every model and result).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EnvConfig {
+    /// How the detection range is cut into cells.
+    pub partition: PartitionSpec,
+    /// Sensor detection range upstream of the stop line (m).
+    pub range_m: f64,
+    /// Fixed green of an RL action (s; the paper's 15).
+    pub green_s: f64,
+    /// Episode length (s of simulated time).
+    pub horizon_s: f64,
+    /// Measurement starts after this (s); the warm-up runs under the same controller.
+    pub warmup_s: f64,
+    /// Yellow, minimum and maximum green.
+    pub guard: GuardConfig,
+    /// The reward's constants.
+    pub reward: RewardConfig,
+}
+
+impl Default for EnvConfig {
+    fn default() -> Self {
+        Self {
+            partition: PartitionSpec::default(),
+            range_m: 500.0,
+            green_s: 15.0,
+            horizon_s: 3600.0,
+            warmup_s: 0.0,
+            guard: GuardConfig::default(),
+            reward: RewardConfig::default(),
+        }
+    }
+}
+
+impl EnvConfig {
+    /// Checks every setting; also builds the partition once to refuse infeasible ones.
+    pub fn validate(&self) -> Result<Partition, crate::Error> {
+        self.guard.validate()?;
+        self.reward.validate()?;
+        let p = self.partition.build(self.range_m)?;
+        let bad = |what: &str, v: f64| {
+            crate::Error::Config(format!("{what} must be positive and finite, got {v}"))
+        };
+        if !(self.green_s.is_finite() && self.green_s > 0.0) {
+            return Err(bad("green_s", self.green_s));
+        }
+        if !(self.horizon_s.is_finite() && self.horizon_s > 0.0) {
+            return Err(bad("horizon_s", self.horizon_s));
+        }
+        if !(self.warmup_s.is_finite() && self.warmup_s >= 0.0 && self.warmup_s < self.horizon_s) {
+            return Err(crate::Error::Config(format!(
+                "warmup_s must be within [0, horizon_s), got {}",
+                self.warmup_s
+            )));
+        }
+        Ok(p)
+    }
+}
+
+/// What a deployed controller could see: detections on the 12 controlled lanes (within
+/// the detection range), halting counts on all 16 incoming lanes (stop-line loops),
+/// exit-lane counts, and the signal's own state.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ControllerView {
+    /// Simulation time (s).
+    pub time_s: f64,
+    /// Detections per controlled lane, state-tensor row order, nearest first.
+    pub lanes: Vec<Vec<Detection>>,
+    /// Halting vehicles per incoming lane (`approach·4 + lane`) within the range.
+    pub halting: [u32; N_INCOMING_LANES],
+    /// Vehicles per exit lane (`approach·2 + lane`).
+    pub exit_vehicles: [u32; N_EXIT_LANES],
+    /// Halting vehicles per exit lane.
+    pub exit_halting: [u32; N_EXIT_LANES],
+    /// The phase now green and for how long, if any.
+    pub running: Option<Running>,
+    /// Detection range (m).
+    pub range_m: f64,
+}
+
+/// One signal interval in a run's timeline.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TimelineEntry {
+    /// The phase served (for yellow: the phase being switched to).
+    pub phase: u8,
+    /// `green`, `yellow`, `all-red` or `hold`.
+    pub kind: IntervalKind,
+    /// Start (s).
+    pub start_s: f64,
+    /// End (s).
+    pub end_s: f64,
+}
+
+/// What one decision produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transition {
+    /// The next state (raw features).
+    pub state: StateTensor,
+    /// The reward for the interval.
+    pub reward: f64,
+    /// Whether the horizon was reached.
+    pub done: bool,
+    /// Details.
+    pub info: StepInfo,
+}
+
+/// Details of one decision.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StepInfo {
+    /// Time at the end of the interval (s).
+    pub time_s: f64,
+    /// Phase green at its end.
+    pub phase: u8,
+    /// Whether the phase changed (a yellow was shown).
+    pub switched: bool,
+    /// Seconds simulated.
+    pub duration_s: f64,
+    /// The reward's inputs.
+    pub reward_inputs: RewardInputs,
+}
+
+/// The environment.
+pub struct Env<B: Backend> {
+    backend: B,
+    cfg: EnvConfig,
+    partition: Partition,
+    guard: PhaseGuard,
+    running: Option<Running>,
+    metrics: MetricsAccumulator,
+    timeline: Vec<TimelineEntry>,
+    seen: Vec<u32>,
+    fuel_ml: f64,
+    crossing_m: f64,
+}
+
+impl<B: Backend> Env<B> {
+    /// An environment over `backend`; refuses an invalid configuration.
+    pub fn new(backend: B, cfg: EnvConfig) -> Result<Self, crate::Error> {
+        let partition = cfg.validate()?;
+        let guard = PhaseGuard::new(cfg.guard)?;
+        Ok(Self {
+            backend,
+            cfg,
+            partition,
+            guard,
+            running: None,
+            metrics: MetricsAccumulator::new(cfg.warmup_s),
+            timeline: Vec::new(),
+            seen: Vec::new(),
+            fuel_ml: 0.0,
+            crossing_m: 21.0,
+        })
+    }
+
+    /// Its configuration.
+    pub fn config(&self) -> &EnvConfig {
+        &self.cfg
+    }
+
+    /// The partition in use.
+    pub fn partition(&self) -> &Partition {
+        &self.partition
+    }
+
+    /// The backend.
+    pub fn backend(&self) -> &B {
+        &self.backend
+    }
+
+    /// The backend, mutably (e.g. to reconfigure it between episodes).
+    pub fn backend_mut(&mut self) -> &mut B {
+        &mut self.backend
+    }
+
+    /// Metrics over the measurement window so far.
+    pub fn metrics(&self) -> &MetricsAccumulator {
+        &self.metrics
+    }
+
+    /// The signal timeline so far.
+    pub fn timeline(&self) -> &[TimelineEntry] {
+        &self.timeline
+    }
+
+    /// Simulation time (s).
+    pub fn time_s(&self) -> f64 {
+        self.backend.time_s()
+    }
+
+    /// Whether the horizon has been reached.
+    pub fn done(&self) -> bool {
+        self.backend.time_s() >= self.cfg.horizon_s - 1e-9
+    }
+
+    /// Loads `scenario` and returns the initial state.
+    pub fn reset(&mut self, scenario: &Scenario) -> Result<StateTensor, BackendError> {
+        self.backend.load(scenario)?;
+        self.crossing_m = scenario
+            .testbed
+            .crossing_length_m(crate::junction::Approach::N);
+        self.running = None;
+        self.metrics = MetricsAccumulator::new(self.cfg.warmup_s);
+        self.timeline.clear();
+        Ok(self.state())
+    }
+
+    /// The current state: raw features of the controlled lanes.
+    pub fn state(&self) -> StateTensor {
+        let o = self.backend.observation();
+        let mut t = StateTensor::zeros(N_CONTROLLED_LANES, self.partition.n_cells());
+        let mut buf = Vec::new();
+        for row in 0..N_CONTROLLED_LANES {
+            let lane = controlled_lane(row).index();
+            buf.clear();
+            if let Some(vs) = o.incoming.get(lane) {
+                buf.extend(vs.iter().map(|v| Detection {
+                    distance_m: v.distance_m,
+                    speed_mps: v.speed_mps,
+                    length_m: v.length_m,
+                }));
+            }
+            encode_lane(&mut t, row, &buf, &self.partition);
+        }
+        t
+    }
+
+    /// What a deployed controller could see now.
+    pub fn view(&self) -> ControllerView {
+        let o = self.backend.observation();
+        let range = self.cfg.range_m;
+        let lanes = (0..N_CONTROLLED_LANES)
+            .map(|row| {
+                o.incoming
+                    .get(controlled_lane(row).index())
+                    .map(|vs| {
+                        vs.iter()
+                            .filter(|v| v.distance_m < range)
+                            .map(|v| Detection {
+                                distance_m: v.distance_m,
+                                speed_mps: v.speed_mps,
+                                length_m: v.length_m,
+                            })
+                            .collect()
+                    })
+                    .unwrap_or_default()
+            })
+            .collect();
+        let mut halting = [0u32; N_INCOMING_LANES];
+        for (k, h) in halting.iter_mut().enumerate() {
+            if let Some(vs) = o.incoming.get(k) {
+                *h = vs
+                    .iter()
+                    .filter(|v| {
+                        v.distance_m < range && v.speed_mps < crate::backend::HALTING_SPEED_MPS
+                    })
+                    .count() as u32;
+            }
+        }
+        let mut ev = [0u32; N_EXIT_LANES];
+        let mut eh = [0u32; N_EXIT_LANES];
+        for k in 0..N_EXIT_LANES {
+            ev[k] = o.exit_vehicles.get(k).copied().unwrap_or(0);
+            eh[k] = o.exit_halting.get(k).copied().unwrap_or(0);
+        }
+        ControllerView {
+            time_s: o.time_s,
+            lanes,
+            halting,
+            exit_vehicles: ev,
+            exit_halting: eh,
+            running: self.running,
+            range_m: range,
+        }
+    }
+
+    /// The RL action: phase `action` with the configured fixed green (warns once when
+    /// that green is below the pedestrian minimum, as the paper's 15 s is).
+    pub fn step(&mut self, action: Phase) -> Result<Transition, crate::Error> {
+        crate::junction::warn_pedestrian_once(self.cfg.green_s, self.crossing_m);
+        self.step_for(action, self.cfg.green_s)
+    }
+
+    /// Phase `action` for `green_s` seconds (yellow first when it changes), through
+    /// the guard. Stops early at the horizon.
+    pub fn step_for(&mut self, action: Phase, green_s: f64) -> Result<Transition, crate::Error> {
+        let plan = self.guard.plan(self.running, action, green_s)?;
+        let start = self.backend.time_s();
+        self.seen.clear();
+        self.fuel_ml = 0.0;
+        'plan: for iv in &plan.intervals {
+            self.backend.set_signals(&lane_signals(&iv.signals))?;
+            let t0 = self.backend.time_s();
+            for _ in 0..steps_of(iv.duration_s) {
+                if self.done() {
+                    self.push_timeline(plan.phase, iv.kind, t0);
+                    break 'plan;
+                }
+                let o = self.backend.step()?;
+                self.metrics.observe(o);
+                for lane in &o.incoming {
+                    for v in lane {
+                        self.fuel_ml += v.fuel_ml;
+                        self.seen.push(v.id);
+                    }
+                }
+            }
+            self.push_timeline(plan.phase, iv.kind, t0);
+        }
+        // Track the running phase and its green time.
+        let elapsed = match self.running {
+            Some(r) if !plan.switched && r.phase == plan.phase => {
+                r.green_elapsed_s + plan.green_s()
+            }
+            _ => plan.green_s(),
+        };
+        self.running = Some(Running {
+            phase: plan.phase,
+            green_elapsed_s: elapsed,
+        });
+        self.seen.sort_unstable();
+        self.seen.dedup();
+        let inputs = reward_inputs(self.backend.observation(), self.fuel_ml, self.seen.len());
+        let r = reward(&inputs, &self.cfg.reward);
+        let now = self.backend.time_s();
+        Ok(Transition {
+            state: self.state(),
+            reward: r,
+            done: self.done(),
+            info: StepInfo {
+                time_s: now,
+                phase: plan.phase.index() as u8,
+                switched: plan.switched,
+                duration_s: now - start,
+                reward_inputs: inputs,
+            },
+        })
+    }
+
+    fn push_timeline(&mut self, phase: Phase, kind: IntervalKind, t0: f64) {
+        let t1 = self.backend.time_s();
+        if t1 <= t0 {
+            return;
+        }
+        // Merge a green that extends the previous green of the same phase.
+        if let Some(last) = self.timeline.last_mut() {
+            if last.kind == kind
+                && last.phase as usize == phase.index()
+                && (last.end_s - t0).abs() < 1e-9
+                && kind == IntervalKind::Green
+            {
+                last.end_s = t1;
+                return;
+            }
+        }
+        self.timeline.push(TimelineEntry {
+            phase: phase.index() as u8,
+            kind,
+            start_s: t0,
+            end_s: t1,
+        });
+    }
+}
+
+/// The reward's inputs from the last observation of an interval, the fuel burnt on the
+/// incoming lanes during it and the number of distinct vehicles seen there.
+pub fn reward_inputs(o: &Observation, fuel_ml: f64, distinct: usize) -> RewardInputs {
+    let (mut n, mut w, mut v) = (0usize, 0.0, 0.0);
+    for lane in &o.incoming {
+        for x in lane {
+            n += 1;
+            w += x.waiting_s;
+            v += x.speed_mps;
+        }
+    }
+    RewardInputs {
+        mean_waiting_s: if n > 0 { w / n as f64 } else { 0.0 },
+        mean_speed_mps: (n > 0).then(|| v / n as f64),
+        mean_fuel_ml: if distinct > 0 {
+            fuel_ml / distinct as f64
+        } else {
+            0.0
+        },
+    }
+}

@@ -1,0 +1,143 @@
+//! The core environment over the native backend.
+
+use std::sync::Arc;
+use vclight_core::backend::{Backend, Scenario};
+use vclight_core::control::run_plan;
+use vclight_core::controllers::{by_name, movement_flows, run_controller};
+use vclight_core::demand::{generate, DemandConfig};
+use vclight_core::env::{Env, EnvConfig};
+use vclight_core::guard::{IntervalKind, PhaseGuard, Running};
+use vclight_core::junction::Phase;
+use vclight_core::testbed::Testbed;
+use vclight_sim::NativeBackend;
+
+fn scenario(flow: f64, seed: u64) -> Scenario {
+    let tb = Arc::new(Testbed::paper());
+    let d = generate(
+        &tb,
+        &DemandConfig {
+            flow_veh_h: flow,
+            duration_s: 1200.0,
+            ..Default::default()
+        },
+        seed,
+    )
+    .unwrap();
+    Scenario {
+        testbed: tb,
+        trips: Arc::new(d.trips),
+        seed,
+    }
+}
+
+fn fingerprint(o: &vclight_core::backend::Observation) -> (f64, Vec<(u32, u64, u64)>) {
+    (
+        o.time_s,
+        o.incoming
+            .iter()
+            .flatten()
+            .map(|v| (v.id, v.distance_m.to_bits(), v.speed_mps.to_bits()))
+            .collect(),
+    )
+}
+
+/// The environment's `step` equals the guard's plans applied directly to a backend.
+#[test]
+fn scripted_actions_equal_direct_signals() {
+    let sc = scenario(1500.0, 3);
+    let actions = [0usize, 0, 2, 2, 2, 5, 1, 1, 7, 3, 4, 4, 6, 0, 2];
+    let cfg = EnvConfig {
+        horizon_s: 1200.0,
+        ..Default::default()
+    };
+    let mut env = Env::new(NativeBackend::default(), cfg).unwrap();
+    env.reset(&sc).unwrap();
+    let mut direct = NativeBackend::default();
+    direct.load(&sc).unwrap();
+    let guard = PhaseGuard::new(cfg.guard).unwrap();
+    let mut running: Option<Running> = None;
+    for &a in &actions {
+        let p = Phase::new(a).unwrap();
+        let t = env.step(p).unwrap();
+        let plan = guard.plan(running, p, cfg.green_s).unwrap();
+        run_plan(&mut direct, &plan, f64::INFINITY, |_| {}).unwrap();
+        running = Some(match running {
+            Some(r) if r.phase == p => Running {
+                phase: p,
+                green_elapsed_s: r.green_elapsed_s + plan.green_s(),
+            },
+            _ => Running {
+                phase: p,
+                green_elapsed_s: plan.green_s(),
+            },
+        });
+        assert_eq!(
+            fingerprint(env.backend().observation()),
+            fingerprint(direct.observation())
+        );
+        assert_eq!(t.info.switched, plan.switched);
+        // 15 s green, plus 3 s yellow exactly when the phase changed.
+        assert_eq!(t.info.duration_s, if plan.switched { 18.0 } else { 15.0 });
+        assert_eq!(t.state.lanes, 12);
+        assert_eq!(t.state.cells, 10);
+        assert!(t.reward <= 0.2 && t.reward >= -0.8);
+    }
+    // The timeline shows a yellow exactly between different consecutive phases.
+    let tl = env.timeline();
+    let greens: Vec<_> = tl
+        .iter()
+        .filter(|e| e.kind == IntervalKind::Green)
+        .collect();
+    let yellows = tl.iter().filter(|e| e.kind == IntervalKind::Yellow).count();
+    let changes = actions.windows(2).filter(|w| w[0] != w[1]).count();
+    assert_eq!(yellows, changes);
+    assert_eq!(
+        greens.len(),
+        changes + 1,
+        "repeated phases merge into one green"
+    );
+    for w in tl.windows(2) {
+        assert_eq!(w[0].end_s, w[1].start_s);
+    }
+}
+
+#[test]
+fn every_controller_runs_and_measures_after_warmup() {
+    let sc = scenario(1200.0, 4);
+    let flows = movement_flows(&sc.testbed, &sc.trips, 1200.0);
+    for name in vclight_core::controllers::NAMES {
+        let cfg = EnvConfig {
+            horizon_s: 900.0,
+            warmup_s: 300.0,
+            ..Default::default()
+        };
+        let mut env = Env::new(NativeBackend::default(), cfg).unwrap();
+        env.reset(&sc).unwrap();
+        let mut c = by_name(name, Some(&flows)).unwrap();
+        run_controller(&mut env, c.as_mut()).unwrap();
+        assert!(env.time_s() >= 900.0);
+        let m = env.metrics().metrics();
+        assert!(m.throughput > 50.0, "{name}: {m:?}");
+        assert!(
+            m.cumulative_queue_veh_s >= 0.0 && m.mean_travel_time_s > 0.0,
+            "{name}: {m:?}"
+        );
+    }
+}
+
+#[test]
+fn bad_config_is_refused() {
+    let cfg = EnvConfig {
+        range_m: 100.0,
+        ..Default::default()
+    };
+    let err = Env::new(NativeBackend::default(), cfg)
+        .err()
+        .expect("infeasible partition");
+    assert!(err.to_string().contains("143.55"), "{err}");
+    let cfg = EnvConfig {
+        warmup_s: 5000.0,
+        ..Default::default()
+    };
+    assert!(Env::new(NativeBackend::default(), cfg).is_err());
+}
