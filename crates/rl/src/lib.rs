@@ -1,0 +1,8 @@
+//! vclight-rl: the paper's CNNs, the DQN and PPO agents, replay and checkpoints.
+//!
+//! Tensors stay inside this crate: agents take and return plain Rust types
+//! (`vclight_core::StateTensor`, phases, `f32` slices).
+
+pub mod nets;
+pub mod optim;
+pub mod ppo;

@@ -1,0 +1,447 @@
+//! PPO (paper §3.2, Table 5): separate actor and critic, clipped surrogate, GAE,
+//! several epochs of minibatch updates per rollout, entropy bonus, value loss and
+//! gradient-norm clipping. Actions are sampled from the softmax in training (with a
+//! seeded host RNG); argmax is available for evaluation.
+
+use crate::nets::{init_rng, Params, PpoNet, Result};
+use crate::optim::{Adam, AdamConfig};
+use candle_core::{Device, Module, Tensor, D};
+use rand::seq::SliceRandom;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+/// PPO's hyper-parameters (the paper's, and SPEC §7's defaults for what it leaves open).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PpoConfig {
+    /// Adam learning rate.
+    pub lr: f64,
+    /// Discount γ.
+    pub gamma: f64,
+    /// GAE λ.
+    pub lambda: f64,
+    /// Clip range ε.
+    pub clip: f64,
+    /// Passes over each rollout.
+    pub epochs: usize,
+    /// Minibatch size.
+    pub minibatch: usize,
+    /// Entropy bonus coefficient.
+    pub entropy_coef: f64,
+    /// Value loss coefficient.
+    pub value_coef: f64,
+    /// Global gradient-norm clip.
+    pub max_grad_norm: f64,
+    /// Most transitions one update uses (the paper's experience pool).
+    pub buffer: usize,
+    /// Normalise advantages over each rollout.
+    pub normalize_advantages: bool,
+}
+
+impl Default for PpoConfig {
+    fn default() -> Self {
+        Self {
+            lr: 3e-4,
+            gamma: 0.99,
+            lambda: 0.95,
+            clip: 0.2,
+            epochs: 4,
+            minibatch: 64,
+            entropy_coef: 0.01,
+            value_coef: 0.5,
+            max_grad_norm: 0.5,
+            buffer: 10_000,
+            normalize_advantages: true,
+        }
+    }
+}
+
+/// The loss terms of one minibatch.
+#[derive(Debug, Clone)]
+pub struct PpoLoss {
+    /// `policy + value_coef·value − entropy_coef·entropy`.
+    pub total: Tensor,
+    /// Clipped surrogate (negated).
+    pub policy: Tensor,
+    /// Mean squared value error.
+    pub value: Tensor,
+    /// Mean policy entropy.
+    pub entropy: Tensor,
+}
+
+/// One transition of a rollout (raw state features are normalised by the caller).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    /// Normalised state, `3·lanes·cells` values.
+    pub state: Vec<f32>,
+    /// Action taken.
+    pub action: u32,
+    /// Its log-probability when taken.
+    pub log_prob: f32,
+    /// The critic's value then.
+    pub value: f32,
+    /// Reward received.
+    pub reward: f32,
+    /// Whether the episode ended after it.
+    pub done: bool,
+}
+
+/// Statistics of one update.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct UpdateStats {
+    /// Mean total loss over the minibatches.
+    pub loss: f64,
+    /// Mean policy loss.
+    pub policy_loss: f64,
+    /// Mean value loss.
+    pub value_loss: f64,
+    /// Mean entropy.
+    pub entropy: f64,
+    /// Minibatch steps taken.
+    pub steps: usize,
+}
+
+/// The PPO agent.
+#[derive(Debug, Clone)]
+pub struct PpoAgent {
+    /// Actor (`actor.*`) and critic (`critic.*`) parameters, PyTorch names.
+    pub params: Params,
+    actor: PpoNet,
+    critic: PpoNet,
+    /// The optimiser over all parameters.
+    pub opt: Adam,
+    /// Settings.
+    pub cfg: PpoConfig,
+    /// Input rows.
+    pub lanes: usize,
+    /// Input cells.
+    pub cells: usize,
+    dev: Device,
+}
+
+/// Generalised advantage estimation over one trajectory: returns `(advantages,
+/// returns)`; `last_value` bootstraps a trajectory cut before its end (0 when done).
+pub fn gae(
+    rewards: &[f32],
+    values: &[f32],
+    dones: &[bool],
+    last_value: f32,
+    gamma: f64,
+    lambda: f64,
+) -> (Vec<f32>, Vec<f32>) {
+    let n = rewards.len();
+    let mut adv = vec![0.0f32; n];
+    let mut next_value = last_value as f64;
+    let mut acc = 0.0f64;
+    for t in (0..n).rev() {
+        let nonterminal = if dones[t] { 0.0 } else { 1.0 };
+        let delta = rewards[t] as f64 + gamma * next_value * nonterminal - values[t] as f64;
+        acc = delta + gamma * lambda * nonterminal * acc;
+        adv[t] = acc as f32;
+        next_value = values[t] as f64;
+    }
+    let ret = adv.iter().zip(values).map(|(a, v)| a + v).collect();
+    (adv, ret)
+}
+
+impl PpoAgent {
+    /// A fresh agent for `[3, lanes, cells]` states, weights from `seed`.
+    pub fn new(cfg: PpoConfig, lanes: usize, cells: usize, seed: u64) -> Result<Self> {
+        let dev = Device::Cpu;
+        let mut rng = init_rng(seed);
+        let mut params = Params::default();
+        let actor = PpoNet::new(&mut params, "actor", lanes, cells, 8, &mut rng, &dev)?;
+        let critic = PpoNet::new(&mut params, "critic", lanes, cells, 1, &mut rng, &dev)?;
+        let opt = Adam::new(
+            &params,
+            AdamConfig {
+                max_grad_norm: Some(cfg.max_grad_norm),
+                ..AdamConfig::with_lr(cfg.lr)
+            },
+        )?;
+        Ok(Self {
+            params,
+            actor,
+            critic,
+            opt,
+            cfg,
+            lanes,
+            cells,
+            dev,
+        })
+    }
+
+    /// The device tensors live on.
+    pub fn device(&self) -> &Device {
+        &self.dev
+    }
+
+    fn input(&self, states: &[f32]) -> Result<Tensor> {
+        let per = 3 * self.lanes * self.cells;
+        Tensor::from_slice(
+            states,
+            (states.len() / per, 3, self.lanes, self.cells),
+            &self.dev,
+        )
+    }
+
+    /// Action probabilities and values of a batch of normalised states.
+    pub fn policy(&self, states: &[f32]) -> Result<(Vec<Vec<f32>>, Vec<f32>)> {
+        let x = self.input(states)?;
+        let probs =
+            candle_nn::ops::softmax(&self.actor.forward(&x)?, D::Minus1)?.to_vec2::<f32>()?;
+        let values = self.critic.forward(&x)?.squeeze(1)?.to_vec1::<f32>()?;
+        Ok((probs, values))
+    }
+
+    /// Samples an action from `probs` with `rng`; returns it and its log-probability.
+    pub fn sample(probs: &[f32], rng: &mut ChaCha8Rng) -> (u32, f32) {
+        let u: f32 = rng.random();
+        let mut acc = 0.0;
+        for (i, &p) in probs.iter().enumerate() {
+            acc += p;
+            if u < acc {
+                return (i as u32, p.max(1e-12).ln());
+            }
+        }
+        let last = probs.len() - 1;
+        (last as u32, probs[last].max(1e-12).ln())
+    }
+
+    /// The most probable action.
+    pub fn greedy(probs: &[f32]) -> u32 {
+        let mut best = 0;
+        for (i, &p) in probs.iter().enumerate() {
+            if p > probs[best] {
+                best = i;
+            }
+        }
+        best as u32
+    }
+
+    /// The PPO loss of a minibatch: `x [b,3,l,c]`, `actions [b] u32`, `old_log_prob`,
+    /// `advantages`, `returns` `[b]`.
+    pub fn loss(
+        &self,
+        x: &Tensor,
+        actions: &Tensor,
+        old_log_prob: &Tensor,
+        advantages: &Tensor,
+        returns: &Tensor,
+    ) -> Result<PpoLoss> {
+        let c = &self.cfg;
+        let logp_all = candle_nn::ops::log_softmax(&self.actor.forward(x)?, D::Minus1)?;
+        let logp = logp_all.gather(&actions.unsqueeze(1)?, 1)?.squeeze(1)?;
+        let ratio = (logp - old_log_prob)?.exp()?;
+        let s1 = (&ratio * advantages)?;
+        let s2 = (ratio.clamp(1.0 - c.clip, 1.0 + c.clip)? * advantages)?;
+        let policy = s1.minimum(&s2)?.mean_all()?.neg()?;
+        let v = self.critic.forward(x)?.squeeze(1)?;
+        let value = (v - returns)?.sqr()?.mean_all()?;
+        let entropy = (logp_all.exp()? * &logp_all)?.sum(1)?.mean_all()?.neg()?;
+        let total = ((&policy + (&value * c.value_coef)?)? - (&entropy * c.entropy_coef)?)?;
+        Ok(PpoLoss {
+            total,
+            policy,
+            value,
+            entropy,
+        })
+    }
+
+    /// Several epochs of minibatch updates on `steps` (one or more trajectories in
+    /// order; `last_values[k]` bootstraps trajectory `k` when it was cut before its end).
+    pub fn update(
+        &mut self,
+        trajectories: &[Vec<Step>],
+        last_values: &[f32],
+        rng: &mut ChaCha8Rng,
+    ) -> Result<UpdateStats> {
+        let mut states = Vec::new();
+        let mut actions = Vec::new();
+        let mut old = Vec::new();
+        let mut adv = Vec::new();
+        let mut ret = Vec::new();
+        for (k, tr) in trajectories.iter().enumerate() {
+            let r: Vec<f32> = tr.iter().map(|s| s.reward).collect();
+            let v: Vec<f32> = tr.iter().map(|s| s.value).collect();
+            let d: Vec<bool> = tr.iter().map(|s| s.done).collect();
+            let (a, rt) = gae(
+                &r,
+                &v,
+                &d,
+                last_values.get(k).copied().unwrap_or(0.0),
+                self.cfg.gamma,
+                self.cfg.lambda,
+            );
+            for (i, s) in tr.iter().enumerate() {
+                states.extend_from_slice(&s.state);
+                actions.push(s.action);
+                old.push(s.log_prob);
+                adv.push(a[i]);
+                ret.push(rt[i]);
+            }
+        }
+        let n = actions.len();
+        if n == 0 {
+            return Ok(UpdateStats::default());
+        }
+        // The most recent `buffer` transitions.
+        let skip = n.saturating_sub(self.cfg.buffer);
+        if self.cfg.normalize_advantages && n - skip > 1 {
+            let m = adv[skip..].iter().map(|&x| x as f64).sum::<f64>() / (n - skip) as f64;
+            let var = adv[skip..]
+                .iter()
+                .map(|&x| (x as f64 - m).powi(2))
+                .sum::<f64>()
+                / (n - skip - 1) as f64;
+            let sd = var.sqrt().max(1e-8);
+            for a in &mut adv[skip..] {
+                *a = ((*a as f64 - m) / sd) as f32;
+            }
+        }
+        let per = 3 * self.lanes * self.cells;
+        let mut idx: Vec<usize> = (skip..n).collect();
+        let mut stats = UpdateStats::default();
+        for _ in 0..self.cfg.epochs {
+            idx.shuffle(rng);
+            for chunk in idx.chunks(self.cfg.minibatch) {
+                let mut xs = Vec::with_capacity(chunk.len() * per);
+                for &i in chunk {
+                    xs.extend_from_slice(&states[i * per..(i + 1) * per]);
+                }
+                let pick = |v: &[f32]| chunk.iter().map(|&i| v[i]).collect::<Vec<f32>>();
+                let x = self.input(&xs)?;
+                let a = Tensor::from_vec(
+                    chunk.iter().map(|&i| actions[i]).collect::<Vec<u32>>(),
+                    chunk.len(),
+                    &self.dev,
+                )?;
+                let o = Tensor::from_vec(pick(&old), chunk.len(), &self.dev)?;
+                let ad = Tensor::from_vec(pick(&adv), chunk.len(), &self.dev)?;
+                let rt = Tensor::from_vec(pick(&ret), chunk.len(), &self.dev)?;
+                let l = self.loss(&x, &a, &o, &ad, &rt)?;
+                let grads = l.total.backward()?;
+                self.opt.step(&self.params, &grads)?;
+                stats.loss += l.total.to_scalar::<f32>()? as f64;
+                stats.policy_loss += l.policy.to_scalar::<f32>()? as f64;
+                stats.value_loss += l.value.to_scalar::<f32>()? as f64;
+                stats.entropy += l.entropy.to_scalar::<f32>()? as f64;
+                stats.steps += 1;
+            }
+        }
+        let k = stats.steps.max(1) as f64;
+        stats.loss /= k;
+        stats.policy_loss /= k;
+        stats.value_loss /= k;
+        stats.entropy /= k;
+        Ok(stats)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gae_by_hand() {
+        // γ = 0.5, λ = 1: r = [1, 1], v = [0, 0], episode ends after step 2.
+        // δ1 = 1 + 0 − 0 = 1 (terminal); δ0 = 1 + 0.5·0 − 0 = 1; A0 = 1 + 0.5·1 = 1.5.
+        let (a, r) = gae(&[1.0, 1.0], &[0.0, 0.0], &[false, true], 9.0, 0.5, 1.0);
+        assert_eq!(a, vec![1.5, 1.0]);
+        assert_eq!(r, vec![1.5, 1.0]);
+        // Cut before the end: the last value bootstraps. δ0 = 1 + 0.5·2 − 1 = 1.
+        let (a, _) = gae(&[1.0], &[1.0], &[false], 2.0, 0.5, 1.0);
+        assert_eq!(a, vec![1.0]);
+    }
+
+    /// The clipped loss on a 2-sample batch, worked out by hand with zero weights, so
+    /// that every logit is 0 and the policy uniform (p = 1/8, log p = −ln 8), and the
+    /// critic outputs 0:
+    /// - sample 1: old log p = −ln 8 + ln 2 (ratio 0.5), A = +1 → min(0.5, clip(0.5)=0.8)
+    ///   = 0.5;
+    /// - sample 2: old log p = −ln 8 − ln 2 (ratio 2), A = +1 → min(2, 1.2) = 1.2;
+    /// policy = −(0.5 + 1.2)/2 = −0.85; returns [1, 3]: value = (1 + 9)/2 = 5;
+    /// entropy = ln 8 = 2.0794; total = −0.85 + 0.5·5 − 0.01·2.0794 = 1.629206.
+    #[test]
+    fn clipped_loss_by_hand() {
+        let agent = PpoAgent::new(PpoConfig::default(), 12, 10, 1).unwrap();
+        for (_, v) in &agent.params.vars {
+            v.set(&v.zeros_like().unwrap()).unwrap();
+        }
+        let d = Device::Cpu;
+        let x = Tensor::ones((2, 3, 12, 10), candle_core::DType::F32, &d).unwrap();
+        let ln8 = 8f32.ln();
+        let ln2 = 2f32.ln();
+        let a = Tensor::from_vec(vec![3u32, 5], 2, &d).unwrap();
+        let o = Tensor::from_vec(vec![-ln8 + ln2, -ln8 - ln2], 2, &d).unwrap();
+        let ad = Tensor::from_vec(vec![1.0f32, 1.0], 2, &d).unwrap();
+        let rt = Tensor::from_vec(vec![1.0f32, 3.0], 2, &d).unwrap();
+        let l = agent.loss(&x, &a, &o, &ad, &rt).unwrap();
+        let f = |t: &Tensor| t.to_scalar::<f32>().unwrap();
+        assert!((f(&l.policy) - -0.85).abs() < 1e-5, "{}", f(&l.policy));
+        assert!((f(&l.value) - 5.0).abs() < 1e-5);
+        assert!((f(&l.entropy) - ln8).abs() < 1e-5);
+        assert!((f(&l.total) - 1.629206).abs() < 1e-5, "{}", f(&l.total));
+    }
+
+    #[test]
+    fn a_gradient_step_lowers_the_loss_on_a_fixed_batch() {
+        let mut agent = PpoAgent::new(PpoConfig::default(), 12, 10, 2).unwrap();
+        let d = Device::Cpu;
+        let xs: Vec<f32> = (0..32 * 360)
+            .map(|j| (j as f32 * 0.13).sin().abs())
+            .collect();
+        let x = Tensor::from_slice(&xs, (32, 3, 12, 10), &d).unwrap();
+        let a = Tensor::from_vec((0..32u32).map(|i| i % 8).collect::<Vec<_>>(), 32, &d).unwrap();
+        let o = Tensor::full(-(8f32.ln()), 32, &d).unwrap();
+        let ad = Tensor::from_vec(
+            (0..32)
+                .map(|i| if i % 8 == 2 { 1.0f32 } else { -0.2 })
+                .collect::<Vec<_>>(),
+            32,
+            &d,
+        )
+        .unwrap();
+        let rt = ad.clone();
+        let loss = |ag: &PpoAgent| ag.loss(&x, &a, &o, &ad, &rt).unwrap();
+        let before = loss(&agent).total.to_scalar::<f32>().unwrap();
+        for _ in 0..3 {
+            let g = loss(&agent).total.backward().unwrap();
+            let params = agent.params.clone();
+            agent.opt.step(&params, &g).unwrap();
+        }
+        let after = loss(&agent).total.to_scalar::<f32>().unwrap();
+        assert!(after < before, "{before} -> {after}");
+    }
+
+    #[test]
+    fn update_runs_epochs_of_minibatches() {
+        let mut agent = PpoAgent::new(
+            PpoConfig {
+                minibatch: 16,
+                epochs: 2,
+                ..Default::default()
+            },
+            12,
+            1,
+            4,
+        )
+        .unwrap();
+        let mut rng = init_rng(3);
+        let steps: Vec<Step> = (0..40)
+            .map(|i| Step {
+                state: vec![0.1 * (i % 5) as f32; 36],
+                action: (i % 8) as u32,
+                log_prob: -2.0,
+                value: 0.0,
+                reward: 0.1,
+                done: i == 39,
+            })
+            .collect();
+        let st = agent.update(&[steps], &[0.0], &mut rng).unwrap();
+        // 40 transitions in minibatches of 16: 3 per epoch, 2 epochs.
+        assert_eq!(st.steps, 6);
+        assert!(st.loss.is_finite());
+    }
+}
