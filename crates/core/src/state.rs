@@ -228,11 +228,20 @@ impl Normaliser {
 
     /// Writes `raw / maxima` into `out` (same shape), clipped to 1 when configured.
     pub fn normalise_into(&self, raw: &StateTensor, out: &mut [f32]) {
-        assert_eq!(out.len(), raw.data.len());
-        let n = raw.lanes * raw.cells;
+        self.normalise_slice(&raw.data, out);
+    }
+
+    /// [`Normaliser::normalise_into`] on flat `[3, lanes, cells]` data (channel-major).
+    pub fn normalise_slice(&self, raw: &[f32], out: &mut [f32]) {
+        assert_eq!(out.len(), raw.len());
+        assert_eq!(raw.len() % N_CHANNELS, 0, "data is not 3 channels");
+        let n = raw.len() / N_CHANNELS;
         for c in 0..N_CHANNELS {
             let m = self.maxima[c].max(NORMALISER_FLOOR);
-            for (o, &x) in out[c * n..(c + 1) * n].iter_mut().zip(raw.channel(c)) {
+            for (o, &x) in out[c * n..(c + 1) * n]
+                .iter_mut()
+                .zip(&raw[c * n..(c + 1) * n])
+            {
                 let v = x / m;
                 *o = if self.clip { v.min(1.0) } else { v };
             }

@@ -1,0 +1,561 @@
+//! Checkpoints: everything a model needs to act, and a run needs to continue.
+//!
+//! A checkpoint is a folder:
+//! - `weights.safetensors`: the parameters under PyTorch's names (readable by
+//!   `safetensors.torch.load_file`);
+//! - `optimizer.safetensors`: Adam's moments (`m.<name>`, `v.<name>`);
+//! - DQN only: `target.safetensors` and `replay.safetensors`;
+//! - `checkpoint.json`: algorithm, partition (scheme, n, l1), the range and green it
+//!   was trained with, the frozen-able normaliser, the episode counter, the RNG states,
+//!   Adam's step count, and the caller's configuration and summary.
+//!
+//! Saving is atomic: the new checkpoint is written to `<dir>.new`, then swapped in
+//! (`<dir>` → `<dir>.old`, `<dir>.new` → `<dir>`, `<dir>.old` removed); loading falls
+//! back to `<dir>.old` if a crash hit between the two renames. A missing, truncated or
+//! mismatched file is a clear [`CheckpointError`].
+
+use crate::dqn::{DqnAgent, DqnConfig};
+use crate::nets::Params;
+use crate::ppo::{PpoAgent, PpoConfig};
+use candle_core::{Device, Tensor};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+use vclight_core::partition::PartitionSpec;
+use vclight_core::state::Normaliser;
+
+/// Checkpoint format version.
+pub const FORMAT: u32 = 1;
+
+/// Why a checkpoint could not be written or read.
+#[derive(Debug, Error)]
+pub enum CheckpointError {
+    /// Reading or writing a file failed.
+    #[error("{path}: {message}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What happened.
+        message: String,
+    },
+    /// A file is not what it should be (truncated, corrupt, wrong shapes or names).
+    #[error("checkpoint {path} is unusable: {message}")]
+    Corrupt {
+        /// The file.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A tensor operation failed.
+    #[error("tensor: {0}")]
+    Tensor(#[from] candle_core::Error),
+}
+
+type Result<T> = std::result::Result<T, CheckpointError>;
+
+fn io(path: &Path, e: impl std::fmt::Display) -> CheckpointError {
+    CheckpointError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+fn corrupt(path: &Path, e: impl std::fmt::Display) -> CheckpointError {
+    CheckpointError::Corrupt {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+/// The learning algorithm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Algo {
+    /// Proximal policy optimisation.
+    Ppo,
+    /// Deep Q-network.
+    Dqn,
+}
+
+impl std::fmt::Display for Algo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Algo::Ppo => "ppo",
+            Algo::Dqn => "dqn",
+        })
+    }
+}
+
+/// A trained or training agent.
+#[derive(Debug, Clone)]
+pub enum Agent {
+    /// PPO.
+    Ppo(PpoAgent),
+    /// DQN.
+    Dqn(DqnAgent),
+}
+
+impl Agent {
+    /// Its algorithm.
+    pub fn algo(&self) -> Algo {
+        match self {
+            Agent::Ppo(_) => Algo::Ppo,
+            Agent::Dqn(_) => Algo::Dqn,
+        }
+    }
+
+    /// Input `(lanes, cells)`.
+    pub fn shape(&self) -> (usize, usize) {
+        match self {
+            Agent::Ppo(a) => (a.lanes, a.cells),
+            Agent::Dqn(a) => (a.lanes, a.cells),
+        }
+    }
+
+    /// Greedy actions and per-action scores (PPO: probabilities; DQN: Q-values) for a
+    /// batch of normalised states.
+    pub fn greedy(&self, states: &[f32]) -> candle_core::Result<Vec<(u32, Vec<f32>)>> {
+        Ok(match self {
+            Agent::Ppo(a) => a
+                .policy(states)?
+                .0
+                .into_iter()
+                .map(|p| (PpoAgent::greedy(&p), p))
+                .collect(),
+            Agent::Dqn(a) => a
+                .q_values(states)?
+                .into_iter()
+                .map(|q| (DqnAgent::act(&q, 0.0, &mut crate::nets::init_rng(0)), q))
+                .collect(),
+        })
+    }
+
+    fn params(&self) -> &Params {
+        match self {
+            Agent::Ppo(a) => &a.params,
+            Agent::Dqn(a) => &a.params,
+        }
+    }
+}
+
+/// A saved RNG state (ChaCha8: seed, stream, word position).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RngState {
+    /// Seed bytes, hex.
+    pub seed: String,
+    /// Stream.
+    pub stream: u64,
+    /// Word position (decimal string: it is a u128).
+    pub word_pos: String,
+}
+
+impl RngState {
+    /// Captures `rng`.
+    pub fn of(rng: &ChaCha8Rng) -> Self {
+        let seed: String = rng.get_seed().iter().map(|b| format!("{b:02x}")).collect();
+        Self {
+            seed,
+            stream: rng.get_stream(),
+            word_pos: rng.get_word_pos().to_string(),
+        }
+    }
+
+    /// Restores the RNG.
+    pub fn restore(&self) -> std::result::Result<ChaCha8Rng, String> {
+        use rand::SeedableRng;
+        if self.seed.len() != 64 {
+            return Err("rng seed must be 64 hex digits".into());
+        }
+        let mut seed = [0u8; 32];
+        for (i, b) in seed.iter_mut().enumerate() {
+            *b = u8::from_str_radix(&self.seed[2 * i..2 * i + 2], 16).map_err(|e| e.to_string())?;
+        }
+        let mut r = ChaCha8Rng::from_seed(seed);
+        r.set_stream(self.stream);
+        r.set_word_pos(self.word_pos.parse::<u128>().map_err(|e| e.to_string())?);
+        Ok(r)
+    }
+}
+
+/// Everything in `checkpoint.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Meta {
+    /// Format version.
+    pub format: u32,
+    /// Algorithm.
+    pub algo: Algo,
+    /// Partition scheme, cell count and first-cell length.
+    pub partition: PartitionSpec,
+    /// Detection range trained on (m).
+    pub range_m: f64,
+    /// Fixed green of an action (s).
+    pub green_s: f64,
+    /// Input rows.
+    pub lanes: usize,
+    /// Input cells.
+    pub cells: usize,
+    /// State normaliser (per-channel maxima).
+    pub normaliser: Normaliser,
+    /// Episodes completed.
+    pub episode: usize,
+    /// RNG states of the run, in the caller's order.
+    pub rngs: Vec<RngState>,
+    /// Adam steps taken.
+    pub optimizer_steps: u64,
+    /// PPO settings (PPO only).
+    pub ppo: Option<PpoConfig>,
+    /// DQN settings and replay cursor (DQN only).
+    pub dqn: Option<DqnConfig>,
+    /// Replay `(len, pos)` (DQN only).
+    pub replay: Option<(usize, usize)>,
+    /// The caller's configuration (opaque here).
+    pub config: serde_json::Value,
+    /// The caller's training summary (opaque here).
+    pub summary: serde_json::Value,
+}
+
+fn save_tensors(map: &HashMap<String, Tensor>, path: &Path) -> Result<()> {
+    candle_core::safetensors::save(map, path).map_err(|e| io(path, e))
+}
+
+fn load_tensors(path: &Path) -> Result<HashMap<String, Tensor>> {
+    if !path.is_file() {
+        return Err(corrupt(path, "file is missing"));
+    }
+    let bytes = std::fs::read(path).map_err(|e| io(path, e))?;
+    // Parse with the safetensors crate first: it names truncation and bad headers.
+    let st = safetensors::SafeTensors::deserialize(&bytes)
+        .map_err(|e| corrupt(path, format!("not a valid safetensors file ({e})")))?;
+    let _ = st.len();
+    candle_core::safetensors::load_buffer(&bytes, &Device::Cpu).map_err(|e| corrupt(path, e))
+}
+
+fn params_map(p: &Params) -> HashMap<String, Tensor> {
+    p.vars
+        .iter()
+        .map(|(n, v)| (n.clone(), v.as_tensor().clone()))
+        .collect()
+}
+
+fn set_params(p: &Params, map: &HashMap<String, Tensor>, path: &Path) -> Result<()> {
+    if map.len() != p.vars.len() {
+        return Err(corrupt(
+            path,
+            format!("{} tensors, the network has {}", map.len(), p.vars.len()),
+        ));
+    }
+    for (n, v) in &p.vars {
+        let t = map
+            .get(n)
+            .ok_or_else(|| corrupt(path, format!("no tensor {n:?}")))?;
+        if t.dims() != v.dims() {
+            return Err(corrupt(
+                path,
+                format!(
+                    "{n}: shape {:?}, the network needs {:?}",
+                    t.dims(),
+                    v.dims()
+                ),
+            ));
+        }
+        v.set(t)?;
+    }
+    Ok(())
+}
+
+fn write_json(path: &Path, v: &impl Serialize) -> Result<()> {
+    let s = serde_json::to_string_pretty(v).map_err(|e| io(path, e))?;
+    std::fs::write(path, s).map_err(|e| io(path, e))
+}
+
+/// Saves `agent` and `meta` as the checkpoint folder `dir`, atomically.
+pub fn save(dir: &Path, agent: &Agent, meta: &Meta) -> Result<()> {
+    let new = sibling(dir, "new");
+    let old = sibling(dir, "old");
+    if new.exists() {
+        std::fs::remove_dir_all(&new).map_err(|e| io(&new, e))?;
+    }
+    std::fs::create_dir_all(&new).map_err(|e| io(&new, e))?;
+    save_tensors(
+        &params_map(agent.params()),
+        &new.join("weights.safetensors"),
+    )?;
+    let (opt, extra) = match agent {
+        Agent::Ppo(a) => (&a.opt, None),
+        Agent::Dqn(a) => (&a.opt, Some(a)),
+    };
+    let mut om = HashMap::new();
+    for (i, (n, _)) in agent.params().vars.iter().enumerate() {
+        om.insert(format!("m.{n}"), opt.m[i].clone());
+        om.insert(format!("v.{n}"), opt.v[i].clone());
+    }
+    save_tensors(&om, &new.join("optimizer.safetensors"))?;
+    if let Some(a) = extra {
+        save_tensors(
+            &params_map(&a.target_params),
+            &new.join("target.safetensors"),
+        )?;
+        let r = &a.replay;
+        let per = r.per;
+        let dev = Device::Cpu;
+        let mut rm = HashMap::new();
+        rm.insert(
+            "states".to_string(),
+            Tensor::from_slice(&r.states, (r.cap, per), &dev)?,
+        );
+        rm.insert(
+            "next".to_string(),
+            Tensor::from_slice(&r.next, (r.cap, per), &dev)?,
+        );
+        rm.insert(
+            "actions".to_string(),
+            Tensor::from_slice(&r.actions, r.cap, &dev)?,
+        );
+        rm.insert(
+            "rewards".to_string(),
+            Tensor::from_slice(&r.rewards, r.cap, &dev)?,
+        );
+        rm.insert(
+            "dones".to_string(),
+            Tensor::from_slice(&r.dones, r.cap, &dev)?,
+        );
+        save_tensors(&rm, &new.join("replay.safetensors"))?;
+    }
+    write_json(&new.join("checkpoint.json"), meta)?;
+    if dir.exists() {
+        if old.exists() {
+            std::fs::remove_dir_all(&old).map_err(|e| io(&old, e))?;
+        }
+        std::fs::rename(dir, &old).map_err(|e| io(dir, e))?;
+    }
+    std::fs::rename(&new, dir).map_err(|e| io(&new, e))?;
+    if old.exists() {
+        std::fs::remove_dir_all(&old).map_err(|e| io(&old, e))?;
+    }
+    Ok(())
+}
+
+fn sibling(dir: &Path, suffix: &str) -> PathBuf {
+    let name = dir
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "checkpoint".into());
+    dir.with_file_name(format!("{name}.{suffix}"))
+}
+
+/// Loads the checkpoint folder `dir` (or its `.old` twin after an interrupted save).
+pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
+    let dir = if dir.join("checkpoint.json").is_file() {
+        dir.to_path_buf()
+    } else if sibling(dir, "old").join("checkpoint.json").is_file() {
+        sibling(dir, "old")
+    } else {
+        return Err(corrupt(
+            dir,
+            "no checkpoint.json here (not a checkpoint folder?)",
+        ));
+    };
+    let mp = dir.join("checkpoint.json");
+    let text = std::fs::read_to_string(&mp).map_err(|e| io(&mp, e))?;
+    let meta: Meta = serde_json::from_str(&text).map_err(|e| corrupt(&mp, e))?;
+    if meta.format != FORMAT {
+        return Err(corrupt(
+            &mp,
+            format!("format {} (this vclight reads {FORMAT})", meta.format),
+        ));
+    }
+    if meta.partition.n_cells() != meta.cells || meta.lanes == 0 {
+        return Err(corrupt(&mp, "partition and input shape disagree"));
+    }
+    let weights = load_tensors(&dir.join("weights.safetensors"))?;
+    let opt_map = load_tensors(&dir.join("optimizer.safetensors"))?;
+    let mut agent = match meta.algo {
+        Algo::Ppo => {
+            let cfg = meta
+                .ppo
+                .ok_or_else(|| corrupt(&mp, "PPO checkpoint without PPO settings"))?;
+            Agent::Ppo(PpoAgent::new(cfg, meta.lanes, meta.cells, 0)?)
+        }
+        Algo::Dqn => {
+            let cfg = meta
+                .dqn
+                .ok_or_else(|| corrupt(&mp, "DQN checkpoint without DQN settings"))?;
+            Agent::Dqn(DqnAgent::new(cfg, meta.lanes, meta.cells, 0)?)
+        }
+    };
+    set_params(agent.params(), &weights, &dir.join("weights.safetensors"))?;
+    let op = dir.join("optimizer.safetensors");
+    let names: Vec<String> = agent.params().vars.iter().map(|(n, _)| n.clone()).collect();
+    let opt = match &mut agent {
+        Agent::Ppo(a) => &mut a.opt,
+        Agent::Dqn(a) => &mut a.opt,
+    };
+    for (i, n) in names.iter().enumerate() {
+        let m = opt_map
+            .get(&format!("m.{n}"))
+            .ok_or_else(|| corrupt(&op, format!("no m.{n}")))?;
+        let v = opt_map
+            .get(&format!("v.{n}"))
+            .ok_or_else(|| corrupt(&op, format!("no v.{n}")))?;
+        if m.dims() != opt.m[i].dims() || v.dims() != opt.v[i].dims() {
+            return Err(corrupt(
+                &op,
+                format!("{n}: moment shapes differ from the network"),
+            ));
+        }
+        opt.m[i] = m.clone();
+        opt.v[i] = v.clone();
+    }
+    opt.t = meta.optimizer_steps;
+    if let Agent::Dqn(a) = &mut agent {
+        let tp = dir.join("target.safetensors");
+        set_params(&a.target_params, &load_tensors(&tp)?, &tp)?;
+        let rp = dir.join("replay.safetensors");
+        let rm = load_tensors(&rp)?;
+        let get = |k: &str| rm.get(k).ok_or_else(|| corrupt(&rp, format!("no {k}")));
+        let r = &mut a.replay;
+        let vec_f = |t: &Tensor| -> Result<Vec<f32>> { Ok(t.flatten_all()?.to_vec1::<f32>()?) };
+        let states = vec_f(get("states")?)?;
+        if states.len() != r.states.len() {
+            return Err(corrupt(&rp, "replay size differs from the configuration"));
+        }
+        r.states = states;
+        r.next = vec_f(get("next")?)?;
+        r.actions = get("actions")?.to_vec1::<u32>()?;
+        r.rewards = get("rewards")?.to_vec1::<f32>()?;
+        r.dones = get("dones")?.to_vec1::<f32>()?;
+        let (len, pos) = meta.replay.unwrap_or((0, 0));
+        if len > r.cap || pos >= r.cap.max(1) {
+            return Err(corrupt(&mp, "replay cursor out of range"));
+        }
+        r.len = len;
+        r.pos = pos;
+    }
+    Ok((agent, meta))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nets::init_rng;
+    use rand::Rng;
+
+    fn meta(agent: &Agent) -> Meta {
+        let (lanes, cells) = agent.shape();
+        Meta {
+            format: FORMAT,
+            algo: agent.algo(),
+            partition: PartitionSpec::default(),
+            range_m: 500.0,
+            green_s: 15.0,
+            lanes,
+            cells,
+            normaliser: Normaliser {
+                maxima: [3.0, 15.0, 1.2],
+                frozen: false,
+                clip: true,
+            },
+            episode: 7,
+            rngs: vec![RngState::of(&init_rng(5))],
+            optimizer_steps: 0,
+            ppo: match agent {
+                Agent::Ppo(a) => Some(a.cfg),
+                _ => None,
+            },
+            dqn: match agent {
+                Agent::Dqn(a) => Some(a.cfg),
+                _ => None,
+            },
+            replay: match agent {
+                Agent::Dqn(a) => Some((a.replay.len, a.replay.pos)),
+                _ => None,
+            },
+            config: serde_json::json!({"note": "test"}),
+            summary: serde_json::Value::Null,
+        }
+    }
+
+    fn states() -> Vec<f32> {
+        (0..4 * 360)
+            .map(|i| ((i as f32) * 0.11).sin().abs())
+            .collect()
+    }
+
+    #[test]
+    fn round_trip_gives_identical_actions_and_rng() {
+        let tmp = tempfile::tempdir().unwrap();
+        for agent in [
+            Agent::Ppo(PpoAgent::new(PpoConfig::default(), 12, 10, 3).unwrap()),
+            Agent::Dqn(
+                DqnAgent::new(
+                    DqnConfig {
+                        replay: 50,
+                        ..Default::default()
+                    },
+                    12,
+                    10,
+                    3,
+                )
+                .unwrap(),
+            ),
+        ] {
+            let dir = tmp.path().join(format!("{}", agent.algo()));
+            let mut agent = agent;
+            if let Agent::Dqn(a) = &mut agent {
+                a.replay
+                    .push(&vec![0.5; 360], 3, 1.0, &vec![0.25; 360], false);
+            }
+            let mut m = meta(&agent);
+            let mut rng = init_rng(9);
+            let _: u64 = rng.random();
+            m.rngs = vec![RngState::of(&rng)];
+            save(&dir, &agent, &m).unwrap();
+            // Saving again replaces the checkpoint.
+            save(&dir, &agent, &m).unwrap();
+            let (back, m2) = load(&dir).unwrap();
+            assert_eq!(m2, m);
+            assert_eq!(
+                back.greedy(&states()).unwrap(),
+                agent.greedy(&states()).unwrap()
+            );
+            let mut r2 = m2.rngs[0].restore().unwrap();
+            assert_eq!(r2.random::<u64>(), rng.random::<u64>());
+            if let (Agent::Dqn(a), Agent::Dqn(b)) = (&agent, &back) {
+                assert_eq!(a.replay, b.replay);
+            }
+        }
+    }
+
+    #[test]
+    fn truncated_or_mismatched_files_are_clear_errors() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("ck");
+        let agent = Agent::Ppo(PpoAgent::new(PpoConfig::default(), 12, 10, 3).unwrap());
+        save(&dir, &agent, &meta(&agent)).unwrap();
+        let w = dir.join("weights.safetensors");
+        let bytes = std::fs::read(&w).unwrap();
+        std::fs::write(&w, &bytes[..bytes.len() / 2]).unwrap();
+        let e = load(&dir).unwrap_err().to_string();
+        assert!(
+            e.contains("weights.safetensors") && e.contains("unusable"),
+            "{e}"
+        );
+        // A checkpoint of another shape than its metadata says.
+        save(&dir, &agent, &meta(&agent)).unwrap();
+        let mut m = meta(&agent);
+        m.partition = PartitionSpec {
+            cells: 16,
+            ..m.partition
+        };
+        m.cells = 16;
+        write_json(&dir.join("checkpoint.json"), &m).unwrap();
+        let e = load(&dir).unwrap_err().to_string();
+        assert!(e.contains("shape"), "{e}");
+        assert!(load(&tmp.path().join("nothing"))
+            .unwrap_err()
+            .to_string()
+            .contains("checkpoint.json"));
+    }
+}
