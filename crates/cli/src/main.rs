@@ -6,7 +6,9 @@
 
 mod cmd;
 mod eval;
+mod model;
 mod plot;
+mod train;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -36,6 +38,8 @@ enum Command {
     Evaluate(cmd::evaluate::Args),
     /// Join the outputs of sharded evaluations.
     Merge(cmd::evaluate::MergeArgs),
+    /// Train a DQN or PPO signal controller.
+    Train(cmd::train::Args),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -50,7 +54,25 @@ impl std::fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
+/// Keeps freed tensor buffers in the heap instead of returning them to the kernel:
+/// candle allocates and frees many buffers of a few hundred KiB per training step, and
+/// glibc's defaults turn each into fresh mmaps and page faults (measured: the PPO step
+/// takes 71 ms with the defaults, 49 ms with these settings, before other changes).
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn tune_allocator() {
+    // SAFETY: mallopt only changes allocator parameters; called before any thread starts.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 64 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 128 << 20);
+        libc::mallopt(libc::M_TOP_PAD, 64 << 20);
+    }
+}
+
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn tune_allocator() {}
+
 fn main() -> ExitCode {
+    tune_allocator();
     tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_env("VCLIGHT_LOG")
@@ -67,6 +89,7 @@ fn main() -> ExitCode {
         Command::Bench(a) => cmd::bench::run(a),
         Command::Evaluate(a) => cmd::evaluate::run(a),
         Command::Merge(a) => cmd::evaluate::merge(a),
+        Command::Train(a) => cmd::train::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

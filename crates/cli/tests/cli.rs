@@ -231,3 +231,143 @@ fn evaluate_refuses_bad_input() {
     let out = vclight(&["evaluate", "--shard", "3/3", "--out", "/tmp/never"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn train_smoke_writes_every_output_and_resume_continues_exactly() {
+    let tmp = tempfile::tempdir().unwrap();
+    let base = |out: &std::path::Path, episodes: &str| {
+        vec![
+            "train".to_string(),
+            "--algo".into(),
+            "ppo".into(),
+            "--episodes".into(),
+            episodes.into(),
+            "--horizon".into(),
+            "300".into(),
+            "--seed".into(),
+            "5".into(),
+            "--envs".into(),
+            "1".into(),
+            "--quiet".into(),
+            "--out".into(),
+            out.to_str().unwrap().to_string(),
+        ]
+    };
+    let run = |args: Vec<String>| {
+        let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
+        let out = vclight(&a);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let full = tmp.path().join("full");
+    run(base(&full, "3"));
+    for f in [
+        "config.toml",
+        "learning_curve.csv",
+        "learning_curve.png",
+        "summary.json",
+        "checkpoint/weights.safetensors",
+        "checkpoint/optimizer.safetensors",
+        "checkpoint/checkpoint.json",
+    ] {
+        assert!(full.join(f).is_file(), "missing {f}");
+    }
+    let curve = read(&full.join("learning_curve.csv"));
+    assert_eq!(curve.lines().count(), 4);
+    // Two episodes, then resume to three: the same curve and the same weights.
+    let part = tmp.path().join("part");
+    run(base(&part, "2"));
+    let mut resume = base(&part, "3");
+    resume.push("--resume".into());
+    run(resume);
+    assert_eq!(read(&part.join("learning_curve.csv")), curve);
+    assert_eq!(
+        std::fs::read(part.join("checkpoint/weights.safetensors")).unwrap(),
+        std::fs::read(full.join("checkpoint/weights.safetensors")).unwrap()
+    );
+    let meta = read(&part.join("checkpoint/checkpoint.json"));
+    assert!(meta.contains("\"episode\": 3"), "{meta}");
+    // The trained model evaluates through the same path as the classical controllers,
+    // also at another detection range.
+    let ev = tmp.path().join("ev");
+    let out = vclight(&[
+        "evaluate",
+        "--model",
+        full.to_str().unwrap(),
+        "--controller",
+        "fixed",
+        "--flows",
+        "800",
+        "--runs",
+        "1",
+        "--duration",
+        "600",
+        "--warmup",
+        "200",
+        "--range",
+        "300",
+        "--out",
+        ev.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(read(&ev.join("runs.csv")).contains("model:"));
+    // A truncated weights file is refused with a clear message.
+    let w = full.join("checkpoint/weights.safetensors");
+    let bytes = std::fs::read(&w).unwrap();
+    std::fs::write(&w, &bytes[..bytes.len() / 3]).unwrap();
+    let out = vclight(&[
+        "evaluate",
+        "--model",
+        full.to_str().unwrap(),
+        "--models-only",
+        "--flows",
+        "800",
+        "--runs",
+        "1",
+        "--duration",
+        "600",
+        "--warmup",
+        "200",
+        "--out",
+        ev.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("weights.safetensors"), "{err}");
+}
+
+#[test]
+fn train_dqn_smoke() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out_dir = tmp.path().join("dqn");
+    let out = vclight(&[
+        "train",
+        "--algo",
+        "dqn",
+        "--state",
+        "fcl",
+        "--episodes",
+        "2",
+        "--horizon",
+        "300",
+        "--quiet",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out_dir.join("checkpoint/replay.safetensors").is_file());
+    assert!(out_dir.join("checkpoint/target.safetensors").is_file());
+    let out = vclight(&["train", "--algo", "a2c", "--out", out_dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -88,8 +88,10 @@ impl std::fmt::Display for Algo {
     }
 }
 
-/// A trained or training agent.
+/// A trained or training agent. (One lives per process, so the size difference of the
+/// variants does not matter.)
 #[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)]
 pub enum Agent {
     /// PPO.
     Ppo(PpoAgent),

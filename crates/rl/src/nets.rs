@@ -73,6 +73,7 @@ pub struct Conv {
 impl Conv {
     /// A `k×k` convolution `inp → out` with zero padding `pad`, named `prefix.weight`
     /// and `prefix.bias`.
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         p: &mut Params,
         prefix: &str,
@@ -102,35 +103,48 @@ impl Conv {
     }
 }
 
-impl Module for Conv {
-    /// # Shapes
-    /// `[b, c, h, w]` → `[b, out, h + 2p − k + 1, w + 2p − k + 1]`.
-    fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        let (b, c, h, w) = x.dims4()?;
-        let x = x
-            .pad_with_zeros(2, self.pad, self.pad)?
-            .pad_with_zeros(3, self.pad, self.pad)?;
-        let (ho, wo) = self.out_size(h, w);
-        let mut cols = Vec::with_capacity(self.k * self.k);
-        for ky in 0..self.k {
-            for kx in 0..self.k {
-                cols.push(x.narrow(2, ky, ho)?.narrow(3, kx, wo)?);
-            }
-        }
-        // [b, k·k·c, ho, wo], channel index (ky·k + kx)·c + ci.
-        let col = Tensor::cat(&cols, 1)?;
-        let col = col
-            .permute((0, 2, 3, 1))?
-            .reshape((b * ho * wo, self.k * self.k * c))?;
-        // Torch weight [o, c, ky, kx] → [o, ky, kx, c] → [o, k·k·c] → transposed.
+impl Conv {
+    /// The im2col weight `[k·k·in + 1, out]`: rows in window-major, channel-minor order
+    /// `(ky·k + kx)·in + c` (PyTorch's `[out, in, ky, kx]` permuted), plus the bias as
+    /// the last row (the input gets a column of ones), so no broadcast op is needed.
+    fn matrix(&self, c: usize) -> Result<Tensor> {
         let wm = self
             .weight
             .as_tensor()
             .permute((0, 2, 3, 1))?
-            .reshape((self.out, self.k * self.k * c))?
-            .t()?;
-        let y = col.matmul(&wm)?.broadcast_add(self.bias.as_tensor())?;
-        y.reshape((b, ho, wo, self.out))?
+            .reshape((self.out, self.k * self.k * c))?;
+        let b = self.bias.as_tensor().reshape((self.out, 1))?;
+        Tensor::cat(&[&wm, &b], 1)?.t()
+    }
+
+    /// The convolution on channels-last activations.
+    ///
+    /// # Shapes
+    /// `[b, h, w, c]` → `[b, h + 2p − k + 1, w + 2p − k + 1, out]`.
+    pub fn forward_nhwc(&self, x: &Tensor) -> Result<Tensor> {
+        let (b, h, w, c) = x.dims4()?;
+        let x = x
+            .pad_with_zeros(1, self.pad, self.pad)?
+            .pad_with_zeros(2, self.pad, self.pad)?;
+        let (ho, wo) = self.out_size(h, w);
+        let mut cols = Vec::with_capacity(self.k * self.k + 1);
+        for ky in 0..self.k {
+            for kx in 0..self.k {
+                cols.push(x.narrow(1, ky, ho)?.narrow(2, kx, wo)?);
+            }
+        }
+        cols.push(Tensor::ones((b, ho, wo, 1), x.dtype(), x.device())?);
+        // [b, ho, wo, k·k·c + 1], contiguous: the reshape to rows is free.
+        let col = Tensor::cat(&cols, 3)?.reshape((b * ho * wo, self.k * self.k * c + 1))?;
+        col.matmul(&self.matrix(c)?)?.reshape((b, ho, wo, self.out))
+    }
+}
+
+impl Module for Conv {
+    /// # Shapes
+    /// `[b, c, h, w]` → `[b, out, h + 2p − k + 1, w + 2p − k + 1]`.
+    fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        self.forward_nhwc(&x.permute((0, 2, 3, 1))?.contiguous()?)?
             .permute((0, 3, 1, 2))?
             .contiguous()
     }
@@ -198,6 +212,35 @@ pub fn max_pool2(x: &Tensor) -> Result<Tensor> {
     x.reshape((b, c, ho, 2, wo, 2))?.max(5)?.max(3)
 }
 
+/// [`max_pool2`] on channels-last activations.
+///
+/// # Shapes
+/// `[b, h, w, c]` → `[b, max(h,2)/2, max(w,2)/2, c]`.
+pub fn max_pool2_nhwc(x: &Tensor) -> Result<Tensor> {
+    let (_, h, w, _) = x.dims4()?;
+    let mut x = x.clone();
+    if h < 2 {
+        x = x.pad_with_zeros(1, 0, 2 - h)?;
+    }
+    if w < 2 {
+        x = x.pad_with_zeros(2, 0, 2 - w)?;
+    }
+    let (b, h, w, c) = x.dims4()?;
+    let (ho, wo) = (h / 2, w / 2);
+    let x = x.narrow(1, 0, ho * 2)?.narrow(2, 0, wo * 2)?;
+    x.reshape((b, ho, 2, wo, 2, c))?.max(4)?.max(2)
+}
+
+/// Channels-first input `[b, c, h, w]` to channels-last, and the last activation back to
+/// PyTorch's flatten order `(c, h, w)`.
+fn to_nhwc(x: &Tensor) -> Result<Tensor> {
+    x.permute((0, 2, 3, 1))?.contiguous()
+}
+
+fn flatten_nchw(x: &Tensor) -> Result<Tensor> {
+    x.permute((0, 3, 1, 2))?.contiguous()?.flatten_from(1)
+}
+
 /// The PPO actor or critic (Table 5): Conv2×2(32)–Pool–Conv2×2(64)–Pool–Flatten–FC128–
 /// FC256–out, ReLU, padding 1.
 #[derive(Debug, Clone)]
@@ -239,9 +282,9 @@ impl Module for PpoNet {
     /// # Shapes
     /// `[b, 3, lanes, cells]` → `[b, out]` (logits for the actor, value for the critic).
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        let x = max_pool2(&self.c1.forward(x)?.relu()?)?;
-        let x = max_pool2(&self.c2.forward(&x)?.relu()?)?;
-        let x = x.flatten_from(1)?;
+        let x = max_pool2_nhwc(&self.c1.forward_nhwc(&to_nhwc(x)?)?.relu()?)?;
+        let x = max_pool2_nhwc(&self.c2.forward_nhwc(&x)?.relu()?)?;
+        let x = flatten_nchw(&x)?;
         let x = self.l1.forward(&x)?.relu()?;
         let x = self.l2.forward(&x)?.relu()?;
         self.l3.forward(&x)
@@ -298,11 +341,11 @@ impl DqnNet {
     /// # Shapes
     /// `[b, 3, lanes, cells]` → `[b, 8]`.
     pub fn forward_masked(&self, x: &Tensor, mask: Option<&Tensor>) -> Result<Tensor> {
-        let mut x = x.clone();
+        let mut x = to_nhwc(x)?;
         for c in [&self.c1, &self.c2, &self.c3] {
-            x = max_pool2(&c.forward(&x)?.relu()?)?;
+            x = max_pool2_nhwc(&c.forward_nhwc(&x)?.relu()?)?;
         }
-        let x = x.flatten_from(1)?;
+        let x = flatten_nchw(&x)?;
         let mut x = self.l1.forward(&x)?.relu()?;
         if let Some(m) = mask {
             x = x.mul(m)?;

@@ -25,10 +25,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     match a.target.as_str() {
         "sim" => {}
         "sumo" => return bench_sumo(&a),
+        "rl" => return bench_rl(&a),
         other => {
-            return Err(
-                crate::InputError(format!("unknown bench target {other:?} (sim or sumo)")).into(),
-            )
+            return Err(crate::InputError(format!(
+                "unknown bench target {other:?} (sim, sumo or rl)"
+            ))
+            .into())
         }
     }
     let mut walls = Vec::new();
@@ -148,5 +150,105 @@ fn bench_sumo(a: &Args) -> anyhow::Result<()> {
         3600.0 / b
     );
     println!("  backend / bare time: {:.2}", w / b);
+    Ok(())
+}
+
+fn median_ms(mut f: impl FnMut(), iters: usize) -> f64 {
+    for _ in 0..3 {
+        f();
+    }
+    let mut ts: Vec<f64> = (0..iters)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    ts.sort_by(f64::total_cmp);
+    ts[ts.len() / 2]
+}
+
+/// Network speed at the reference script's shapes: single-state inference and one
+/// batch-64 training step (forward, backward, Adam) of PPO's actor+critic and the DQN.
+fn bench_rl(a: &Args) -> anyhow::Result<()> {
+    use candle_core::{Device, Tensor};
+    use vclight_rl::dqn::{DqnAgent, DqnConfig};
+    use vclight_rl::ppo::{PpoAgent, PpoConfig};
+    let iters = a.runs.max(5) * 10;
+    let d = Device::Cpu;
+    let mut ppo = PpoAgent::new(PpoConfig::default(), 12, 10, 1)?;
+    let one: Vec<f32> = (0..360).map(|i| ((i as f32) * 0.3).sin().abs()).collect();
+    let infer = median_ms(
+        || {
+            ppo.policy(&one).expect("policy");
+        },
+        iters * 10,
+    );
+    let xs: Vec<f32> = (0..64 * 360)
+        .map(|i| ((i as f32) * 0.17).sin().abs())
+        .collect();
+    let x = Tensor::from_slice(&xs, (64, 3, 12, 10), &d)?;
+    let acts = Tensor::from_vec((0..64u32).map(|i| i % 8).collect::<Vec<_>>(), 64, &d)?;
+    let olp = Tensor::full(-(8f32.ln()), 64, &d)?;
+    let adv = Tensor::from_vec(
+        (0..64)
+            .map(|i| ((i as f32) * 0.9).sin())
+            .collect::<Vec<_>>(),
+        64,
+        &d,
+    )?;
+    let ret = Tensor::from_vec(
+        (0..64)
+            .map(|i| ((i as f32) * 0.5).cos())
+            .collect::<Vec<_>>(),
+        64,
+        &d,
+    )?;
+    let ppo_step = median_ms(
+        || {
+            let l = ppo.loss(&x, &acts, &olp, &adv, &ret).expect("loss");
+            let g = l.total.backward().expect("backward");
+            let p = ppo.params.clone();
+            ppo.opt.step(&p, &g).expect("adam");
+        },
+        iters,
+    );
+    let mut dqn = DqnAgent::new(
+        DqnConfig {
+            dropout: 0.0,
+            ..Default::default()
+        },
+        12,
+        10,
+        1,
+    )?;
+    let r = Tensor::from_vec(
+        (0..64)
+            .map(|i| ((i as f32) * 0.7).sin())
+            .collect::<Vec<_>>(),
+        64,
+        &d,
+    )?;
+    let done = Tensor::zeros(64, candle_core::DType::F32, &d)?;
+    let dqn_step = median_ms(
+        || {
+            let l = dqn.loss(&x, &acts, &r, &x, &done, None).expect("loss");
+            let g = l.backward().expect("backward");
+            let p = dqn.params.clone();
+            dqn.opt.step(&p, &g).expect("adam");
+        },
+        iters,
+    );
+    let threads = std::env::var("RAYON_NUM_THREADS").unwrap_or_else(|_| "default".into());
+    println!("candle 0.11 CPU, RAYON_NUM_THREADS={threads}");
+    println!("  infer_b1 (actor softmax + critic): {:.3} ms", infer);
+    println!(
+        "  ppo_train_b64 (actor+critic fwd+bwd+Adam): {:.2} ms",
+        ppo_step
+    );
+    println!(
+        "  dqn_train_b64 (online fwd+bwd, target fwd, Adam): {:.2} ms",
+        dqn_step
+    );
     Ok(())
 }

@@ -16,6 +16,13 @@ pub struct Args {
         default_value = "fixed,webster,actuated,max-pressure"
     )]
     controller: Vec<String>,
+    /// A trained model folder (from `vclight train`) to evaluate as well; repeatable.
+    /// It is listed as `model:DIR`.
+    #[arg(long)]
+    model: Vec<PathBuf>,
+    /// Evaluate only the models, no classical controller.
+    #[arg(long)]
+    models_only: bool,
     /// Demand levels (veh/h), comma-separated.
     #[arg(
         long,
@@ -91,8 +98,22 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         ..EnvConfig::default()
     };
     env.validate().map_err(|e| InputError(e.to_string()))?;
+    let mut controllers: Vec<String> = if a.models_only {
+        Vec::new()
+    } else {
+        a.controller.clone()
+    };
+    for m in &a.model {
+        // Load once here so a bad model is refused before any run starts.
+        crate::model::ModelController::load("check", m)
+            .map_err(|e| InputError(format!("{e:#}")))?;
+        controllers.push(format!("model:{}", m.display()));
+    }
+    if controllers.is_empty() {
+        return Err(InputError("nothing to evaluate".into()).into());
+    }
     let cfg = EvalConfig {
-        controllers: a.controller.clone(),
+        controllers,
         flows: a.flows.clone(),
         runs: a.runs,
         seed: a.seed,
@@ -108,14 +129,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         make_backend(&cfg_backend(&a.backend), &sumo_dir)
     };
     let t = std::time::Instant::now();
-    eval::evaluate(
-        &cfg,
-        &a.out,
-        a.shard,
-        workers,
-        &eval::classical_factory,
-        &backend,
-    )?;
+    eval::evaluate(&cfg, &a.out, a.shard, workers, &factory, &backend)?;
     eprintln!(
         "evaluated {} runs in {:.1} s; outputs in {}",
         cfg.jobs().len(),
@@ -123,6 +137,20 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         a.out.display()
     );
     Ok(())
+}
+
+/// Classical controllers by name, trained models as `model:DIR`.
+pub fn factory(
+    name: &str,
+    sc: &vclight_core::backend::Scenario,
+) -> anyhow::Result<Box<dyn vclight_core::controllers::Controller>> {
+    match name.strip_prefix("model:") {
+        Some(dir) => Ok(Box::new(crate::model::ModelController::load(
+            name,
+            std::path::Path::new(dir),
+        )?)),
+        None => eval::classical_factory(name, sc),
+    }
 }
 
 fn cfg_backend(name: &str) -> String {

@@ -6,3 +6,4 @@ pub mod evaluate;
 pub mod export;
 pub mod partition;
 pub mod simulate;
+pub mod train;
