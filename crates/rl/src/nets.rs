@@ -456,7 +456,7 @@ mod tests {
         let mut p = Params::default();
         let mut rng = init_rng(5);
         let conv = Conv::new(&mut p, "c", 2, 3, 3, 1, &mut rng, &d).unwrap();
-        let lin = Linear::new(&mut p, "l", 3 * 2 * 1, 2, &mut rng, &d).unwrap();
+        let lin = Linear::new(&mut p, "l", 6, 2, &mut rng, &d).unwrap(); // 3 channels × 2 × 1
         let xs: Vec<f32> = (0..2 * 5 * 3).map(|i| ((i as f32) * 0.37).sin()).collect();
         let x = Var::from_tensor(&Tensor::from_slice(&xs, (1, 2, 5, 3), &d).unwrap()).unwrap();
         let f = |x: &Tensor| -> Tensor {

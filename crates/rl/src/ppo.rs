@@ -361,6 +361,7 @@ mod tests {
     /// - sample 1: old log p = −ln 8 + ln 2 (ratio 0.5), A = +1 → min(0.5, clip(0.5)=0.8)
     ///   = 0.5;
     /// - sample 2: old log p = −ln 8 − ln 2 (ratio 2), A = +1 → min(2, 1.2) = 1.2;
+    ///
     /// policy = −(0.5 + 1.2)/2 = −0.85; returns [1, 3]: value = (1 + 9)/2 = 5;
     /// entropy = ln 8 = 2.0794; total = −0.85 + 0.5·5 − 0.01·2.0794 = 1.629206.
     #[test]
