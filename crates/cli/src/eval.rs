@@ -24,8 +24,8 @@ use vclight_core::testbed::Testbed;
 /// disjoint by construction.
 pub const EVAL_SEED_BIT: u64 = 1 << 63;
 
-/// SplitMix64: a well-mixed function of the base seed, flow and run index.
-fn mix(mut z: u64) -> u64 {
+/// SplitMix64: a well-mixed function of its input (seed derivation).
+pub fn mix(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
@@ -150,6 +150,14 @@ pub fn classical_factory(name: &str, sc: &Scenario) -> Result<Box<dyn Controller
     by_name(name, Some(&flows)).map_err(|e| crate::InputError(e).into())
 }
 
+/// The name a controller spec is reported under: `model:LABEL=DIR` → `LABEL`.
+pub fn display_name(spec: &str) -> String {
+    match spec.strip_prefix("model:").and_then(|m| m.split_once('=')) {
+        Some((label, _)) => label.to_string(),
+        None => spec.to_string(),
+    }
+}
+
 fn file_stem(j: &Job) -> String {
     let safe: String = j
         .controller
@@ -203,7 +211,7 @@ pub fn run_job<B: Backend>(
     run_controller(&mut env, controller.as_mut())?;
     let metrics = env.metrics().metrics();
     let r = RunResult {
-        controller: job.controller.clone(),
+        controller: display_name(&job.controller),
         flow: job.flow,
         seed: job.seed,
         run: job.run,
@@ -296,7 +304,8 @@ pub fn evaluate(
         anyhow::bail!("{} run(s) failed:\n{}", errors.len(), errors.join("\n"));
     }
     let results = read_results(&[out.to_path_buf()])?;
-    write_outputs(out, &cfg.controllers, &results)
+    let order: Vec<String> = cfg.controllers.iter().map(|c| display_name(c)).collect();
+    write_outputs(out, &order, &results)
 }
 
 fn kind_name(k: vclight_core::guard::IntervalKind) -> &'static str {
@@ -492,7 +501,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
     let order: Vec<String> = cfg_text
         .as_deref()
         .and_then(|t| toml::from_str::<EvalConfig>(t).ok())
-        .map(|c| c.controllers)
+        .map(|c| c.controllers.iter().map(|x| display_name(x)).collect())
         .unwrap_or_default();
     std::fs::create_dir_all(out.join("results"))?;
     for r in &results {

@@ -40,6 +40,8 @@ enum Command {
     Merge(cmd::evaluate::MergeArgs),
     /// Train a DQN or PPO signal controller.
     Train(cmd::train::Args),
+    /// The paper's experiments in one command each (compare).
+    Experiment(cmd::experiment::Args),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -90,6 +92,7 @@ fn main() -> ExitCode {
         Command::Evaluate(a) => cmd::evaluate::run(a),
         Command::Merge(a) => cmd::evaluate::merge(a),
         Command::Train(a) => cmd::train::run(a),
+        Command::Experiment(a) => cmd::experiment::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -140,15 +140,9 @@ pub struct CurveRow {
 
 const CURVE_HEADER: &str = "episode,flow,heavy_share,reward_sum,reward_mean,decisions,epsilon";
 
-fn mix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 /// A training seed: top bit clear (evaluation seeds have it set).
 pub fn train_seed(seed: u64, tag: u64, k: u64) -> u64 {
+    let mix = crate::eval::mix;
     mix(seed ^ mix(tag ^ mix(k))) & !crate::eval::EVAL_SEED_BIT
 }
 

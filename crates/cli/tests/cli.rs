@@ -371,3 +371,86 @@ fn train_dqn_smoke() {
     let out = vclight(&["train", "--algo", "a2c", "--out", out_dir.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn experiment_compare_runs_both_stages_and_reports() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = tmp.path().join("exp.toml");
+    // The saved experiment.toml format, tiny budget.
+    let out = vclight(&[
+        "experiment",
+        "compare",
+        "--quick",
+        "--stage",
+        "train",
+        "--out",
+        tmp.path().join("probe").to_str().unwrap(),
+        "--config",
+        "/nonexistent.toml",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    std::fs::write(
+        &cfg,
+        r#"
+classical = ["fixed", "actuated"]
+flows = [800.0]
+runs = 1
+duration_s = 600.0
+warmup_s = 200.0
+seed = 1
+backend = "native"
+
+[[methods]]
+name = "VCL-PPO"
+algo = "ppo"
+partition = { scheme = "vcl", cells = 10, first_cell_m = 7.0 }
+
+[[methods]]
+name = "VCL-DQN"
+algo = "dqn"
+partition = { scheme = "vcl", cells = 10, first_cell_m = 7.0 }
+
+[train]
+episodes = 2
+envs = 1
+checkpoint_every = 1
+env = { horizon_s = 300.0 }
+"#,
+    )
+    .unwrap();
+    let dir = tmp.path().join("cmp");
+    let out = vclight(&[
+        "experiment",
+        "compare",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report = read(&dir.join("report.md"));
+    assert!(
+        report.contains("VCL-PPO vs fixed") && report.contains("VCL-DQN"),
+        "{report}"
+    );
+    assert!(dir.join("plots/fig4_cumulative_queue.png").is_file());
+    assert!(dir
+        .join("models/vcl-dqn/checkpoint/checkpoint.json")
+        .is_file());
+    assert_eq!(read(&dir.join("eval/runs.csv")).lines().count(), 1 + 4);
+    // Resumable: a second call trains nothing and redoes no run.
+    let out = vclight(&[
+        "experiment",
+        "compare",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("already trained"));
+}

@@ -375,9 +375,10 @@ pub fn softmax(logits: &Tensor) -> Result<Tensor> {
     candle_nn::ops::softmax(logits, D::Minus1)
 }
 
-/// A `[b, 3, lanes, cells]` f32 tensor from flat host data.
-pub fn batch(data: &[f32], b: usize, lanes: usize, cells: usize, dev: &Device) -> Result<Tensor> {
-    Tensor::from_slice(data, (b, 3, lanes, cells), dev)
+/// A `[b, 3, lanes, cells]` f32 tensor from `b` flat states laid end to end.
+pub fn states_tensor(data: &[f32], lanes: usize, cells: usize, dev: &Device) -> Result<Tensor> {
+    let per = 3 * lanes * cells;
+    Tensor::from_slice(data, (data.len() / per, 3, lanes, cells), dev)
 }
 
 /// `DType::F32` everywhere.

@@ -178,12 +178,7 @@ impl PpoAgent {
     }
 
     fn input(&self, states: &[f32]) -> Result<Tensor> {
-        let per = 3 * self.lanes * self.cells;
-        Tensor::from_slice(
-            states,
-            (states.len() / per, 3, self.lanes, self.cells),
-            &self.dev,
-        )
+        crate::nets::states_tensor(states, self.lanes, self.cells, &self.dev)
     }
 
     /// Action probabilities and values of a batch of normalised states.

@@ -145,9 +145,9 @@ pub fn factory(
     sc: &vclight_core::backend::Scenario,
 ) -> anyhow::Result<Box<dyn vclight_core::controllers::Controller>> {
     match name.strip_prefix("model:") {
-        Some(dir) => Ok(Box::new(crate::model::ModelController::load(
-            name,
-            std::path::Path::new(dir),
+        Some(m) => Ok(Box::new(crate::model::ModelController::load(
+            &eval::display_name(name),
+            std::path::Path::new(m.split_once('=').map_or(m, |(_, d)| d)),
         )?)),
         None => eval::classical_factory(name, sc),
     }

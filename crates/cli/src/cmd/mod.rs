@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod demand;
 pub mod evaluate;
+pub mod experiment;
 pub mod export;
 pub mod partition;
 pub mod simulate;

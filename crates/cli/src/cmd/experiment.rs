@@ -1,0 +1,356 @@
+//! `vclight experiment compare`: the paper's comparison in one command — train the
+//! learned controllers (VCL-PPO, VCL-DQN, FCL-PPO, PPO without cells), evaluate them
+//! with the classical controllers on the paper's protocol, and write a report.
+//!
+//! Stages (`--stage train|evaluate|all`) are separate and resumable: a model whose
+//! checkpoint has all its episodes is not retrained, a half-trained one resumes, and
+//! finished evaluation runs are not redone. `--shard i/N` splits the evaluation stage.
+
+use crate::cmd::evaluate::{factory, make_backend};
+use crate::eval::{self, BackendBox, EvalConfig, Job, Shard};
+use crate::train::{train, TrainConfig};
+use crate::InputError;
+use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use vclight_core::env::EnvConfig;
+use vclight_core::metrics::Metrics;
+use vclight_core::partition::{PartitionSpec, Scheme};
+use vclight_rl::checkpoint::Algo;
+
+/// One learned method of the comparison.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Method {
+    /// Label in tables and plots.
+    pub name: String,
+    /// Algorithm.
+    pub algo: Algo,
+    /// State partition.
+    pub partition: PartitionSpec,
+}
+
+/// The experiment (saved as `experiment.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompareConfig {
+    /// Learned methods.
+    pub methods: Vec<Method>,
+    /// Classical controllers.
+    pub classical: Vec<String>,
+    /// Training settings shared by the methods (algorithm and partition per method).
+    pub train: TrainConfig,
+    /// Evaluation grid.
+    pub flows: Vec<f64>,
+    /// Runs per flow.
+    pub runs: usize,
+    /// Simulated seconds per evaluation run.
+    pub duration_s: f64,
+    /// Warm-up (s).
+    pub warmup_s: f64,
+    /// Evaluation base seed.
+    pub seed: u64,
+    /// Backend of the evaluation.
+    pub backend: String,
+}
+
+impl CompareConfig {
+    /// The paper's protocol (3000 training episodes; 6 flows × 10 runs × 2 h).
+    pub fn paper() -> Self {
+        let vcl = PartitionSpec::default();
+        Self {
+            methods: vec![
+                Method {
+                    name: "VCL-PPO".into(),
+                    algo: Algo::Ppo,
+                    partition: vcl,
+                },
+                Method {
+                    name: "VCL-DQN".into(),
+                    algo: Algo::Dqn,
+                    partition: vcl,
+                },
+                Method {
+                    name: "FCL-PPO".into(),
+                    algo: Algo::Ppo,
+                    partition: PartitionSpec {
+                        scheme: Scheme::Fcl,
+                        ..vcl
+                    },
+                },
+                Method {
+                    name: "PPO (no cells)".into(),
+                    algo: Algo::Ppo,
+                    partition: PartitionSpec {
+                        scheme: Scheme::Lane,
+                        ..vcl
+                    },
+                },
+            ],
+            classical: vec![
+                "fixed".into(),
+                "webster".into(),
+                "actuated".into(),
+                "max-pressure".into(),
+            ],
+            train: TrainConfig::default(),
+            flows: vec![500.0, 1000.0, 1500.0, 2000.0, 2500.0, 3000.0],
+            runs: 10,
+            duration_s: 7200.0,
+            warmup_s: 1800.0,
+            seed: 0,
+            backend: "native".into(),
+        }
+    }
+
+    /// A few minutes' budget: VCL-PPO only, 150 one-hour episodes, 2 flows × 2 runs of
+    /// one hour.
+    pub fn quick() -> Self {
+        let mut c = Self::paper();
+        c.methods.truncate(1);
+        c.train.episodes = 150;
+        c.train.checkpoint_every = 25;
+        c.flows = vec![1000.0, 2000.0];
+        c.runs = 2;
+        c.duration_s = 3600.0;
+        c.warmup_s = 900.0;
+        c
+    }
+}
+
+/// Arguments of `vclight experiment`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Which experiment: compare.
+    name: String,
+    /// A reduced budget that finishes in a few minutes.
+    #[arg(long)]
+    quick: bool,
+    /// A TOML experiment configuration (as the saved experiment.toml).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "runs/compare")]
+    out: PathBuf,
+    /// Use models trained elsewhere: a folder with one subfolder per method name.
+    #[arg(long)]
+    models: Option<PathBuf>,
+    /// train, evaluate or all.
+    #[arg(long, default_value = "all")]
+    stage: String,
+    /// Run only slice i of N of the evaluation stage.
+    #[arg(long)]
+    shard: Option<Shard>,
+    /// Parallel evaluation workers.
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
+fn slug(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect()
+}
+
+/// Runs the command.
+pub fn run(a: Args) -> Result<()> {
+    if a.name != "compare" {
+        return Err(InputError(format!("unknown experiment {:?} (compare)", a.name)).into());
+    }
+    let cfg = match &a.config {
+        Some(p) => {
+            let t = std::fs::read_to_string(p)
+                .map_err(|e| InputError(format!("{}: {e}", p.display())))?;
+            toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?
+        }
+        None if a.quick => CompareConfig::quick(),
+        None => CompareConfig::paper(),
+    };
+    if !["train", "evaluate", "all"].contains(&a.stage.as_str()) {
+        return Err(InputError(format!(
+            "--stage must be train, evaluate or all, not {:?}",
+            a.stage
+        ))
+        .into());
+    }
+    std::fs::create_dir_all(&a.out)?;
+    eval::write_atomic(
+        &a.out.join("experiment.toml"),
+        toml::to_string_pretty(&cfg)?.as_bytes(),
+    )?;
+    let models_dir = a.models.clone().unwrap_or_else(|| a.out.join("models"));
+    let t0 = std::time::Instant::now();
+    if a.models.is_none() && (a.stage == "train" || a.stage == "all") {
+        for m in &cfg.methods {
+            let dir = models_dir.join(slug(&m.name));
+            let mut tc = cfg.train.clone();
+            tc.algo = m.algo;
+            tc.env.partition = m.partition;
+            let done = vclight_rl::checkpoint::load(&dir.join("checkpoint"))
+                .map(|(_, meta)| meta.episode)
+                .unwrap_or(0);
+            if done >= tc.episodes {
+                eprintln!("{}: already trained ({} episodes)", m.name, done);
+                continue;
+            }
+            eprintln!(
+                "training {} ({} episodes{})",
+                m.name,
+                tc.episodes,
+                if done > 0 {
+                    format!(", resuming at {done}")
+                } else {
+                    String::new()
+                }
+            );
+            train(
+                &tc,
+                &dir,
+                done > 0,
+                &|_| Ok(vclight_sim::NativeBackend::default()),
+                false,
+            )
+            .with_context(|| format!("training {}", m.name))?;
+        }
+    }
+    if a.stage == "train" {
+        return Ok(());
+    }
+    let mut controllers = cfg.classical.clone();
+    for m in &cfg.methods {
+        controllers.push(format!(
+            "model:{}={}",
+            m.name,
+            models_dir.join(slug(&m.name)).display()
+        ));
+    }
+    let ec = EvalConfig {
+        controllers,
+        flows: cfg.flows.clone(),
+        runs: cfg.runs,
+        seed: cfg.seed,
+        backend: cfg.backend.clone(),
+        heavy_share: 0.1,
+        env: EnvConfig {
+            horizon_s: cfg.duration_s,
+            warmup_s: cfg.warmup_s,
+            ..cfg.train.env
+        },
+    };
+    let eval_dir = a.out.join("eval");
+    let workers = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let sumo_dir = a.out.join("sumo-runs");
+    let backend_name = cfg.backend.clone();
+    let backend =
+        move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend(&backend_name, &sumo_dir) };
+    eval::evaluate(&ec, &eval_dir, a.shard, workers, &factory, &backend)?;
+    if a.shard.is_none() {
+        report(&a.out, &cfg, &eval_dir)?;
+    }
+    eprintln!(
+        "compare finished in {:.1} s; report in {}",
+        t0.elapsed().as_secs_f64(),
+        a.out.join("report.md").display()
+    );
+    Ok(())
+}
+
+/// Writes `report.md` (per flow: the winner of each headline metric and by how much)
+/// and copies the headline plots under the paper's figure names.
+pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path) -> Result<()> {
+    let results = eval::read_results(&[eval_dir.to_path_buf()])?;
+    let mut order: Vec<String> = cfg.classical.clone();
+    order.extend(cfg.methods.iter().map(|m| m.name.clone()));
+    let summary = eval::summarise(&order, &results);
+    let mut md = String::from("# Comparison of signal controllers\n\n");
+    md.push_str(&format!(
+        "Testbed of the paper, native backend; {} flows × {} runs × {} s ({} s warm-up); learned methods trained for {} episodes. Mean ± std over runs.\n\n",
+        cfg.flows.len(), cfg.runs, cfg.duration_s, cfg.warmup_s, cfg.train.episodes
+    ));
+    for (k, title) in [
+        (0usize, "Cumulative queue (veh·s)"),
+        (1, "Cumulative waiting time (s)"),
+    ] {
+        md.push_str(&format!("## {title}\n\n| flow | "));
+        md.push_str(&order.join(" | "));
+        md.push_str(" | best |");
+        for m in &cfg.methods {
+            md.push_str(&format!(
+                " {} vs fixed | {} vs best classical |",
+                m.name, m.name
+            ));
+        }
+        md.push_str("\n|---|");
+        md.push_str(&"---|".repeat(order.len() + 1 + 2 * cfg.methods.len()));
+        md.push('\n');
+        for &f in &cfg.flows {
+            let cell = |c: &str| {
+                summary
+                    .iter()
+                    .find(|(n, fl, _)| n == c && *fl == f)
+                    .map(|(_, _, s)| s[k])
+            };
+            md.push_str(&format!("| {f} |"));
+            for c in &order {
+                match cell(c) {
+                    Some((m, s)) => md.push_str(&format!(" {m:.0} ± {s:.0} |")),
+                    None => md.push_str(" – |"),
+                }
+            }
+            let best = order
+                .iter()
+                .filter_map(|c| cell(c).map(|v| (c.clone(), v.0)))
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            md.push_str(&format!(" {} |", best.map_or("–".to_string(), |b| b.0)));
+            let fixed = cell("fixed").map(|v| v.0);
+            let best_classical = cfg
+                .classical
+                .iter()
+                .filter_map(|c| cell(c).map(|v| (c.clone(), v.0)))
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            for m in &cfg.methods {
+                let v = cell(&m.name).map(|x| x.0);
+                let rel = |b: f64| {
+                    v.filter(|_| b > 0.0).map_or("–".to_string(), |v| {
+                        format!("{:+.1} %", 100.0 * (v - b) / b)
+                    })
+                };
+                md.push_str(&format!(
+                    " {} | {} |",
+                    fixed.map_or("–".into(), rel),
+                    best_classical
+                        .as_ref()
+                        .map_or("–".into(), |(n, b)| format!("{} ({n})", rel(*b)))
+                ));
+            }
+            md.push('\n');
+        }
+        md.push('\n');
+    }
+    md.push_str("Plots: `plots/fig4_cumulative_queue.png`, `plots/fig5_cumulative_waiting.png`, and every metric under `eval/plots/`.\n\n");
+    md.push_str(&format!(
+        "All metrics: `eval/summary.csv`, every run: `eval/runs.csv` (columns {}).\n",
+        Metrics::NAMES.join(", ")
+    ));
+    eval::write_atomic(&out.join("report.md"), md.as_bytes())?;
+    let plots = out.join("plots");
+    std::fs::create_dir_all(&plots)?;
+    for (src, dst) in [
+        ("cumulative_queue_veh_s", "fig4_cumulative_queue"),
+        ("cumulative_waiting_s", "fig5_cumulative_waiting"),
+    ] {
+        let s = eval_dir.join("plots").join(format!("{src}.png"));
+        if s.is_file() {
+            std::fs::copy(&s, plots.join(format!("{dst}.png")))?;
+        }
+    }
+    Ok(())
+}
