@@ -289,9 +289,15 @@ pub fn save(dir: &Path, agent: &Agent, meta: &Meta) -> Result<()> {
         Agent::Dqn(a) => (&a.opt, Some(a)),
     };
     let mut om = HashMap::new();
-    for (i, (n, _)) in agent.params().vars.iter().enumerate() {
-        om.insert(format!("m.{n}"), opt.m[i].clone());
-        om.insert(format!("v.{n}"), opt.v[i].clone());
+    for (i, (n, var)) in agent.params().vars.iter().enumerate() {
+        om.insert(
+            format!("m.{n}"),
+            Tensor::from_slice(&opt.m[i], var.shape(), &Device::Cpu)?,
+        );
+        om.insert(
+            format!("v.{n}"),
+            Tensor::from_slice(&opt.v[i], var.shape(), &Device::Cpu)?,
+        );
     }
     save_tensors(&om, &new.join("optimizer.safetensors"))?;
     if let Some(a) = extra {
@@ -401,14 +407,18 @@ pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
         let v = opt_map
             .get(&format!("v.{n}"))
             .ok_or_else(|| corrupt(&op, format!("no v.{n}")))?;
-        if m.dims() != opt.m[i].dims() || v.dims() != opt.v[i].dims() {
+        let (m, v) = (
+            m.flatten_all()?.to_vec1::<f32>()?,
+            v.flatten_all()?.to_vec1::<f32>()?,
+        );
+        if m.len() != opt.m[i].len() || v.len() != opt.v[i].len() {
             return Err(corrupt(
                 &op,
                 format!("{n}: moment shapes differ from the network"),
             ));
         }
-        opt.m[i] = m.clone();
-        opt.v[i] = v.clone();
+        opt.m[i] = m;
+        opt.v[i] = v;
     }
     opt.t = meta.optimizer_steps;
     if let Agent::Dqn(a) = &mut agent {

@@ -6,5 +6,6 @@
 pub mod checkpoint;
 pub mod dqn;
 pub mod nets;
+pub mod ops;
 pub mod optim;
 pub mod ppo;

@@ -123,6 +123,15 @@ impl Conv {
     /// `[b, h, w, c]` → `[b, h + 2p − k + 1, w + 2p − k + 1, out]`.
     pub fn forward_nhwc(&self, x: &Tensor) -> Result<Tensor> {
         let (b, h, w, c) = x.dims4()?;
+        let (ho, wo) = self.out_size(h, w);
+        let col = crate::ops::im2col(x, self.k, self.pad)?;
+        col.matmul(&self.matrix(c)?)?.reshape((b, ho, wo, self.out))
+    }
+
+    /// [`Conv::forward_nhwc`] from candle's own ops (shifted `narrow`s concatenated):
+    /// the reference the hand-written kernel is tested against.
+    pub fn forward_nhwc_composite(&self, x: &Tensor) -> Result<Tensor> {
+        let (b, h, w, c) = x.dims4()?;
         let x = x
             .pad_with_zeros(1, self.pad, self.pad)?
             .pad_with_zeros(2, self.pad, self.pad)?;
@@ -134,7 +143,6 @@ impl Conv {
             }
         }
         cols.push(Tensor::ones((b, ho, wo, 1), x.dtype(), x.device())?);
-        // [b, ho, wo, k·k·c + 1], contiguous: the reshape to rows is free.
         let col = Tensor::cat(&cols, 3)?.reshape((b * ho * wo, self.k * self.k * c + 1))?;
         col.matmul(&self.matrix(c)?)?.reshape((b, ho, wo, self.out))
     }
@@ -212,11 +220,16 @@ pub fn max_pool2(x: &Tensor) -> Result<Tensor> {
     x.reshape((b, c, ho, 2, wo, 2))?.max(5)?.max(3)
 }
 
-/// [`max_pool2`] on channels-last activations.
+/// [`max_pool2`] on channels-last activations (the hand-written kernel).
 ///
 /// # Shapes
 /// `[b, h, w, c]` → `[b, max(h,2)/2, max(w,2)/2, c]`.
 pub fn max_pool2_nhwc(x: &Tensor) -> Result<Tensor> {
+    crate::ops::max_pool2(x)
+}
+
+/// [`max_pool2_nhwc`] from candle's own ops: the reference in tests.
+pub fn max_pool2_nhwc_composite(x: &Tensor) -> Result<Tensor> {
     let (_, h, w, _) = x.dims4()?;
     let mut x = x.clone();
     if h < 2 {
@@ -282,11 +295,11 @@ impl Module for PpoNet {
     /// # Shapes
     /// `[b, 3, lanes, cells]` → `[b, out]` (logits for the actor, value for the critic).
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        let x = max_pool2_nhwc(&self.c1.forward_nhwc(&to_nhwc(x)?)?.relu()?)?;
-        let x = max_pool2_nhwc(&self.c2.forward_nhwc(&x)?.relu()?)?;
+        let x = max_pool2_nhwc(&crate::ops::relu(&self.c1.forward_nhwc(&to_nhwc(x)?)?)?)?;
+        let x = max_pool2_nhwc(&crate::ops::relu(&self.c2.forward_nhwc(&x)?)?)?;
         let x = flatten_nchw(&x)?;
-        let x = self.l1.forward(&x)?.relu()?;
-        let x = self.l2.forward(&x)?.relu()?;
+        let x = crate::ops::relu(&self.l1.forward(&x)?)?;
+        let x = crate::ops::relu(&self.l2.forward(&x)?)?;
         self.l3.forward(&x)
     }
 }
@@ -343,10 +356,10 @@ impl DqnNet {
     pub fn forward_masked(&self, x: &Tensor, mask: Option<&Tensor>) -> Result<Tensor> {
         let mut x = to_nhwc(x)?;
         for c in [&self.c1, &self.c2, &self.c3] {
-            x = max_pool2_nhwc(&c.forward_nhwc(&x)?.relu()?)?;
+            x = max_pool2_nhwc(&crate::ops::relu(&c.forward_nhwc(&x)?)?)?;
         }
         let x = flatten_nchw(&x)?;
-        let mut x = self.l1.forward(&x)?.relu()?;
+        let mut x = crate::ops::relu(&self.l1.forward(&x)?)?;
         if let Some(m) = mask {
             x = x.mul(m)?;
         }
@@ -503,6 +516,65 @@ mod tests {
         check(&conv.bias, "conv.bias");
         check(&lin.weight, "lin.weight");
         check(&x, "input");
+    }
+
+    /// The hand-written im2col and pool kernels equal the composite-op versions, values
+    /// and gradients, on odd and sub-2 sizes.
+    #[test]
+    fn kernels_equal_composite_ops() {
+        let d = dev();
+        for (h, w, c, k, pad) in [
+            (5usize, 3usize, 2usize, 3usize, 1usize),
+            (4, 1, 3, 2, 1),
+            (1, 1, 2, 3, 1),
+            (7, 6, 4, 2, 1),
+        ] {
+            let mut p = Params::default();
+            let mut rng = init_rng(h as u64 * 31 + w as u64);
+            let conv = Conv::new(&mut p, "c", c, 5, k, pad, &mut rng, &d).unwrap();
+            let xs: Vec<f32> = (0..2 * h * w * c)
+                .map(|i| ((i as f32) * 0.61).sin())
+                .collect();
+            let x = Var::from_tensor(&Tensor::from_slice(&xs, (2, h, w, c), &d).unwrap()).unwrap();
+            let run = |fast: bool| {
+                let y = if fast {
+                    conv.forward_nhwc(x.as_tensor())
+                } else {
+                    conv.forward_nhwc_composite(x.as_tensor())
+                }
+                .unwrap();
+                let y = y.relu().unwrap();
+                let z = if fast {
+                    max_pool2_nhwc(&y)
+                } else {
+                    max_pool2_nhwc_composite(&y)
+                }
+                .unwrap();
+                let loss = (z.sqr().unwrap().sum_all().unwrap() * 0.5).unwrap();
+                let g = loss.backward().unwrap();
+                let flat = |t: &Tensor| t.flatten_all().unwrap().to_vec1::<f32>().unwrap();
+                (
+                    flat(&z),
+                    flat(g.get(x.as_tensor()).unwrap()),
+                    flat(g.get(conv.weight.as_tensor()).unwrap()),
+                    flat(g.get(conv.bias.as_tensor()).unwrap()),
+                )
+            };
+            let (a, b) = (run(true), run(false));
+            let close = |u: &[f32], v: &[f32], what: &str| {
+                assert_eq!(u.len(), v.len(), "{what}");
+                for (x, y) in u.iter().zip(v) {
+                    assert!(
+                        (x - y).abs() <= 1e-5 * (1.0 + y.abs()),
+                        "{what} ({h}x{w}x{c} k{k}): {x} vs {y}"
+                    );
+                }
+            };
+            close(&a.0, &b.0, "output");
+            close(&a.1, &b.1, "input grad");
+            close(&a.2, &b.2, "weight grad");
+            close(&a.3, &b.3, "bias grad");
+        }
     }
 
     #[test]

@@ -32,60 +32,69 @@ impl AdamConfig {
     }
 }
 
-/// Adam over a fixed parameter list.
+/// Adam over a fixed parameter list. The update runs on host vectors: one pass per
+/// parameter instead of a dozen tensor ops, each allocating.
 #[derive(Debug, Clone)]
 pub struct Adam {
     /// Settings.
     pub cfg: AdamConfig,
     /// Steps taken.
     pub t: u64,
-    /// First moments, one per parameter, same order.
-    pub m: Vec<Tensor>,
+    /// First moments, one per parameter (flattened), same order.
+    pub m: Vec<Vec<f32>>,
     /// Second moments.
-    pub v: Vec<Tensor>,
+    pub v: Vec<Vec<f32>>,
 }
 
 impl Adam {
     /// Zero moments for `params`.
     pub fn new(params: &Params, cfg: AdamConfig) -> Result<Self> {
-        let m = params
+        let m: Vec<Vec<f32>> = params
             .vars
             .iter()
-            .map(|(_, v)| v.zeros_like())
-            .collect::<Result<Vec<_>>>()?;
+            .map(|(_, v)| vec![0.0; v.elem_count()])
+            .collect();
         let v = m.clone();
         Ok(Self { cfg, t: 0, m, v })
     }
 
     /// One update from `grads`; returns the global gradient norm before clipping.
     pub fn step(&mut self, params: &Params, grads: &GradStore) -> Result<f64> {
+        let mut gs: Vec<Option<Vec<f32>>> = Vec::with_capacity(params.vars.len());
         let mut sq = 0.0f64;
-        let gs: Vec<Option<Tensor>> = params
-            .vars
-            .iter()
-            .map(|(_, v)| grads.get(v.as_tensor()).cloned())
-            .collect();
-        for g in gs.iter().flatten() {
-            sq += g.sqr()?.sum_all()?.to_scalar::<f32>()? as f64;
+        for (_, var) in &params.vars {
+            match grads.get(var.as_tensor()) {
+                Some(g) => {
+                    let g = g.flatten_all()?.to_vec1::<f32>()?;
+                    sq += g.iter().map(|&x| (x as f64) * (x as f64)).sum::<f64>();
+                    gs.push(Some(g));
+                }
+                None => gs.push(None),
+            }
         }
         let norm = sq.sqrt();
         let scale = match self.cfg.max_grad_norm {
-            Some(max) if norm > max => max / (norm + 1e-6),
+            Some(max) if norm > max => (max / (norm + 1e-6)) as f32,
             _ => 1.0,
         };
         self.t += 1;
-        let c = &self.cfg;
-        let bc1 = 1.0 - c.beta1.powi(self.t as i32);
-        let bc2 = 1.0 - c.beta2.powi(self.t as i32);
+        let c = self.cfg;
+        let bc1 = (1.0 - c.beta1.powi(self.t as i32)) as f32;
+        let bc2 = (1.0 - c.beta2.powi(self.t as i32)) as f32;
+        let (b1, b2, lr, eps) = (c.beta1 as f32, c.beta2 as f32, c.lr as f32, c.eps as f32);
         for (i, ((_, var), g)) in params.vars.iter().zip(gs).enumerate() {
             let Some(g) = g else { continue };
-            let g = if scale != 1.0 { (g * scale)? } else { g };
-            self.m[i] = ((&self.m[i] * c.beta1)? + (&g * (1.0 - c.beta1))?)?;
-            self.v[i] = ((&self.v[i] * c.beta2)? + (g.sqr()? * (1.0 - c.beta2))?)?;
-            let mhat = (&self.m[i] / bc1)?;
-            let vhat = (&self.v[i] / bc2)?;
-            let upd = (mhat / (vhat.sqrt()? + c.eps)?)?;
-            var.set(&(var.as_tensor() - (upd * c.lr)?)?)?;
+            let mut p = var.flatten_all()?.to_vec1::<f32>()?;
+            let (m, v) = (&mut self.m[i], &mut self.v[i]);
+            for k in 0..p.len() {
+                let gk = g[k] * scale;
+                m[k] = b1 * m[k] + (1.0 - b1) * gk;
+                v[k] = b2 * v[k] + (1.0 - b2) * gk * gk;
+                let mhat = m[k] / bc1;
+                let vhat = v[k] / bc2;
+                p[k] -= lr * mhat / (vhat.sqrt() + eps);
+            }
+            var.set(&Tensor::from_vec(p, var.shape(), var.device())?)?;
         }
         Ok(norm)
     }
