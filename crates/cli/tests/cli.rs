@@ -453,4 +453,76 @@ env = { horizon_s = 300.0 }
     ]);
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("already trained"));
+    // The same models and controllers in real SUMO.
+    let out = vclight(&[
+        "experiment",
+        "sumo-check",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let sumo = read(&dir.join("report-sumo.md"));
+    assert!(
+        sumo.contains("sumo backend") && sumo.contains("VCL-DQN"),
+        "{sumo}"
+    );
+    assert_eq!(read(&dir.join("sumo-eval/runs.csv")).lines().count(), 1 + 4);
+}
+
+#[test]
+fn experiment_transfer_tiny() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = tmp.path().join("t.toml");
+    std::fs::write(
+        &cfg,
+        r#"
+flow = 1200.0
+ranges = [300.0, 500.0]
+stochastic = true
+runs = 1
+duration_s = 300.0
+seed = 2
+
+[train]
+episodes = 2
+envs = 1
+checkpoint_every = 1
+env = { horizon_s = 300.0 }
+"#,
+    )
+    .unwrap();
+    let dir = tmp.path().join("tr");
+    let out = vclight(&[
+        "experiment",
+        "transfer",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report = read(&dir.join("report.md"));
+    assert!(
+        report.contains("PPO-300m at 500m")
+            && report.contains("PPO-500m")
+            && report.contains("fixed"),
+        "{report}"
+    );
+    for f in [
+        "plots/fig7_fig8_learning_curves.png",
+        "plots/fig9_transfer_queue.png",
+        "plots/fig10_stochastic_learning_curve.png",
+    ] {
+        assert!(dir.join(f).is_file(), "missing {f}");
+    }
 }

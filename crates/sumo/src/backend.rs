@@ -262,7 +262,10 @@ impl SumoBackend {
         c.arg("-c")
             .arg(&ex.config)
             .args(["--remote-port", &port.to_string()])
-            .args(["--seed", &scenario.seed.to_string()])
+            .args([
+                "--seed",
+                &crate::export::sumo_seed(scenario.seed).to_string(),
+            ])
             .args([
                 "--step-length",
                 "1",
@@ -282,18 +285,22 @@ impl SumoBackend {
             .spawn()
             .map_err(|e| failed(format!("cannot start {}: {e}", prog.display())))?;
         let addr = SocketAddr::from((Ipv4Addr::LOCALHOST, port));
-        let client = match Client::connect(addr, self.cfg.connect_timeout, self.cfg.io_timeout) {
-            Ok(c) => c,
-            Err(e) => {
-                let mut child = child;
-                let _ = child.kill();
-                let status = child.wait().map(|s| s.to_string()).unwrap_or_default();
-                let tail = std::fs::read_to_string(&log)
-                    .map(|s| crate::export::tail(&s))
-                    .unwrap_or_default();
-                return Err(failed(format!(
-                    "SUMO did not accept a TraCI connection ({status}): {e}; SUMO log: {tail}"
-                )));
+        let mut child = child;
+        let started = std::time::Instant::now();
+        let client = loop {
+            match Client::connect(addr, Duration::from_millis(200), self.cfg.io_timeout) {
+                Ok(c) => break c,
+                Err(e) => {
+                    let exited = child.try_wait().ok().flatten();
+                    if exited.is_some() || started.elapsed() > self.cfg.connect_timeout {
+                        let _ = child.kill();
+                        let status = child.wait().map(|s| s.to_string()).unwrap_or_default();
+                        let tail = std::fs::read_to_string(&log)
+                            .map(|s| crate::export::tail(&s))
+                            .unwrap_or_default();
+                        return Err(failed(format!("SUMO did not accept a TraCI connection ({status}): {e}; SUMO log: {tail}")));
+                    }
+                }
             }
         };
         self.run = Some(Running { child, client, log });

@@ -22,6 +22,12 @@ use vclight_core::testbed::{NodeKind, Testbed, CONTROLLED_NODE};
 /// The traffic-light id of node 9 in the SUMO network.
 pub const TLS_ID: &str = "9";
 
+/// SUMO's `--seed` is a 32-bit signed integer: vclight's 64-bit seeds are folded into
+/// `[0, 2³¹)` (deterministically, both halves mixed in).
+pub fn sumo_seed(seed: u64) -> u32 {
+    ((seed ^ (seed >> 32)) as u32) & 0x7fff_ffff
+}
+
 /// Paths of an exported scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Exported {
@@ -259,7 +265,7 @@ pub fn export_scenario(
     };
     let cfg = format!(
         "<configuration>\n    <input>\n        <net-file value=\"net.net.xml\"/>\n        <route-files value=\"routes.rou.xml\"/>\n{additional}    </input>\n    <time>\n        <begin value=\"0\"/>\n        <end value=\"{:.0}\"/>\n        <step-length value=\"1\"/>\n    </time>\n    <processing>\n        <time-to-teleport value=\"300\"/>\n    </processing>\n    <random_number>\n        <seed value=\"{}\"/>\n    </random_number>\n    <output>\n{tripinfo}    </output>\n    <report>\n        <no-step-log value=\"true\"/>\n        <no-warnings value=\"true\"/>\n    </report>\n</configuration>\n",
-        opts.end_s, opts.seed
+        opts.end_s, sumo_seed(opts.seed)
     );
     let config = dir.join("run.sumocfg");
     write(&config, &cfg)?;

@@ -121,7 +121,7 @@ impl CompareConfig {
 /// Arguments of `vclight experiment`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Which experiment: compare.
+    /// Which experiment: compare, transfer or sumo-check.
     name: String,
     /// A reduced budget that finishes in a few minutes.
     #[arg(long)]
@@ -160,10 +160,21 @@ fn slug(name: &str) -> String {
 
 /// Runs the command.
 pub fn run(a: Args) -> Result<()> {
-    if a.name != "compare" {
-        return Err(InputError(format!("unknown experiment {:?} (compare)", a.name)).into());
+    match a.name.as_str() {
+        "compare" => run_compare(&a, false),
+        "sumo-check" => run_compare(&a, true),
+        "transfer" => crate::cmd::transfer::run(&a.out, a.quick, a.config.as_deref(), &a.stage),
+        other => Err(InputError(format!(
+            "unknown experiment {other:?} (compare, transfer or sumo-check)"
+        ))
+        .into()),
     }
-    let cfg = match &a.config {
+}
+
+/// `compare`, or with `sumo` the `sumo-check`: the same evaluation of the same models and
+/// controllers on the SUMO backend, into `sumo-eval/` and `report-sumo.md`.
+fn run_compare(a: &Args, sumo: bool) -> Result<()> {
+    let mut cfg: CompareConfig = match &a.config {
         Some(p) => {
             let t = std::fs::read_to_string(p)
                 .map_err(|e| InputError(format!("{}: {e}", p.display())))?;
@@ -172,6 +183,9 @@ pub fn run(a: Args) -> Result<()> {
         None if a.quick => CompareConfig::quick(),
         None => CompareConfig::paper(),
     };
+    if sumo {
+        cfg.backend = "sumo".into();
+    }
     if !["train", "evaluate", "all"].contains(&a.stage.as_str()) {
         return Err(InputError(format!(
             "--stage must be train, evaluate or all, not {:?}",
@@ -186,7 +200,15 @@ pub fn run(a: Args) -> Result<()> {
     )?;
     let models_dir = a.models.clone().unwrap_or_else(|| a.out.join("models"));
     let t0 = std::time::Instant::now();
-    if a.models.is_none() && (a.stage == "train" || a.stage == "all") {
+    if sumo {
+        for m in &cfg.methods {
+            let dir = models_dir.join(slug(&m.name));
+            vclight_rl::checkpoint::load(&dir.join("checkpoint")).map_err(|e| {
+                InputError(format!("sumo-check evaluates trained models; {}: {e} (run `experiment compare --stage train` first)", m.name))
+            })?;
+        }
+    }
+    if !sumo && a.models.is_none() && (a.stage == "train" || a.stage == "all") {
         for m in &cfg.methods {
             let dir = models_dir.join(slug(&m.name));
             let mut tc = cfg.train.clone();
@@ -243,7 +265,7 @@ pub fn run(a: Args) -> Result<()> {
             ..cfg.train.env
         },
     };
-    let eval_dir = a.out.join("eval");
+    let eval_dir = a.out.join(if sumo { "sumo-eval" } else { "eval" });
     let workers = a
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
@@ -253,7 +275,12 @@ pub fn run(a: Args) -> Result<()> {
         move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend(&backend_name, &sumo_dir) };
     eval::evaluate(&ec, &eval_dir, a.shard, workers, &factory, &backend)?;
     if a.shard.is_none() {
-        report(&a.out, &cfg, &eval_dir)?;
+        report(
+            &a.out,
+            &cfg,
+            &eval_dir,
+            if sumo { "report-sumo.md" } else { "report.md" },
+        )?;
     }
     eprintln!(
         "compare finished in {:.1} s; report in {}",
@@ -265,15 +292,15 @@ pub fn run(a: Args) -> Result<()> {
 
 /// Writes `report.md` (per flow: the winner of each headline metric and by how much)
 /// and copies the headline plots under the paper's figure names.
-pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path) -> Result<()> {
+pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> Result<()> {
     let results = eval::read_results(&[eval_dir.to_path_buf()])?;
     let mut order: Vec<String> = cfg.classical.clone();
     order.extend(cfg.methods.iter().map(|m| m.name.clone()));
     let summary = eval::summarise(&order, &results);
     let mut md = String::from("# Comparison of signal controllers\n\n");
     md.push_str(&format!(
-        "Testbed of the paper, native backend; {} flows × {} runs × {} s ({} s warm-up); learned methods trained for {} episodes. Mean ± std over runs.\n\n",
-        cfg.flows.len(), cfg.runs, cfg.duration_s, cfg.warmup_s, cfg.train.episodes
+        "Testbed of the paper, {} backend; {} flows × {} runs × {} s ({} s warm-up); learned methods trained for {} episodes. Mean ± std over runs.\n\n",
+        cfg.backend, cfg.flows.len(), cfg.runs, cfg.duration_s, cfg.warmup_s, cfg.train.episodes
     ));
     for (k, title) in [
         (0usize, "Cumulative queue (veh·s)"),
@@ -340,8 +367,12 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path) -> Result<()> {
         "All metrics: `eval/summary.csv`, every run: `eval/runs.csv` (columns {}).\n",
         Metrics::NAMES.join(", ")
     ));
-    eval::write_atomic(&out.join("report.md"), md.as_bytes())?;
-    let plots = out.join("plots");
+    eval::write_atomic(&out.join(file), md.as_bytes())?;
+    let plots = out.join(if file == "report.md" {
+        "plots".to_string()
+    } else {
+        format!("plots-{}", cfg.backend)
+    });
     std::fs::create_dir_all(&plots)?;
     for (src, dst) in [
         ("cumulative_queue_veh_s", "fig4_cumulative_queue"),

@@ -8,3 +8,4 @@ pub mod export;
 pub mod partition;
 pub mod simulate;
 pub mod train;
+pub mod transfer;

@@ -1,0 +1,234 @@
+//! `vclight experiment transfer`: the paper's cross-range study (§5).
+//!
+//! Trains VCL-PPO at 300 m and at 500 m (n = 10, fixed 1600 veh/h), runs at 500 m the
+//! 300 m-trained model unchanged (the partition is recomputed for 500 m with its n and
+//! l1), the 500 m-trained model and fixed-time control, at 1600 veh/h for 1800 s; also
+//! trains under the paper's stochastic demand (400·U{3..5} for 30 episodes, then
+//! 400·U{2..7}). Outputs: the learning curves (Figs. 7, 8, 10), the comparison table and
+//! plot (Fig. 9), `report.md`.
+
+use crate::cmd::evaluate::{factory, make_backend};
+use crate::eval::{self, BackendBox, EvalConfig, Job};
+use crate::train::{read_curve, train, DemandSchedule, TrainConfig};
+use crate::{plot, InputError};
+use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use vclight_core::env::EnvConfig;
+
+/// The transfer experiment (saved as `transfer.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransferConfig {
+    /// Training settings (range and demand set per model).
+    pub train: TrainConfig,
+    /// Training flow of the two range models (veh/h).
+    pub flow: f64,
+    /// The ranges trained at (m); the last is also the deployment range.
+    pub ranges: Vec<f64>,
+    /// Also train the stochastic-demand model.
+    pub stochastic: bool,
+    /// Evaluation runs.
+    pub runs: usize,
+    /// Evaluation length (s).
+    pub duration_s: f64,
+    /// Evaluation base seed.
+    pub seed: u64,
+}
+
+impl TransferConfig {
+    /// The paper's settings.
+    pub fn paper() -> Self {
+        Self {
+            train: TrainConfig::default(),
+            flow: 1600.0,
+            ranges: vec![300.0, 500.0],
+            stochastic: true,
+            runs: 10,
+            duration_s: 1800.0,
+            seed: 0,
+        }
+    }
+
+    /// A few minutes' budget.
+    pub fn quick() -> Self {
+        let mut c = Self::paper();
+        c.train.episodes = 100;
+        c.train.checkpoint_every = 25;
+        c.runs = 3;
+        c
+    }
+}
+
+fn model_name(range: f64) -> String {
+    format!("PPO-{range:.0}m")
+}
+
+/// Runs the experiment.
+pub fn run(out: &Path, quick: bool, config: Option<&Path>, stage: &str) -> Result<()> {
+    let cfg = match config {
+        Some(p) => {
+            let t = std::fs::read_to_string(p)
+                .map_err(|e| InputError(format!("{}: {e}", p.display())))?;
+            toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?
+        }
+        None if quick => TransferConfig::quick(),
+        None => TransferConfig::paper(),
+    };
+    anyhow::ensure!(
+        !cfg.ranges.is_empty(),
+        InputError("ranges must not be empty".into())
+    );
+    std::fs::create_dir_all(out)?;
+    eval::write_atomic(
+        &out.join("transfer.toml"),
+        toml::to_string_pretty(&cfg)?.as_bytes(),
+    )?;
+    let deploy = *cfg.ranges.last().expect("a range");
+    let mut models: Vec<(String, TrainConfig)> = Vec::new();
+    for &r in &cfg.ranges {
+        let mut tc = cfg.train.clone();
+        tc.algo = vclight_rl::checkpoint::Algo::Ppo;
+        tc.env.range_m = r;
+        tc.demand = DemandSchedule::Fixed { flow: cfg.flow };
+        models.push((model_name(r), tc));
+    }
+    if cfg.stochastic {
+        let mut tc = cfg.train.clone();
+        tc.env.range_m = deploy;
+        tc.demand = DemandSchedule::Stochastic;
+        models.push(("PPO-stochastic".into(), tc));
+    }
+    if stage == "train" || stage == "all" {
+        for (name, tc) in &models {
+            let dir = out.join("models").join(name.to_lowercase());
+            let done = vclight_rl::checkpoint::load(&dir.join("checkpoint"))
+                .map(|(_, m)| m.episode)
+                .unwrap_or(0);
+            if done >= tc.episodes {
+                eprintln!("{name}: already trained ({done} episodes)");
+                continue;
+            }
+            eprintln!("training {name} ({} episodes)", tc.episodes);
+            train(
+                tc,
+                &dir,
+                done > 0,
+                &|_| Ok(vclight_sim::NativeBackend::default()),
+                false,
+            )
+            .with_context(|| format!("training {name}"))?;
+        }
+    }
+    if stage == "train" {
+        return Ok(());
+    }
+    // Learning curves: per range (Figs. 7–8) and under stochastic demand (Fig. 10).
+    let ma = |name: &str| -> Result<plot::Series> {
+        let rows = read_curve(
+            &out.join("models")
+                .join(name.to_lowercase())
+                .join("learning_curve.csv"),
+        )?;
+        let pts = (0..rows.len())
+            .map(|i| {
+                let s = &rows[i.saturating_sub(24)..=i];
+                (
+                    i as f64,
+                    s.iter().map(|r| r.reward_mean).sum::<f64>() / s.len() as f64,
+                    0.0,
+                )
+            })
+            .collect();
+        Ok((format!("{name} (moving average 25)"), pts))
+    };
+    let ranges: Vec<plot::Series> = cfg
+        .ranges
+        .iter()
+        .map(|&r| ma(&model_name(r)))
+        .collect::<Result<_>>()?;
+    plot::lines(
+        &out.join("plots/fig7_fig8_learning_curves.png"),
+        "learning curves by detection range",
+        "episode",
+        "mean reward per decision",
+        &ranges,
+        false,
+    )?;
+    if cfg.stochastic {
+        plot::lines(
+            &out.join("plots/fig10_stochastic_learning_curve.png"),
+            "learning curve under stochastic demand",
+            "episode",
+            "mean reward per decision",
+            &[ma("PPO-stochastic")?],
+            false,
+        )?;
+    }
+    // Deployment at the last range: every range model unchanged, and fixed time.
+    let mut controllers = vec!["fixed".to_string()];
+    for &r in &cfg.ranges {
+        let label = if r == deploy {
+            model_name(r)
+        } else {
+            format!("{} at {deploy:.0}m", model_name(r))
+        };
+        controllers.push(format!(
+            "model:{label}={}",
+            out.join("models")
+                .join(model_name(r).to_lowercase())
+                .display()
+        ));
+    }
+    let ec = EvalConfig {
+        controllers,
+        flows: vec![cfg.flow],
+        runs: cfg.runs,
+        seed: cfg.seed,
+        backend: "native".into(),
+        heavy_share: 0.1,
+        env: EnvConfig {
+            range_m: deploy,
+            horizon_s: cfg.duration_s,
+            warmup_s: 0.0,
+            ..cfg.train.env
+        },
+    };
+    let eval_dir = out.join("eval");
+    let sumo_dir = out.join("sumo-runs");
+    let backend =
+        move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend("native", &sumo_dir) };
+    let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
+    eval::evaluate(&ec, &eval_dir, None, workers, &factory, &backend)?;
+    let results = eval::read_results(&[eval_dir.clone()])?;
+    let order: Vec<String> = ec
+        .controllers
+        .iter()
+        .map(|c| eval::display_name(c))
+        .collect();
+    let summary = eval::summarise(&order, &results);
+    let mut md = format!(
+        "# Transfer across detection ranges\n\nTrained at {:?} m ({} episodes each, {} veh/h); all run at {deploy:.0} m, {} veh/h, {} s, {} runs. Mean ± std.\n\n| controller | cumulative queue (veh·s) | cumulative waiting (s) | mean waiting / veh (s) | throughput |\n|---|---|---|---|---|\n",
+        cfg.ranges, cfg.train.episodes, cfg.flow, cfg.flow, cfg.duration_s, cfg.runs
+    );
+    let mut bars = Vec::new();
+    for (i, (c, _, st)) in summary.iter().enumerate() {
+        md.push_str(&format!(
+            "| {c} | {:.0} ± {:.0} | {:.0} ± {:.0} | {:.1} ± {:.1} | {:.0} ± {:.0} |\n",
+            st[0].0, st[0].1, st[1].0, st[1].1, st[2].0, st[2].1, st[4].0, st[4].1
+        ));
+        bars.push((c.clone(), vec![(i as f64, st[0].0, st[0].1)]));
+    }
+    md.push_str("\nPlots: `plots/fig7_fig8_learning_curves.png`, `plots/fig9_transfer_queue.png` (x: controller index in the table), `plots/fig10_stochastic_learning_curve.png`.\n");
+    plot::lines(
+        &out.join("plots/fig9_transfer_queue.png"),
+        "cumulative queue at the deployment range",
+        "controller (table order)",
+        "cumulative queue (veh·s)",
+        &bars,
+        true,
+    )?;
+    eval::write_atomic(&out.join("report.md"), md.as_bytes())?;
+    eprintln!("transfer report in {}", out.join("report.md").display());
+    Ok(())
+}
