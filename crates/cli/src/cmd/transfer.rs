@@ -200,7 +200,7 @@ pub fn run(out: &Path, quick: bool, config: Option<&Path>, stage: &str) -> Resul
         move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend("native", &sumo_dir) };
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
     eval::evaluate(&ec, &eval_dir, None, workers, &factory, &backend)?;
-    let results = eval::read_results(&[eval_dir.clone()])?;
+    let results = eval::read_results(std::slice::from_ref(&eval_dir))?;
     let order: Vec<String> = ec
         .controllers
         .iter()
