@@ -40,8 +40,12 @@ enum Command {
     Merge(cmd::evaluate::MergeArgs),
     /// Train a DQN or PPO signal controller.
     Train(cmd::train::Args),
-    /// The paper's experiments in one command each (compare).
+    /// The paper's experiments in one command each (compare, transfer, sumo-check).
     Experiment(cmd::experiment::Args),
+    /// Serve a trained model's decisions over HTTP/JSON.
+    Serve(cmd::serve::ServeArgs),
+    /// One decision (or a stream of them) for raw sensor frames.
+    Decide(cmd::serve::DecideArgs),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -93,6 +97,8 @@ fn main() -> ExitCode {
         Command::Merge(a) => cmd::evaluate::merge(a),
         Command::Train(a) => cmd::train::run(a),
         Command::Experiment(a) => cmd::experiment::run(a),
+        Command::Serve(a) => cmd::serve::serve(a),
+        Command::Decide(a) => cmd::serve::decide(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -190,6 +190,12 @@ impl PpoAgent {
         Ok((probs, values))
     }
 
+    /// Action probabilities only (the actor; what acting greedily needs).
+    pub fn probs(&self, states: &[f32]) -> Result<Vec<Vec<f32>>> {
+        let x = self.input(states)?;
+        candle_nn::ops::softmax(&self.actor.forward(&x)?, D::Minus1)?.to_vec2::<f32>()
+    }
+
     /// Samples an action from `probs` with `rng`; returns it and its log-probability.
     pub fn sample(probs: &[f32], rng: &mut ChaCha8Rng) -> (u32, f32) {
         let u: f32 = rng.random();

@@ -18,6 +18,9 @@ pub struct Args {
     /// Also run bare `sumo` on the same scenario, when SUMO is installed.
     #[arg(long)]
     sumo: bool,
+    /// Model folder for `bench deploy` (default: a freshly initialised VCL-PPO).
+    #[arg(long)]
+    model: Option<std::path::PathBuf>,
 }
 
 /// Runs the command.
@@ -26,9 +29,10 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         "sim" => {}
         "sumo" => return bench_sumo(&a),
         "rl" => return bench_rl(&a),
+        "deploy" => return bench_deploy(&a),
         other => {
             return Err(crate::InputError(format!(
-                "unknown bench target {other:?} (sim, sumo or rl)"
+                "unknown bench target {other:?} (sim, sumo, rl or deploy)"
             ))
             .into())
         }
@@ -249,6 +253,93 @@ fn bench_rl(a: &Args) -> anyhow::Result<()> {
     println!(
         "  dqn_train_b64 (online fwd+bwd, target fwd, Adam): {:.2} ms",
         dqn_step
+    );
+    Ok(())
+}
+
+/// In-process decision latency: frame JSON parse + validation + state + forward + guard
+/// + answer JSON, over frames taken from a native simulation at 2000 veh/h.
+fn bench_deploy(a: &Args) -> anyhow::Result<()> {
+    use vclight_core::backend::Backend;
+    let tmp;
+    let dir = match &a.model {
+        Some(d) => d.clone(),
+        None => {
+            tmp = std::env::temp_dir().join(format!("vclight-bench-model-{}", std::process::id()));
+            let cfg = crate::train::TrainConfig {
+                episodes: 1,
+                envs: 1,
+                env: vclight_core::env::EnvConfig {
+                    horizon_s: 60.0,
+                    ..Default::default()
+                },
+                ..Default::default()
+            };
+            crate::train::train(
+                &cfg,
+                &tmp,
+                false,
+                &|_| Ok(vclight_sim::NativeBackend::default()),
+                true,
+            )?;
+            tmp.clone()
+        }
+    };
+    let mut d = vclight_deploy::Decider::load(&dir, vclight_deploy::DeployConfig::default())?;
+    let sc = crate::cmd::simulate::scenario(2000.0, 1800.0, 3, 0.1)?;
+    let mut b = vclight_sim::NativeBackend::default();
+    b.load(&sc)?;
+    let mut frames = Vec::new();
+    for k in 0..1800 {
+        let o = b.step()?;
+        if k % 3 == 0 && k > 300 {
+            let lanes: Vec<serde_json::Value> = (0..12)
+                .map(|row| {
+                    let l = vclight_core::junction::controlled_lane(row);
+                    let (m, i) = match l.sumo_index { 3 => ("left", 0), 2 => ("through", 0), _ => ("through", 1) };
+                    let v: Vec<serde_json::Value> = o.incoming[l.index()].iter().map(|v| serde_json::json!({"distance_m": v.distance_m, "speed_mps": v.speed_mps, "length_m": v.length_m})).collect();
+                    serde_json::json!({"approach": l.approach.name(), "movement": m, "index": i, "vehicles": v})
+                })
+                .collect();
+            // A new intersection id per frame: every frame is a full model decision.
+            frames.push(serde_json::json!({"intersection": format!("b{k}"), "time_s": k as f64, "detection_range_m": 350.0, "lanes": lanes}).to_string());
+        }
+    }
+    let mut lat = Vec::with_capacity(frames.len() * 4);
+    for pass in 0..4 {
+        for f in &frames {
+            // A fresh intersection each time, so that every answer is a model decision.
+            let f = f.replacen(
+                "\"intersection\":\"b",
+                &format!("\"intersection\":\"p{pass}b"),
+                1,
+            );
+            let t = Instant::now();
+            let frame: vclight_deploy::Frame = serde_json::from_str(&f)?;
+            let out = d.decide(&frame)?;
+            anyhow::ensure!(out.mode == "model", "bench frames must be model decisions");
+            let s = serde_json::to_string(&out)?;
+            std::hint::black_box(s);
+            lat.push(t.elapsed().as_secs_f64() * 1e6);
+        }
+    }
+    lat.sort_by(f64::total_cmp);
+    let p = |q: f64| lat[((lat.len() as f64 - 1.0) * q) as usize];
+    let vehicles: usize = frames
+        .iter()
+        .map(|f| f.matches("distance_m").count())
+        .sum::<usize>()
+        / frames.len();
+    println!(
+        "decision latency in-process ({} decisions, {vehicles} vehicles per frame on average):",
+        lat.len()
+    );
+    println!(
+        "  p50 {:.0} µs  p99 {:.0} µs  max {:.0} µs  ({:.0} decisions/s on one thread)",
+        p(0.5),
+        p(0.99),
+        p(1.0),
+        1e6 / (lat.iter().sum::<f64>() / lat.len() as f64)
     );
     Ok(())
 }
