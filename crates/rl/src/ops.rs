@@ -39,21 +39,19 @@ impl Im2Col {
     }
 }
 
-impl CustomOp1 for Im2Col {
-    fn name(&self) -> &'static str {
-        "vclight-im2col"
-    }
-
-    fn cpu_fwd(&self, s: &CpuStorage, l: &Layout) -> Result<(CpuStorage, Shape)> {
-        let x = contiguous(s, l)?;
-        let (b, h, w, c, ho, wo) = self.dims(l)?;
+impl Im2Col {
+    /// Calls `f(row, column offset, input offset)` for every in-bounds window position:
+    /// the `c` values at `input offset` belong at `row · cols + column offset`.
+    fn visit(
+        &self,
+        (b, h, w, c, ho, wo): (usize, usize, usize, usize, usize, usize),
+        mut f: impl FnMut(usize, usize, usize),
+    ) {
         let (k, pad) = (self.k, self.pad as isize);
-        let cols = k * k * c + 1;
-        let mut out = vec![0.0f32; b * ho * wo * cols];
         for bi in 0..b {
             for oy in 0..ho {
                 for ox in 0..wo {
-                    let row = ((bi * ho + oy) * wo + ox) * cols;
+                    let row = (bi * ho + oy) * wo + ox;
                     for ky in 0..k {
                         let iy = oy as isize + ky as isize - pad;
                         if iy < 0 || iy >= h as isize {
@@ -64,14 +62,35 @@ impl CustomOp1 for Im2Col {
                             if ix < 0 || ix >= w as isize {
                                 continue;
                             }
-                            let src = ((bi * h + iy as usize) * w + ix as usize) * c;
-                            let dst = row + (ky * k + kx) * c;
-                            out[dst..dst + c].copy_from_slice(&x[src..src + c]);
+                            f(
+                                row,
+                                (ky * k + kx) * c,
+                                ((bi * h + iy as usize) * w + ix as usize) * c,
+                            );
                         }
                     }
-                    out[row + cols - 1] = 1.0;
                 }
             }
+        }
+    }
+}
+
+impl CustomOp1 for Im2Col {
+    fn name(&self) -> &'static str {
+        "vclight-im2col"
+    }
+
+    fn cpu_fwd(&self, s: &CpuStorage, l: &Layout) -> Result<(CpuStorage, Shape)> {
+        let x = contiguous(s, l)?;
+        let dims @ (b, _, _, c, ho, wo) = self.dims(l)?;
+        let cols = self.k * self.k * c + 1;
+        let mut out = vec![0.0f32; b * ho * wo * cols];
+        self.visit(dims, |row, col, src| {
+            let dst = row * cols + col;
+            out[dst..dst + c].copy_from_slice(&x[src..src + c]);
+        });
+        for row in 0..b * ho * wo {
+            out[row * cols + cols - 1] = 1.0;
         }
         Ok((CpuStorage::F32(out), Shape::from((b * ho * wo, cols))))
     }
@@ -100,34 +119,15 @@ impl CustomOp2 for Col2Im {
         l2: &Layout,
     ) -> Result<(CpuStorage, Shape)> {
         let g = contiguous(s2, l2)?;
-        let (b, h, w, c, ho, wo) = self.op.dims(l1)?;
-        let (k, pad) = (self.op.k, self.op.pad as isize);
-        let cols = k * k * c + 1;
+        let dims @ (b, h, w, c, _, _) = self.op.dims(l1)?;
+        let cols = self.op.k * self.op.k * c + 1;
         let mut out = vec![0.0f32; b * h * w * c];
-        for bi in 0..b {
-            for oy in 0..ho {
-                for ox in 0..wo {
-                    let row = ((bi * ho + oy) * wo + ox) * cols;
-                    for ky in 0..k {
-                        let iy = oy as isize + ky as isize - pad;
-                        if iy < 0 || iy >= h as isize {
-                            continue;
-                        }
-                        for kx in 0..k {
-                            let ix = ox as isize + kx as isize - pad;
-                            if ix < 0 || ix >= w as isize {
-                                continue;
-                            }
-                            let dst = ((bi * h + iy as usize) * w + ix as usize) * c;
-                            let src = row + (ky * k + kx) * c;
-                            for (o, gv) in out[dst..dst + c].iter_mut().zip(&g[src..src + c]) {
-                                *o += gv;
-                            }
-                        }
-                    }
-                }
+        self.op.visit(dims, |row, col, dst| {
+            let src = row * cols + col;
+            for (o, gv) in out[dst..dst + c].iter_mut().zip(&g[src..src + c]) {
+                *o += gv;
             }
-        }
+        });
         Ok((CpuStorage::F32(out), l1.shape().clone()))
     }
 }
