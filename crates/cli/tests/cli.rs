@@ -526,3 +526,47 @@ env = { horizon_s = 300.0 }
         assert!(dir.join(f).is_file(), "missing {f}");
     }
 }
+
+#[test]
+fn evaluate_with_sensor_noise_changes_what_controllers_see() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = |noise: Option<&str>, name: &str| {
+        let dir = tmp.path().join(name);
+        let mut args = vec![
+            "evaluate",
+            "--controller",
+            "sotl",
+            "--flows",
+            "1500",
+            "--runs",
+            "1",
+            "--duration",
+            "900",
+            "--warmup",
+            "300",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        if let Some(n) = noise {
+            args.extend(["--sensor-noise", n]);
+        }
+        let out = vclight(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        read(&dir.join("runs.csv"))
+    };
+    let exact = run(None, "exact");
+    assert_eq!(exact, run(Some("position=0,speed=0,miss=0"), "zero"));
+    assert_ne!(exact, run(Some("position=3,speed=1,miss=0.5"), "noisy"));
+    let out = vclight(&[
+        "evaluate",
+        "--sensor-noise",
+        "miss=2",
+        "--out",
+        "/tmp/never",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -22,6 +22,8 @@ use crate::metrics::MetricsAccumulator;
 use crate::partition::{Partition, PartitionSpec};
 use crate::reward::{reward, RewardConfig, RewardInputs};
 use crate::state::{encode_lane, Detection, StateTensor};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 /// Environment settings (saved beside every model and result).
@@ -42,6 +44,59 @@ pub struct EnvConfig {
     pub guard: GuardConfig,
     /// The reward's constants.
     pub reward: RewardConfig,
+    /// Degradation of the detections controllers see (none by default).
+    pub sensor_noise: SensorNoise,
+}
+
+/// How a real sensor degrades detections (applied to what controllers see in
+/// [`Env::view`]: the detections and the queue counts of the 12 controlled lanes, which
+/// come from the same sensor; the RL state of training, the reward, the metrics and the
+/// right-turn and exit-lane counts are not affected).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SensorNoise {
+    /// Standard deviation of the distance error (m).
+    pub position_sigma_m: f64,
+    /// Standard deviation of the speed error (m/s).
+    pub speed_sigma_mps: f64,
+    /// Probability that a vehicle is missed in a frame.
+    pub miss_prob: f64,
+}
+
+impl SensorNoise {
+    /// Whether it changes anything.
+    pub fn is_none(&self) -> bool {
+        self.position_sigma_m == 0.0 && self.speed_sigma_mps == 0.0 && self.miss_prob == 0.0
+    }
+
+    /// Parses `position=σ,speed=σ,miss=p` (any subset).
+    pub fn parse(s: &str) -> Result<Self, String> {
+        let mut n = SensorNoise::default();
+        for part in s.split(',').filter(|p| !p.trim().is_empty()) {
+            let (k, v) = part
+                .split_once('=')
+                .ok_or_else(|| format!("{part:?} is not key=value"))?;
+            let x: f64 = v
+                .trim()
+                .parse()
+                .map_err(|_| format!("{k}: {v:?} is not a number"))?;
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!("{k} must be non-negative, got {x}"));
+            }
+            match k.trim() {
+                "position" => n.position_sigma_m = x,
+                "speed" => n.speed_sigma_mps = x,
+                "miss" if x <= 1.0 => n.miss_prob = x,
+                "miss" => return Err(format!("miss is a probability, got {x}")),
+                other => {
+                    return Err(format!(
+                        "unknown sensor-noise key {other:?} (position, speed, miss)"
+                    ))
+                }
+            }
+        }
+        Ok(n)
+    }
 }
 
 impl Default for EnvConfig {
@@ -54,6 +109,7 @@ impl Default for EnvConfig {
             warmup_s: 0.0,
             guard: GuardConfig::default(),
             reward: RewardConfig::default(),
+            sensor_noise: SensorNoise::default(),
         }
     }
 }
@@ -157,6 +213,7 @@ pub struct Env<B: Backend> {
     seen: Vec<u32>,
     fuel_ml: f64,
     crossing_m: f64,
+    noise_rng: ChaCha8Rng,
 }
 
 impl<B: Backend> Env<B> {
@@ -175,6 +232,7 @@ impl<B: Backend> Env<B> {
             seen: Vec::new(),
             fuel_ml: 0.0,
             crossing_m: 21.0,
+            noise_rng: ChaCha8Rng::seed_from_u64(0),
         })
     }
 
@@ -250,8 +308,36 @@ impl<B: Backend> Env<B> {
         t
     }
 
-    /// What a deployed controller could see now.
-    pub fn view(&self) -> ControllerView {
+    /// What a deployed controller could see now (detections degraded by the configured
+    /// sensor noise, drawn from a stream seeded by the scenario).
+    pub fn view(&mut self) -> ControllerView {
+        let mut v = self.exact_view();
+        let n = self.cfg.sensor_noise;
+        if !n.is_none() {
+            let rng = &mut self.noise_rng;
+            for lane in &mut v.lanes {
+                lane.retain(|_| !(n.miss_prob > 0.0 && rng.random::<f64>() < n.miss_prob));
+                for d in lane.iter_mut() {
+                    d.distance_m = (d.distance_m + n.position_sigma_m * normal(rng)).max(0.0);
+                    d.speed_mps = (d.speed_mps + n.speed_sigma_mps * normal(rng)).max(0.0);
+                }
+                lane.retain(|d| d.distance_m < v.range_m);
+                lane.sort_by(|a, b| a.distance_m.total_cmp(&b.distance_m));
+            }
+            // The queues of the controlled lanes come from the same sensor.
+            for (row, lane) in v.lanes.iter().enumerate() {
+                let k = controlled_lane(row).index();
+                v.halting[k] = lane
+                    .iter()
+                    .filter(|d| d.speed_mps < crate::backend::HALTING_SPEED_MPS)
+                    .count() as u32;
+            }
+        }
+        v
+    }
+
+    /// The view without sensor noise.
+    pub fn exact_view(&self) -> ControllerView {
         let o = self.backend.observation();
         let range = self.cfg.range_m;
         let lanes = (0..N_CONTROLLED_LANES)
@@ -385,6 +471,13 @@ impl<B: Backend> Env<B> {
             end_s: t1,
         });
     }
+}
+
+/// A standard normal draw (Box–Muller).
+fn normal(rng: &mut ChaCha8Rng) -> f64 {
+    let u1: f64 = 1.0 - rng.random::<f64>();
+    let u2: f64 = rng.random();
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
 }
 
 /// The reward's inputs from the last observation of an interval, the fuel burnt on the

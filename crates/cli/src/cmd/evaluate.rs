@@ -51,6 +51,10 @@ pub struct Args {
     /// Heavy-vehicle share of the demand.
     #[arg(long, default_value_t = 0.1)]
     heavy_share: f64,
+    /// Degrade what controllers see like a real sensor: `position=σ,speed=σ,miss=p`
+    /// (distance and speed errors in m and m/s, probability of missing a vehicle).
+    #[arg(long)]
+    sensor_noise: Option<String>,
     /// Output folder.
     #[arg(long, default_value = "runs/evaluate")]
     out: PathBuf,
@@ -97,6 +101,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         warmup_s: a.warmup,
         ..EnvConfig::default()
     };
+    let mut env = env;
+    if let Some(n) = &a.sensor_noise {
+        env.sensor_noise = vclight_core::env::SensorNoise::parse(n)
+            .map_err(|e| InputError(format!("--sensor-noise: {e}")))?;
+    }
     env.validate().map_err(|e| InputError(e.to_string()))?;
     let mut controllers: Vec<String> = if a.models_only {
         Vec::new()
