@@ -156,8 +156,6 @@ async fn arbitrary_frames_never_crash_or_5xx() {
         Decider::load(tmp.path(), DeployConfig::default()).unwrap(),
     );
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(99);
-    let tb = Testbed::paper();
-    let _ = tb;
     let base = {
         let mut o = vclight_core::backend::Observation::empty();
         o.incoming[1].push(vclight_core::backend::VehicleObs {

@@ -1022,17 +1022,12 @@ impl Engine {
         let mut i = 0;
         while i < self.teleporting.len() {
             let v = self.teleporting[i];
-            if self.try_place(v, t_new) {
+            if self.place_at_start(v, false) {
                 self.teleporting.swap_remove(i);
             } else {
                 i += 1;
             }
         }
-    }
-
-    /// Places a teleporting vehicle at the start of its current route edge.
-    fn try_place(&mut self, v: u32, _t_new: f64) -> bool {
-        self.place_at_start(v, false)
     }
 
     /// Phase 4: trips whose departure time has come enter their source edge, in order,

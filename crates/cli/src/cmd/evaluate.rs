@@ -135,7 +135,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let sumo_dir = a.out.join("sumo-runs");
     let backend = move |_: &Job| -> anyhow::Result<Box<dyn BackendBox>> {
-        make_backend(&cfg_backend(&a.backend), &sumo_dir)
+        make_backend(&a.backend, &sumo_dir)
     };
     let t = std::time::Instant::now();
     eval::evaluate(&cfg, &a.out, a.shard, workers, &factory, &backend)?;
@@ -160,10 +160,6 @@ pub fn factory(
         )?)),
         None => eval::classical_factory(name, sc),
     }
-}
-
-fn cfg_backend(name: &str) -> String {
-    name.to_string()
 }
 
 /// A fresh backend of the given name.
