@@ -46,6 +46,8 @@ enum Command {
     Serve(cmd::serve::ServeArgs),
     /// One decision (or a stream of them) for raw sensor frames.
     Decide(cmd::serve::DecideArgs),
+    /// A trained model driving node 9 in a live SUMO (or the native simulator).
+    Control(cmd::serve::ControlArgs),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -99,6 +101,7 @@ fn main() -> ExitCode {
         Command::Experiment(a) => cmd::experiment::run(a),
         Command::Serve(a) => cmd::serve::serve(a),
         Command::Decide(a) => cmd::serve::decide(a),
+        Command::Control(a) => cmd::serve::control(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -570,3 +570,51 @@ fn evaluate_with_sensor_noise_changes_what_controllers_see() {
     ]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn control_drives_live_sumo_and_native_through_the_frame_path() {
+    let tmp = tempfile::tempdir().unwrap();
+    let m = tmp.path().join("m");
+    let out = vclight(&[
+        "train",
+        "--episodes",
+        "1",
+        "--horizon",
+        "300",
+        "--envs",
+        "1",
+        "--quiet",
+        "--out",
+        m.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for backend in ["native", "sumo"] {
+        let out = vclight(&[
+            "control",
+            "--model",
+            m.to_str().unwrap(),
+            "--backend",
+            backend,
+            "--flow",
+            "1200",
+            "--duration",
+            "300",
+            "--range",
+            "300",
+        ]);
+        assert!(
+            out.status.success(),
+            "{backend}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            text.contains(&format!("on {backend}")) && text.contains("decisions"),
+            "{text}"
+        );
+    }
+}

@@ -47,6 +47,55 @@ fn bad(field: impl Into<String>, message: impl Into<String>) -> DeployError {
     }
 }
 
+impl Frame {
+    /// A frame from a simulator's observation of node 9: the vehicles within `range`
+    /// on each controlled lane (what a radar-video sensor of that range would report).
+    pub fn from_observation(
+        o: &vclight_core::backend::Observation,
+        intersection: &str,
+        time_s: f64,
+        range: f64,
+    ) -> Self {
+        let lanes = (0..N_CONTROLLED_LANES)
+            .map(|row| {
+                let l = vclight_core::junction::controlled_lane(row);
+                let (movement, index) = match l.sumo_index {
+                    3 => ("left", 0),
+                    2 => ("through", 0),
+                    _ => ("through", 1),
+                };
+                let vehicles = o
+                    .incoming
+                    .get(l.index())
+                    .map(|vs| {
+                        vs.iter()
+                            .filter(|v| v.distance_m < range)
+                            .map(|v| VehicleIn {
+                                distance_m: v.distance_m,
+                                speed_mps: v.speed_mps,
+                                length_m: v.length_m,
+                            })
+                            .collect()
+                    })
+                    .unwrap_or_default();
+                LaneIn {
+                    approach: l.approach.name().to_string(),
+                    movement: movement.to_string(),
+                    index,
+                    detection_range_m: None,
+                    vehicles,
+                }
+            })
+            .collect();
+        Frame {
+            intersection: intersection.to_string(),
+            time_s,
+            detection_range_m: Some(range),
+            lanes,
+        }
+    }
+}
+
 /// One detected vehicle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -159,6 +208,7 @@ pub struct Decider {
     cfg: DeployConfig,
     partitions: BTreeMap<u64, Partition>,
     intersections: HashMap<String, Intersection>,
+    last_plan: Option<SignalPlan>,
 }
 
 fn movement_name(m: Movement) -> String {
@@ -216,7 +266,13 @@ impl Decider {
             cfg,
             partitions: BTreeMap::new(),
             intersections: HashMap::new(),
+            last_plan: None,
         })
+    }
+
+    /// The timed signal sequence of the last answer (what a signal controller applies).
+    pub fn last_plan(&self) -> Option<&SignalPlan> {
+        self.last_plan.as_ref()
     }
 
     /// The model's metadata.
@@ -422,11 +478,13 @@ impl Decider {
                 .guard
                 .plan(None, phase, remaining)
                 .map_err(|e| DeployError::Model(e.to_string()))?;
+            let signal = render(&plan, 0.0);
+            self.last_plan = Some(plan);
             return Ok(DecisionOut {
                 intersection: f.intersection.clone(),
                 phase: phase.index() as u8,
                 phase_name: phase.name().to_string(),
-                signal: render(&plan, 0.0),
+                signal,
                 probabilities: Vec::new(),
                 mode: "hold".into(),
                 remaining_s: Some(remaining),
@@ -468,7 +526,7 @@ impl Decider {
             green_elapsed_s: 0.0,
         });
         st.plan_end_s = t + plan.duration_s();
-        Ok(DecisionOut {
+        let out = DecisionOut {
             intersection: f.intersection.clone(),
             phase: plan.phase.index() as u8,
             phase_name: plan.phase.name().to_string(),
@@ -476,6 +534,8 @@ impl Decider {
             probabilities: probs,
             mode: mode.into(),
             remaining_s: None,
-        })
+        };
+        self.last_plan = Some(plan);
+        Ok(out)
     }
 }

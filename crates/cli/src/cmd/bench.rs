@@ -293,16 +293,9 @@ fn bench_deploy(a: &Args) -> anyhow::Result<()> {
     for k in 0..1800 {
         let o = b.step()?;
         if k % 3 == 0 && k > 300 {
-            let lanes: Vec<serde_json::Value> = (0..12)
-                .map(|row| {
-                    let l = vclight_core::junction::controlled_lane(row);
-                    let (m, i) = match l.sumo_index { 3 => ("left", 0), 2 => ("through", 0), _ => ("through", 1) };
-                    let v: Vec<serde_json::Value> = o.incoming[l.index()].iter().map(|v| serde_json::json!({"distance_m": v.distance_m, "speed_mps": v.speed_mps, "length_m": v.length_m})).collect();
-                    serde_json::json!({"approach": l.approach.name(), "movement": m, "index": i, "vehicles": v})
-                })
-                .collect();
             // A new intersection id per frame: every frame is a full model decision.
-            frames.push(serde_json::json!({"intersection": format!("b{k}"), "time_s": k as f64, "detection_range_m": 350.0, "lanes": lanes}).to_string());
+            let f = vclight_deploy::Frame::from_observation(o, &format!("b{k}"), k as f64, 350.0);
+            frames.push(serde_json::to_string(&f)?);
         }
     }
     let mut lat = Vec::with_capacity(frames.len() * 4);

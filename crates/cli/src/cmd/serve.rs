@@ -79,3 +79,91 @@ pub fn decide(a: DecideArgs) -> anyhow::Result<()> {
     println!("{}", answer(&mut d, &text)?);
     Ok(())
 }
+
+/// Arguments of `vclight control`.
+#[derive(clap::Args, Debug)]
+pub struct ControlArgs {
+    /// Model folder.
+    #[arg(long)]
+    model: PathBuf,
+    /// Simulation backend: sumo (the default: a live SUMO) or native.
+    #[arg(long, default_value = "sumo")]
+    backend: String,
+    /// Show the run in sumo-gui.
+    #[arg(long)]
+    gui: bool,
+    /// Demand (veh/h).
+    #[arg(long, default_value_t = 1600.0)]
+    flow: f64,
+    /// Simulated seconds.
+    #[arg(long, default_value_t = 1800.0)]
+    duration: f64,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// The sensor's detection range (m).
+    #[arg(long, default_value_t = 500.0)]
+    range: f64,
+}
+
+/// Drives node 9 with the model through the same frame → decision path as the service.
+fn control_loop<B: vclight_core::backend::Backend>(
+    b: &mut B,
+    a: &ControlArgs,
+) -> anyhow::Result<()> {
+    use vclight_core::control::steps_of;
+    use vclight_core::junction::lane_signals;
+    let mut d = decider(&a.model, 30.0, 120.0)?;
+    let sc = crate::cmd::simulate::scenario(a.flow, a.duration, a.seed, 0.1)?;
+    b.load(&sc)?;
+    let mut acc = vclight_core::metrics::MetricsAccumulator::new(0.0);
+    let mut decisions = 0usize;
+    let mut modes = std::collections::BTreeMap::new();
+    while b.time_s() < a.duration {
+        let frame = Frame::from_observation(b.observation(), "n9", b.time_s(), a.range);
+        let out = d
+            .decide(&frame)
+            .map_err(|e| anyhow::anyhow!("decision at {} s: {e}", b.time_s()))?;
+        *modes.entry(out.mode.clone()).or_insert(0usize) += 1;
+        decisions += 1;
+        let plan = d.last_plan().cloned().expect("a decision has a plan");
+        for iv in &plan.intervals {
+            b.set_signals(&lane_signals(&iv.signals))?;
+            for _ in 0..steps_of(iv.duration_s) {
+                if b.time_s() >= a.duration {
+                    break;
+                }
+                let o = b.step()?;
+                acc.observe(o);
+            }
+        }
+    }
+    let m = acc.metrics();
+    println!(
+        "{} s on {}: {decisions} decisions {modes:?}; node 9 throughput {}, cumulative queue {:.0} veh·s, mean waiting {:.1} s, teleports {}",
+        a.duration,
+        b.name(),
+        m.throughput,
+        m.cumulative_queue_veh_s,
+        m.mean_waiting_per_vehicle_s,
+        acc.teleports
+    );
+    Ok(())
+}
+
+/// Runs `vclight control`.
+pub fn control(a: ControlArgs) -> anyhow::Result<()> {
+    match a.backend.as_str() {
+        "sumo" => {
+            let dir = std::env::temp_dir().join(format!("vclight-control-{}", std::process::id()));
+            let mut b = vclight_sumo::SumoBackend::new(vclight_sumo::SumoConfig {
+                work_dir: Some(dir),
+                gui: a.gui,
+                ..Default::default()
+            })?;
+            control_loop(&mut b, &a)
+        }
+        "native" => control_loop(&mut vclight_sim::NativeBackend::default(), &a),
+        other => Err(InputError(format!("unknown backend {other:?} (sumo or native)")).into()),
+    }
+}
