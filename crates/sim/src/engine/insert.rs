@@ -1,0 +1,129 @@
+//! Vehicles entering the network: jam teleports and insertion at the source edges.
+
+use super::{normal, Engine, VehState, NONE};
+use crate::krauss::{self, FastMinMax};
+
+impl Engine {
+    /// Jam teleport: a lane's front vehicle stuck longer than the threshold is taken off
+    /// and re-inserted at the start of its next route edge when there is room.
+    pub(super) fn teleport_stuck(&mut self, t_new: f64) {
+        for lane in 0..self.lane_q.len() {
+            if self.net.lanes[lane].internal.is_some() {
+                continue;
+            }
+            let Some(&v) = self.lane_q[lane].first() else {
+                continue;
+            };
+            if self.vehs[v as usize].wait_consec <= self.cfg.time_to_teleport_s {
+                continue;
+            }
+            self.lane_q[lane].remove(0);
+            self.totals.teleports += 1;
+            self.obs.teleports += 1;
+            let x = &mut self.vehs[v as usize];
+            x.route_idx += 1;
+            if x.route_idx >= x.route_len {
+                self.arrive(v as usize, t_new);
+            } else {
+                x.state = VehState::Teleporting;
+                x.lane = NONE;
+                self.teleporting.push(v);
+            }
+        }
+        let mut i = 0;
+        while i < self.teleporting.len() {
+            let v = self.teleporting[i];
+            if self.place_at_start(v, false) {
+                self.teleporting.swap_remove(i);
+            } else {
+                i += 1;
+            }
+        }
+    }
+
+    /// Phase 4: trips whose departure time has come enter their source edge, in order,
+    /// each source edge stopping at its first trip that does not fit.
+    pub(super) fn insert_pending(&mut self) {
+        while self.next_trip < self.vehs.len() && self.vehs[self.next_trip].depart <= self.time {
+            let v = self.next_trip;
+            let src = self.routes[self.vehs[v].route_start as usize];
+            // Speed factor ~ N(1, speedDev) truncated to [0.2, 2] by rejection, drawn once.
+            let dev = self.cfg.speed_dev.unwrap_or(self.vehs[v].speed_dev);
+            let f = if dev == 0.0 {
+                1.0
+            } else {
+                loop {
+                    let f = 1.0 + dev * normal(&mut self.rng);
+                    if (0.2..=2.0).contains(&f) {
+                        break f;
+                    }
+                }
+            };
+            self.vehs[v].factor = f;
+            self.vehs[v].state = VehState::Pending;
+            let q = self
+                .pending
+                .iter_mut()
+                .find(|(e, _)| *e == src)
+                .expect("source queue");
+            q.1.push_back(v as u32);
+            self.next_trip += 1;
+        }
+        for k in 0..self.pending.len() {
+            while let Some(&v) = self.pending[k].1.front() {
+                if !self.place_at_start(v, true) {
+                    break;
+                }
+                self.pending[k].1.pop_front();
+            }
+        }
+    }
+
+    /// Puts a vehicle at the start of its current route edge (front at length + 0.1 m,
+    /// SUMO's `departPos="base"`) on the lane of its next movement with the most room,
+    /// at the largest safe speed up to the lane limit (`departSpeed="max"`); fails when
+    /// there is no physical room.
+    fn place_at_start(&mut self, v: u32, insertion: bool) -> bool {
+        let x = &self.vehs[v as usize];
+        let edge = self.route_edge(x, x.route_idx).expect("route edge");
+        let after = self.route_edge(x, x.route_idx + 1);
+        let lane = self.choose_lane(edge, after);
+        let pos = x.length + 0.1;
+        let lane_max = self.lane_max(x, lane);
+        let speed = match self.lane_q[lane as usize].last() {
+            Some(&u) => {
+                let l = &self.vehs[u as usize];
+                let gap = l.pos - l.length - pos - x.min_gap;
+                if gap < 0.0 {
+                    return false;
+                }
+                let safe = krauss::max_safe_stop_speed(
+                    gap + krauss::brake_gap(l.speed, x.p.decel.mx(l.p.decel), 0.0),
+                    x.p.decel,
+                    x.p.tau,
+                );
+                lane_max.mn(safe)
+            }
+            None => lane_max,
+        };
+        let t = self.time;
+        let next_link = after.map_or(NONE, |a| self.net.link_to(lane, a).unwrap_or(NONE));
+        let x = &mut self.vehs[v as usize];
+        x.state = VehState::Running;
+        x.pos = pos;
+        x.speed = speed;
+        x.accel = 0.0;
+        x.wait_consec = 0.0;
+        x.wait_edge = 0.0;
+        x.lane = lane;
+        self.set_next_link(v as usize, next_link);
+        let x = &mut self.vehs[v as usize];
+        self.lane_q[lane as usize].push(v);
+        if insertion {
+            x.inserted = t;
+            self.totals.departed += 1;
+            self.obs.departed.push(v);
+        }
+        true
+    }
+}
