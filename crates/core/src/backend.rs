@@ -149,6 +149,28 @@ impl Observation {
         }
     }
 
+    /// The detections a sensor of range `range_m` reports on each controlled lane (state
+    /// tensor row order, nearest first): what controllers and deployed frames see.
+    pub fn controlled_detections(&self, range_m: f64) -> Vec<Vec<crate::state::Detection>> {
+        (0..crate::junction::N_CONTROLLED_LANES)
+            .map(|row| {
+                self.incoming
+                    .get(crate::junction::controlled_lane(row).index())
+                    .map(|vs| {
+                        vs.iter()
+                            .filter(|v| v.distance_m < range_m)
+                            .map(|v| crate::state::Detection {
+                                distance_m: v.distance_m,
+                                speed_mps: v.speed_mps,
+                                length_m: v.length_m,
+                            })
+                            .collect()
+                    })
+                    .unwrap_or_default()
+            })
+            .collect()
+    }
+
     /// Clears the per-step lists, keeping allocations.
     pub fn clear(&mut self) {
         for l in &mut self.incoming {

@@ -340,23 +340,7 @@ impl<B: Backend> Env<B> {
     pub fn exact_view(&self) -> ControllerView {
         let o = self.backend.observation();
         let range = self.cfg.range_m;
-        let lanes = (0..N_CONTROLLED_LANES)
-            .map(|row| {
-                o.incoming
-                    .get(controlled_lane(row).index())
-                    .map(|vs| {
-                        vs.iter()
-                            .filter(|v| v.distance_m < range)
-                            .map(|v| Detection {
-                                distance_m: v.distance_m,
-                                speed_mps: v.speed_mps,
-                                length_m: v.length_m,
-                            })
-                            .collect()
-                    })
-                    .unwrap_or_default()
-            })
-            .collect();
+        let lanes = o.controlled_detections(range);
         let mut halting = [0u32; N_INCOMING_LANES];
         for (k, h) in halting.iter_mut().enumerate() {
             if let Some(vs) = o.incoming.get(k) {

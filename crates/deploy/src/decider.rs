@@ -56,28 +56,25 @@ impl Frame {
         time_s: f64,
         range: f64,
     ) -> Self {
-        let lanes = (0..N_CONTROLLED_LANES)
-            .map(|row| {
+        let lanes = o
+            .controlled_detections(range)
+            .into_iter()
+            .enumerate()
+            .map(|(row, dets)| {
                 let l = vclight_core::junction::controlled_lane(row);
                 let (movement, index) = match l.sumo_index {
                     3 => ("left", 0),
                     2 => ("through", 0),
                     _ => ("through", 1),
                 };
-                let vehicles = o
-                    .incoming
-                    .get(l.index())
-                    .map(|vs| {
-                        vs.iter()
-                            .filter(|v| v.distance_m < range)
-                            .map(|v| VehicleIn {
-                                distance_m: v.distance_m,
-                                speed_mps: v.speed_mps,
-                                length_m: v.length_m,
-                            })
-                            .collect()
+                let vehicles = dets
+                    .into_iter()
+                    .map(|v| VehicleIn {
+                        distance_m: v.distance_m,
+                        speed_mps: v.speed_mps,
+                        length_m: v.length_m,
                     })
-                    .unwrap_or_default();
+                    .collect();
                 LaneIn {
                     approach: l.approach.name().to_string(),
                     movement: movement.to_string(),
