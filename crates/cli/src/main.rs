@@ -79,7 +79,21 @@ fn tune_allocator() {
 #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
 fn tune_allocator() {}
 
+/// candle's elementwise kernels hand large tensors to a pool of spinning worker threads
+/// (`CANDLE_NUM_THREADS`, default: all cores). vclight already keeps every core busy
+/// with its own parallelism (actor beside critic, DQN batch halves, environments on
+/// worker threads), and on 2 cores the spinning workers only steal time from it
+/// (measured: PPO step 24–26 ms with the pool, 21.9 ms without). So the pool is off
+/// unless the user asks for it.
+fn quiet_candle_pool() {
+    if std::env::var_os("CANDLE_NUM_THREADS").is_none() {
+        // SAFETY: called first thing in main, before any thread exists.
+        unsafe { std::env::set_var("CANDLE_NUM_THREADS", "1") };
+    }
+}
+
 fn main() -> ExitCode {
+    quiet_candle_pool();
     tune_allocator();
     tracing_subscriber::fmt()
         .with_env_filter(

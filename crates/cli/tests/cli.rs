@@ -409,6 +409,7 @@ partition = { scheme = "vcl", cells = 10, first_cell_m = 7.0 }
 name = "VCL-DQN"
 algo = "dqn"
 partition = { scheme = "vcl", cells = 10, first_cell_m = 7.0 }
+episodes = 1
 
 [train]
 episodes = 2
@@ -434,10 +435,16 @@ env = { horizon_s = 300.0 }
     );
     let report = read(&dir.join("report.md"));
     assert!(
-        report.contains("VCL-PPO vs fixed") && report.contains("VCL-DQN"),
+        report.contains("VCL-PPO vs fixed") && report.contains("VCL-PPO 2, VCL-DQN 1"),
         "{report}"
     );
-    assert!(dir.join("plots/fig4_cumulative_queue.png").is_file());
+    for fig in [
+        "fig4_queue_dqn_vs_classical",
+        "fig5_cumulative_queue",
+        "fig6_cumulative_waiting",
+    ] {
+        assert!(dir.join(format!("plots/{fig}.png")).is_file(), "{fig}");
+    }
     assert!(dir
         .join("models/vcl-dqn/checkpoint/checkpoint.json")
         .is_file());

@@ -6,7 +6,7 @@
 
 use crate::nets::{init_rng, DqnNet, Params, Result};
 use crate::optim::{Adam, AdamConfig};
-use candle_core::{Device, Module, Tensor};
+use candle_core::{backprop::GradStore, Device, Module, Tensor};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -290,7 +290,7 @@ impl DqnAgent {
             None
         };
         let dev = &self.dev;
-        let loss = self.loss(
+        let loss = self.train_batch(
             &self.input(&s)?,
             &Tensor::from_vec(a, b, dev)?,
             &Tensor::from_vec(r, b, dev)?,
@@ -298,9 +298,61 @@ impl DqnAgent {
             &Tensor::from_vec(d, b, dev)?,
             mask.as_ref(),
         )?;
-        let g = loss.backward()?;
-        self.opt.step(&self.params, &g)?;
-        Ok(Some(loss.to_scalar::<f32>()?))
+        Ok(Some(loss))
+    }
+
+    /// One gradient step on a normalised minibatch (arguments as [`DqnAgent::loss`]);
+    /// returns the loss. The two halves of the batch run forward and backward on one
+    /// core each — the mean over the batch is the sum of each half's sum over the batch
+    /// size — and their gradients are added in order before one Adam step.
+    pub fn train_batch(
+        &mut self,
+        s: &Tensor,
+        a: &Tensor,
+        r: &Tensor,
+        s2: &Tensor,
+        done: &Tensor,
+        mask: Option<&Tensor>,
+    ) -> Result<f32> {
+        let (loss, stores) = self.split_gradients(s, a, r, s2, done, mask)?;
+        let stores: Vec<&GradStore> = stores.iter().collect();
+        self.opt.step_sum(&self.params, &stores)?;
+        Ok(loss)
+    }
+
+    /// The loss and the gradients of [`DqnAgent::train_batch`], one store per half.
+    fn split_gradients(
+        &self,
+        s: &Tensor,
+        a: &Tensor,
+        r: &Tensor,
+        s2: &Tensor,
+        done: &Tensor,
+        mask: Option<&Tensor>,
+    ) -> Result<(f32, Vec<GradStore>)> {
+        let b = a.dim(0)?;
+        let part = |lo: usize, n: usize| -> Result<(f32, GradStore)> {
+            let pick = |t: &Tensor| t.narrow(0, lo, n);
+            let m = mask.map(pick).transpose()?;
+            let l = self.loss(
+                &pick(s)?,
+                &pick(a)?,
+                &pick(r)?,
+                &pick(s2)?,
+                &pick(done)?,
+                m.as_ref(),
+            )?;
+            let l = (l * (n as f64 / b as f64))?;
+            Ok((l.to_scalar::<f32>()?, l.backward()?))
+        };
+        if b < 2 {
+            let (l, g) = part(0, b)?;
+            return Ok((l, vec![g]));
+        }
+        let half = b.div_ceil(2);
+        let (p0, p1) = rayon::join(|| part(0, half), || part(half, b - half));
+        let ((l0, g0), (l1, g1)) = (p0?, p1?);
+        Ok((l0 + l1, vec![g0, g1]))
     }
 }
 
@@ -374,5 +426,71 @@ mod tests {
                 assert!(q3 > q0 + 0.3, "state 1: {q:?}");
             }
         }
+    }
+
+    #[test]
+    fn batch_halves_make_the_whole_batch_step() {
+        // The training path (two halves forward and backward on two threads, masks
+        // included) has the whole batch's loss and gradients.
+        let cfg = DqnConfig::default();
+        let mut whole = DqnAgent::new(cfg, 12, 10, 3).unwrap();
+        let d = Device::Cpu;
+        let b = 9; // odd: halves of 5 and 4
+        let xs: Vec<f32> = (0..b * 360)
+            .map(|j| (j as f32 * 0.11).sin().abs())
+            .collect();
+        let x = Tensor::from_slice(&xs, (b, 3, 12, 10), &d).unwrap();
+        let x2 = (&x * 0.5).unwrap();
+        let a = Tensor::from_vec((0..b as u32).map(|i| i % 8).collect::<Vec<_>>(), b, &d).unwrap();
+        let r = Tensor::from_vec(
+            (0..b).map(|i| i as f32 * 0.07 - 0.2).collect::<Vec<_>>(),
+            b,
+            &d,
+        )
+        .unwrap();
+        let done = Tensor::from_vec(
+            (0..b)
+                .map(|i| (i % 3 == 0) as u8 as f32)
+                .collect::<Vec<_>>(),
+            b,
+            &d,
+        )
+        .unwrap();
+        let m: Vec<f32> = (0..b * 128)
+            .map(|i| if i % 10 == 0 { 0.0 } else { 1.0 / 0.9 })
+            .collect();
+        let mask = Tensor::from_vec(m, (b, 128), &d).unwrap();
+        let l = whole.loss(&x, &a, &r, &x2, &done, Some(&mask)).unwrap();
+        let g = l.backward().unwrap();
+        let (l2, parts) = whole
+            .split_gradients(&x, &a, &r, &x2, &done, Some(&mask))
+            .unwrap();
+        assert_eq!(parts.len(), 2);
+        assert!((l.to_scalar::<f32>().unwrap() - l2).abs() < 1e-6);
+        for (name, v) in &whole.params.vars {
+            let flat = |g: &GradStore| {
+                g.get(v.as_tensor())
+                    .unwrap()
+                    .flatten_all()
+                    .unwrap()
+                    .to_vec1::<f32>()
+                    .unwrap()
+            };
+            let want = flat(&g);
+            let (h0, h1) = (flat(&parts[0]), flat(&parts[1]));
+            for k in 0..want.len() {
+                let got = h0[k] + h1[k];
+                assert!(
+                    (got - want[k]).abs() <= 1e-6 + 1e-4 * want[k].abs(),
+                    "{name}[{k}]: {got} vs {want:?}",
+                    want = want[k]
+                );
+            }
+        }
+        // And train_batch steps with them.
+        whole
+            .train_batch(&x, &a, &r, &x2, &done, Some(&mask))
+            .unwrap();
+        assert_eq!(whole.opt.t, 1);
     }
 }

@@ -125,7 +125,7 @@ impl Conv {
         let (b, h, w, c) = x.dims4()?;
         let (ho, wo) = self.out_size(h, w);
         let col = crate::ops::im2col(x, self.k, self.pad)?;
-        col.matmul(&self.matrix(c)?)?.reshape((b, ho, wo, self.out))
+        crate::matmul::matmul(&col, &self.matrix(c)?)?.reshape((b, ho, wo, self.out))
     }
 
     /// [`Conv::forward_nhwc`] from candle's own ops (shifted `narrow`s concatenated):
@@ -191,7 +191,7 @@ impl Module for Linear {
     /// # Shapes
     /// `[b, in]` → `[b, out]`.
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        x.matmul(&self.weight.as_tensor().t()?)?
+        crate::matmul::matmul(x, &self.weight.as_tensor().t()?)?
             .broadcast_add(self.bias.as_tensor())
     }
 }

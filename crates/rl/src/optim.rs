@@ -60,17 +60,31 @@ impl Adam {
 
     /// One update from `grads`; returns the global gradient norm before clipping.
     pub fn step(&mut self, params: &Params, grads: &GradStore) -> Result<f64> {
+        self.step_sum(params, &[grads])
+    }
+
+    /// One update from the sum of several gradient stores (parts of one loss whose
+    /// backward passes ran apart: the actor and the critic, or halves of a batch),
+    /// added in the order given so the result does not depend on thread timing.
+    pub fn step_sum(&mut self, params: &Params, stores: &[&GradStore]) -> Result<f64> {
         let mut gs: Vec<Option<Vec<f32>>> = Vec::with_capacity(params.vars.len());
         let mut sq = 0.0f64;
         for (_, var) in &params.vars {
-            match grads.get(var.as_tensor()) {
-                Some(g) => {
-                    let g = g.flatten_all()?.to_vec1::<f32>()?;
-                    sq += g.iter().map(|&x| (x as f64) * (x as f64)).sum::<f64>();
-                    gs.push(Some(g));
+            let mut acc: Option<Vec<f32>> = None;
+            for grads in stores {
+                let Some(g) = grads.get(var.as_tensor()) else {
+                    continue;
+                };
+                let g = g.flatten_all()?.to_vec1::<f32>()?;
+                match &mut acc {
+                    None => acc = Some(g),
+                    Some(a) => a.iter_mut().zip(&g).for_each(|(x, y)| *x += y),
                 }
-                None => gs.push(None),
             }
+            if let Some(g) = &acc {
+                sq += g.iter().map(|&x| (x as f64) * (x as f64)).sum::<f64>();
+            }
+            gs.push(acc);
         }
         let norm = sq.sqrt();
         let scale = match self.cfg.max_grad_norm {

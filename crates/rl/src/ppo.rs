@@ -231,6 +231,26 @@ impl PpoAgent {
         advantages: &Tensor,
         returns: &Tensor,
     ) -> Result<PpoLoss> {
+        let (actor, policy, entropy) = self.actor_loss(x, actions, old_log_prob, advantages)?;
+        let (critic, value) = self.critic_loss(x, returns)?;
+        Ok(PpoLoss {
+            total: (actor + critic)?,
+            policy,
+            value,
+            entropy,
+        })
+    }
+
+    /// The actor's part of the loss, `policy − entropy_coef·entropy`, with both terms.
+    /// It depends on the actor's parameters only, so its backward pass can run beside
+    /// the critic's.
+    fn actor_loss(
+        &self,
+        x: &Tensor,
+        actions: &Tensor,
+        old_log_prob: &Tensor,
+        advantages: &Tensor,
+    ) -> Result<(Tensor, Tensor, Tensor)> {
         let c = &self.cfg;
         let logp_all = candle_nn::ops::log_softmax(&self.actor.forward(x)?, D::Minus1)?;
         let logp = logp_all.gather(&actions.unsqueeze(1)?, 1)?.squeeze(1)?;
@@ -238,12 +258,46 @@ impl PpoAgent {
         let s1 = (&ratio * advantages)?;
         let s2 = (ratio.clamp(1.0 - c.clip, 1.0 + c.clip)? * advantages)?;
         let policy = s1.minimum(&s2)?.mean_all()?.neg()?;
+        let entropy = (logp_all.exp()? * &logp_all)?.sum(1)?.mean_all()?.neg()?;
+        let total = (&policy - (&entropy * c.entropy_coef)?)?;
+        Ok((total, policy, entropy))
+    }
+
+    /// The critic's part, `value_coef·value`, with the value loss.
+    fn critic_loss(&self, x: &Tensor, returns: &Tensor) -> Result<(Tensor, Tensor)> {
         let v = self.critic.forward(x)?.squeeze(1)?;
         let value = (v - returns)?.sqr()?.mean_all()?;
-        let entropy = (logp_all.exp()? * &logp_all)?.sum(1)?.mean_all()?.neg()?;
-        let total = ((&policy + (&value * c.value_coef)?)? - (&entropy * c.entropy_coef)?)?;
+        Ok(((&value * self.cfg.value_coef)?, value))
+    }
+
+    /// One minibatch step: the actor's and the critic's forward and backward passes on
+    /// one core each (they share no parameter), then one Adam step over both.
+    pub fn train_minibatch(
+        &mut self,
+        x: &Tensor,
+        actions: &Tensor,
+        old_log_prob: &Tensor,
+        advantages: &Tensor,
+        returns: &Tensor,
+    ) -> Result<PpoLoss> {
+        let (actor, critic) = rayon::join(
+            || -> Result<_> {
+                let (total, policy, entropy) =
+                    self.actor_loss(x, actions, old_log_prob, advantages)?;
+                let grads = total.backward()?;
+                Ok((total, policy, entropy, grads))
+            },
+            || -> Result<_> {
+                let (total, value) = self.critic_loss(x, returns)?;
+                let grads = total.backward()?;
+                Ok((total, value, grads))
+            },
+        );
+        let (a_total, policy, entropy, a_grads) = actor?;
+        let (c_total, value, c_grads) = critic?;
+        self.opt.step_sum(&self.params, &[&a_grads, &c_grads])?;
         Ok(PpoLoss {
-            total,
+            total: (a_total + c_total)?,
             policy,
             value,
             entropy,
@@ -321,9 +375,7 @@ impl PpoAgent {
                 let o = Tensor::from_vec(pick(&old), chunk.len(), &self.dev)?;
                 let ad = Tensor::from_vec(pick(&adv), chunk.len(), &self.dev)?;
                 let rt = Tensor::from_vec(pick(&ret), chunk.len(), &self.dev)?;
-                let l = self.loss(&x, &a, &o, &ad, &rt)?;
-                let grads = l.total.backward()?;
-                self.opt.step(&self.params, &grads)?;
+                let l = self.train_minibatch(&x, &a, &o, &ad, &rt)?;
                 stats.loss += l.total.to_scalar::<f32>()? as f64;
                 stats.policy_loss += l.policy.to_scalar::<f32>()? as f64;
                 stats.value_loss += l.value.to_scalar::<f32>()? as f64;
@@ -415,6 +467,23 @@ mod tests {
         }
         let after = loss(&agent).total.to_scalar::<f32>().unwrap();
         assert!(after < before, "{before} -> {after}");
+        // The training path (actor and critic backward apart, on two threads) makes the
+        // same steps as the whole loss's backward pass.
+        let mut split = PpoAgent::new(PpoConfig::default(), 12, 10, 2).unwrap();
+        for _ in 0..3 {
+            split.train_minibatch(&x, &a, &o, &ad, &rt).unwrap();
+        }
+        for ((name, p), (_, q)) in agent.params.vars.iter().zip(&split.params.vars) {
+            let diff = (p.as_tensor() - q.as_tensor())
+                .unwrap()
+                .abs()
+                .unwrap()
+                .max_all()
+                .unwrap()
+                .to_scalar::<f32>()
+                .unwrap();
+            assert!(diff < 1e-6, "{name}: {diff}");
+        }
     }
 
     #[test]

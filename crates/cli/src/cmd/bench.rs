@@ -210,10 +210,8 @@ fn bench_rl(a: &Args) -> anyhow::Result<()> {
     )?;
     let ppo_step = median_ms(
         || {
-            let l = ppo.loss(&x, &acts, &olp, &adv, &ret).expect("loss");
-            let g = l.total.backward().expect("backward");
-            let p = ppo.params.clone();
-            ppo.opt.step(&p, &g).expect("adam");
+            ppo.train_minibatch(&x, &acts, &olp, &adv, &ret)
+                .expect("train");
         },
         iters,
     );
@@ -236,10 +234,8 @@ fn bench_rl(a: &Args) -> anyhow::Result<()> {
     let done = Tensor::zeros(64, candle_core::DType::F32, &d)?;
     let dqn_step = median_ms(
         || {
-            let l = dqn.loss(&x, &acts, &r, &x, &done, None).expect("loss");
-            let g = l.backward().expect("backward");
-            let p = dqn.params.clone();
-            dqn.opt.step(&p, &g).expect("adam");
+            dqn.train_batch(&x, &acts, &r, &x, &done, None)
+                .expect("train");
         },
         iters,
     );

@@ -28,6 +28,23 @@ pub struct Method {
     pub algo: Algo,
     /// State partition.
     pub partition: PartitionSpec,
+    /// Training episodes of this method, when not `train.episodes` (e.g. a smaller
+    /// budget for the DQN, whose 100 minibatches per episode make it the slowest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub episodes: Option<usize>,
+}
+
+impl Method {
+    /// The training configuration of this method.
+    pub fn train_config(&self, shared: &TrainConfig) -> TrainConfig {
+        let mut tc = shared.clone();
+        tc.algo = self.algo;
+        tc.env.partition = self.partition;
+        if let Some(e) = self.episodes {
+            tc.episodes = e;
+        }
+        tc
+    }
 }
 
 /// The experiment (saved as `experiment.toml`).
@@ -64,11 +81,13 @@ impl CompareConfig {
                     name: "VCL-PPO".into(),
                     algo: Algo::Ppo,
                     partition: vcl,
+                    episodes: None,
                 },
                 Method {
                     name: "VCL-DQN".into(),
                     algo: Algo::Dqn,
                     partition: vcl,
+                    episodes: None,
                 },
                 Method {
                     name: "FCL-PPO".into(),
@@ -77,6 +96,7 @@ impl CompareConfig {
                         scheme: Scheme::Fcl,
                         ..vcl
                     },
+                    episodes: None,
                 },
                 Method {
                     name: "PPO (no cells)".into(),
@@ -85,6 +105,7 @@ impl CompareConfig {
                         scheme: Scheme::Lane,
                         ..vcl
                     },
+                    episodes: None,
                 },
             ],
             classical: vec![
@@ -211,9 +232,7 @@ fn run_compare(a: &Args, sumo: bool) -> Result<()> {
     if !sumo && a.models.is_none() && (a.stage == "train" || a.stage == "all") {
         for m in &cfg.methods {
             let dir = models_dir.join(slug(&m.name));
-            let mut tc = cfg.train.clone();
-            tc.algo = m.algo;
-            tc.env.partition = m.partition;
+            let tc = m.train_config(&cfg.train);
             let done = vclight_rl::checkpoint::load(&dir.join("checkpoint"))
                 .map(|(_, meta)| meta.episode)
                 .unwrap_or(0);
@@ -299,8 +318,17 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
     let summary = eval::summarise(&order, &results);
     let mut md = String::from("# Comparison of signal controllers\n\n");
     md.push_str(&format!(
-        "Testbed of the paper, {} backend; {} flows × {} runs × {} s ({} s warm-up); learned methods trained for {} episodes. Mean ± std over runs.\n\n",
-        cfg.backend, cfg.flows.len(), cfg.runs, cfg.duration_s, cfg.warmup_s, cfg.train.episodes
+        "Testbed of the paper, {} backend; {} flows × {} runs × {} s ({} s warm-up). Mean ± std over runs.\n\nTraining budgets (1-hour episodes, native backend): {}.\n\n",
+        cfg.backend,
+        cfg.flows.len(),
+        cfg.runs,
+        cfg.duration_s,
+        cfg.warmup_s,
+        cfg.methods
+            .iter()
+            .map(|m| format!("{} {}", m.name, m.train_config(&cfg.train).episodes))
+            .collect::<Vec<_>>()
+            .join(", ")
     ));
     for (k, title) in [
         (0usize, "Cumulative queue (veh·s)"),
@@ -362,7 +390,7 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
         }
         md.push('\n');
     }
-    md.push_str("Plots: `plots/fig4_cumulative_queue.png`, `plots/fig5_cumulative_waiting.png`, and every metric under `eval/plots/`.\n\n");
+    md.push_str("Plots (the paper's figures): `fig4_queue_dqn_vs_classical.png` (VCL-DQN against the classical controllers), `fig5_cumulative_queue.png` and `fig6_cumulative_waiting.png` (every method), in the plots folder beside this report; every metric under the evaluation folder's `plots/`.\n\n");
     md.push_str(&format!(
         "All metrics: `eval/summary.csv`, every run: `eval/runs.csv` (columns {}).\n",
         Metrics::NAMES.join(", ")
@@ -373,15 +401,38 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
     } else {
         format!("plots-{}", cfg.backend)
     });
-    std::fs::create_dir_all(&plots)?;
-    for (src, dst) in [
-        ("cumulative_queue_veh_s", "fig4_cumulative_queue"),
-        ("cumulative_waiting_s", "fig5_cumulative_waiting"),
+    let dqn: Vec<String> = cfg
+        .methods
+        .iter()
+        .filter(|m| m.algo == Algo::Dqn)
+        .map(|m| m.name.clone())
+        .chain(cfg.classical.iter().cloned())
+        .collect();
+    for (k, file, metric, keep) in [
+        (
+            0,
+            "fig4_queue_dqn_vs_classical",
+            "cumulative queue (veh·s)",
+            &dqn,
+        ),
+        (
+            0,
+            "fig5_cumulative_queue",
+            "cumulative queue (veh·s)",
+            &order,
+        ),
+        (
+            1,
+            "fig6_cumulative_waiting",
+            "cumulative waiting time (s)",
+            &order,
+        ),
     ] {
-        let s = eval_dir.join("plots").join(format!("{src}.png"));
-        if s.is_file() {
-            std::fs::copy(&s, plots.join(format!("{dst}.png")))?;
-        }
+        let series: Vec<_> = eval::summary_series(&summary, k)
+            .into_iter()
+            .filter(|(n, _)| keep.contains(n))
+            .collect();
+        crate::plot::metric_vs_flow(&plots.join(format!("{file}.png")), metric, &series)?;
     }
     Ok(())
 }
