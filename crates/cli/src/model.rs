@@ -9,12 +9,14 @@ use vclight_core::env::ControllerView;
 use vclight_core::junction::Phase;
 use vclight_core::partition::Partition;
 use vclight_core::state::{encode_lane, Normaliser, StateTensor};
-use vclight_rl::checkpoint::{self, Agent, Meta};
+use vclight_rl::checkpoint::{self, Meta};
+use vclight_rl::infer::Policy;
 
 /// A loaded model driving node 9.
 pub struct ModelController {
     name: String,
-    agent: Agent,
+    /// The frozen greedy policy (plain-slice forward; see `vclight_rl::infer`).
+    policy: Policy,
     meta: Meta,
     norm: Normaliser,
     partition: Option<(f64, Partition)>,
@@ -27,11 +29,12 @@ impl ModelController {
         let ck = crate::train::checkpoint_dir(dir);
         let (agent, meta) =
             checkpoint::load(&ck).with_context(|| format!("loading model {}", dir.display()))?;
+        let policy = agent.freeze()?;
         let mut norm = meta.normaliser.clone();
         norm.frozen = true;
         Ok(Self {
             name: name.to_string(),
-            agent,
+            policy,
             meta,
             norm,
             partition: None,
@@ -62,7 +65,7 @@ impl ModelController {
         }
         self.buf.resize(t.data.len(), 0.0);
         self.norm.normalise_slice(&t.data, &mut self.buf);
-        let mut out = self.agent.greedy(&self.buf)?;
+        let mut out = self.policy.greedy(&self.buf)?;
         Ok(out.remove(0))
     }
 }

@@ -22,7 +22,8 @@ use vclight_core::guard::{GuardConfig, PhaseGuard, Running, SignalPlan};
 use vclight_core::junction::{Approach, Movement, Phase, N_CONTROLLED_LANES};
 use vclight_core::partition::Partition;
 use vclight_core::state::{encode_lane, Detection, Normaliser, StateTensor};
-use vclight_rl::checkpoint::{self, Agent, Meta};
+use vclight_rl::checkpoint::{self, Meta};
+use vclight_rl::infer::Policy;
 
 /// A frame or model the decider refuses.
 #[derive(Debug, Error)]
@@ -198,7 +199,8 @@ impl Default for DeployConfig {
 
 /// A trained model serving decisions.
 pub struct Decider {
-    agent: Agent,
+    /// The frozen greedy policy (plain-slice forward; see `vclight_rl::infer`).
+    policy: Policy,
     meta: Meta,
     norm: Normaliser,
     guard: PhaseGuard,
@@ -246,6 +248,9 @@ impl Decider {
             dir.to_path_buf()
         };
         let (agent, meta) = checkpoint::load(&ck).map_err(|e| DeployError::Model(e.to_string()))?;
+        let policy = agent
+            .freeze()
+            .map_err(|e| DeployError::Model(e.to_string()))?;
         let guard = PhaseGuard::new(cfg.guard).map_err(|e| DeployError::Model(e.to_string()))?;
         let mut norm = meta.normaliser.clone();
         norm.frozen = true;
@@ -256,7 +261,7 @@ impl Decider {
             )));
         }
         Ok(Self {
-            agent,
+            policy,
             meta,
             norm,
             guard,
@@ -437,7 +442,7 @@ impl Decider {
         let mut x = vec![0.0f32; t.data.len()];
         self.norm.normalise_slice(&t.data, &mut x);
         let mut out = self
-            .agent
+            .policy
             .greedy(&x)
             .map_err(|e| DeployError::Model(e.to_string()))?;
         Ok(out.remove(0))

@@ -121,8 +121,7 @@ impl Agent {
     pub fn greedy(&self, states: &[f32]) -> candle_core::Result<Vec<(u32, Vec<f32>)>> {
         Ok(match self {
             Agent::Ppo(a) => a
-                .policy(states)?
-                .0
+                .probs(states)?
                 .into_iter()
                 .map(|p| (PpoAgent::greedy(&p), p))
                 .collect(),
@@ -131,6 +130,15 @@ impl Agent {
                 .into_iter()
                 .map(|q| (DqnAgent::act(&q, 0.0, &mut crate::nets::init_rng(0)), q))
                 .collect(),
+        })
+    }
+
+    /// The frozen greedy policy of the current weights (same actions and scores as
+    /// [`Agent::greedy`], several times faster for small batches).
+    pub fn freeze(&self) -> candle_core::Result<crate::infer::Policy> {
+        Ok(match self {
+            Agent::Ppo(a) => crate::infer::Policy::from_logits(a.freeze_actor()?),
+            Agent::Dqn(a) => crate::infer::Policy::from_q(a.freeze()?),
         })
     }
 

@@ -196,6 +196,11 @@ impl DqnAgent {
         self.online.forward(&self.input(states)?)?.to_vec2::<f32>()
     }
 
+    /// A frozen copy of the online network for fast inference.
+    pub fn freeze(&self) -> Result<crate::infer::Frozen> {
+        self.online.freeze(self.lanes, self.cells)
+    }
+
     /// ε-greedy action from Q-values.
     pub fn act(q: &[f32], epsilon: f64, rng: &mut ChaCha8Rng) -> u32 {
         if rng.random::<f64>() < epsilon {

@@ -5,6 +5,7 @@
 
 pub mod checkpoint;
 pub mod dqn;
+pub mod infer;
 pub mod matmul;
 pub mod nets;
 pub mod ops;

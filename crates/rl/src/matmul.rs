@@ -11,22 +11,106 @@ use candle_core::{CpuStorage, CustomOp2, Layout, Result, Shape, Tensor};
 
 struct MatMul;
 
-/// `(rows, cols, row stride, col stride, data from the view's start)` of a 2-D f32 view.
-fn view<'a>(s: &'a CpuStorage, l: &Layout) -> Result<(usize, usize, isize, isize, &'a [f32])> {
+/// A strided read-only matrix operand: `data[r·rs + c·cs]` is element `(r, c)`.
+#[derive(Debug, Clone, Copy)]
+pub struct Operand<'a> {
+    /// Storage from the first element on.
+    pub data: &'a [f32],
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub cols: usize,
+    /// Row stride.
+    pub rs: usize,
+    /// Column stride.
+    pub cs: usize,
+}
+
+impl<'a> Operand<'a> {
+    /// A contiguous row-major `rows × cols` matrix.
+    pub fn rows(data: &'a [f32], rows: usize, cols: usize) -> Self {
+        Self {
+            data,
+            rows,
+            cols,
+            rs: cols,
+            cs: 1,
+        }
+    }
+
+    /// Whether every element the strides reach lies inside `data`.
+    fn in_bounds(&self) -> bool {
+        self.rows == 0
+            || self.cols == 0
+            || (self.rows - 1) * self.rs + (self.cols - 1) * self.cs < self.data.len()
+    }
+}
+
+/// `dst (+)= a · b` on one thread, `dst` contiguous row-major `a.rows × b.cols`; with
+/// `accumulate` the product is added to what `dst` holds (e.g. a bias), otherwise it
+/// overwrites it.
+pub fn gemm_into(dst: &mut [f32], a: Operand, b: Operand, accumulate: bool) -> Result<()> {
+    let (m, k, n) = (a.rows, a.cols, b.cols);
+    if b.rows != k || dst.len() != m * n || !a.in_bounds() || !b.in_bounds() {
+        candle_core::bail!(
+            "vclight matmul: [{m}, {k}] × [{}, {n}] into {} elements",
+            b.rows,
+            dst.len()
+        );
+    }
+    if m == 0 || n == 0 {
+        return Ok(());
+    }
+    if k == 0 {
+        if !accumulate {
+            dst.fill(0.0);
+        }
+        return Ok(());
+    }
+    // SAFETY: both operands' strided extents were checked to lie inside their slices,
+    // and `dst` is a contiguous m×n buffer.
+    unsafe {
+        gemm::gemm(
+            m,
+            n,
+            k,
+            dst.as_mut_ptr(),
+            1,
+            n as isize,
+            accumulate,
+            a.data.as_ptr(),
+            a.cs as isize,
+            a.rs as isize,
+            b.data.as_ptr(),
+            b.cs as isize,
+            b.rs as isize,
+            if accumulate { 1.0 } else { 0.0 },
+            1.0,
+            false,
+            false,
+            false,
+            gemm::Parallelism::None,
+        );
+    }
+    Ok(())
+}
+
+/// The operand a 2-D f32 view of a candle storage is.
+fn view<'a>(s: &'a CpuStorage, l: &Layout) -> Result<Operand<'a>> {
     let data = match s {
         CpuStorage::F32(v) => v.as_slice(),
         _ => candle_core::bail!("vclight matmul takes f32 tensors"),
     };
-    let (&[r, c], &[rs, cs]) = (l.dims(), l.stride()) else {
+    let (&[rows, cols], &[rs, cs]) = (l.dims(), l.stride()) else {
         candle_core::bail!("vclight matmul takes 2-D tensors, got {:?}", l.dims());
     };
-    let start = l.start_offset();
-    // The furthest element the view touches must lie inside the storage.
-    let last = start + r.saturating_sub(1) * rs + c.saturating_sub(1) * cs;
-    if r > 0 && c > 0 && last >= data.len() {
-        candle_core::bail!("vclight matmul: view outside its storage");
-    }
-    Ok((r, c, rs as isize, cs as isize, &data[start..]))
+    Ok(Operand {
+        data: &data[l.start_offset().min(data.len())..],
+        rows,
+        cols,
+        rs,
+        cs,
+    })
 }
 
 impl CustomOp2 for MatMul {
@@ -41,40 +125,10 @@ impl CustomOp2 for MatMul {
         s2: &CpuStorage,
         l2: &Layout,
     ) -> Result<(CpuStorage, Shape)> {
-        let (m, k, ars, acs, a) = view(s1, l1)?;
-        let (k2, n, brs, bcs, b) = view(s2, l2)?;
-        if k != k2 {
-            candle_core::bail!("vclight matmul: [{m}, {k}] × [{k2}, {n}]");
-        }
-        let mut dst = vec![0.0f32; m * n];
-        if m > 0 && n > 0 && k > 0 {
-            // SAFETY: `view` checked that every element the strides reach lies inside
-            // each operand's storage; `dst` is a contiguous m×n buffer.
-            unsafe {
-                gemm::gemm(
-                    m,
-                    n,
-                    k,
-                    dst.as_mut_ptr(),
-                    1,
-                    n as isize,
-                    false,
-                    a.as_ptr(),
-                    acs,
-                    ars,
-                    b.as_ptr(),
-                    bcs,
-                    brs,
-                    0.0,
-                    1.0,
-                    false,
-                    false,
-                    false,
-                    gemm::Parallelism::None,
-                );
-            }
-        }
-        Ok((CpuStorage::F32(dst), Shape::from((m, n))))
+        let (a, b) = (view(s1, l1)?, view(s2, l2)?);
+        let mut dst = vec![0.0f32; a.rows * b.cols];
+        gemm_into(&mut dst, a, b, false)?;
+        Ok((CpuStorage::F32(dst), Shape::from((a.rows, b.cols))))
     }
 
     fn bwd(

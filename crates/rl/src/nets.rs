@@ -196,6 +196,34 @@ impl Module for Linear {
     }
 }
 
+fn host(v: &Var) -> Result<Vec<f32>> {
+    v.as_tensor().flatten_all()?.to_vec1::<f32>()
+}
+
+impl Conv {
+    /// The frozen copy of this convolution for [`crate::infer`].
+    fn freeze(&self) -> Result<crate::infer::FrozenConv> {
+        let cin = self.weight.dims()[1];
+        Ok(crate::infer::FrozenConv::new(
+            &host(&self.weight)?,
+            &host(&self.bias)?,
+            cin,
+            self.k,
+            self.pad,
+        ))
+    }
+}
+
+impl Linear {
+    /// The frozen copy of this layer for [`crate::infer`].
+    fn freeze(&self) -> Result<crate::infer::FrozenLinear> {
+        Ok(crate::infer::FrozenLinear::new(
+            &host(&self.weight)?,
+            &host(&self.bias)?,
+        ))
+    }
+}
+
 /// Output size of the 2×2 floor-mode pool (after padding dimensions below 2).
 pub fn pool_size(h: usize, w: usize) -> (usize, usize) {
     (h.max(2) / 2, w.max(2) / 2)
@@ -291,6 +319,26 @@ impl PpoNet {
     }
 }
 
+impl PpoNet {
+    /// A frozen copy of the current weights for fast inference ([`crate::infer`]).
+    pub fn freeze(&self, lanes: usize, cells: usize) -> Result<crate::infer::Frozen> {
+        use crate::infer::Layer;
+        Ok(crate::infer::Frozen::new(
+            vec![
+                Layer::ConvReluPool(self.c1.freeze()?),
+                Layer::ConvReluPool(self.c2.freeze()?),
+                Layer::Flatten,
+                Layer::Linear(self.l1.freeze()?, true),
+                Layer::Linear(self.l2.freeze()?, true),
+                Layer::Linear(self.l3.freeze()?, false),
+            ],
+            lanes,
+            cells,
+            self.l3.bias.elem_count(),
+        ))
+    }
+}
+
 impl Module for PpoNet {
     /// # Shapes
     /// `[b, 3, lanes, cells]` → `[b, out]` (logits for the actor, value for the critic).
@@ -364,6 +412,26 @@ impl DqnNet {
             x = x.mul(m)?;
         }
         self.l2.forward(&x)
+    }
+}
+
+impl DqnNet {
+    /// A frozen copy of the current weights for fast inference (no dropout).
+    pub fn freeze(&self, lanes: usize, cells: usize) -> Result<crate::infer::Frozen> {
+        use crate::infer::Layer;
+        Ok(crate::infer::Frozen::new(
+            vec![
+                Layer::ConvReluPool(self.c1.freeze()?),
+                Layer::ConvReluPool(self.c2.freeze()?),
+                Layer::ConvReluPool(self.c3.freeze()?),
+                Layer::Flatten,
+                Layer::Linear(self.l1.freeze()?, true),
+                Layer::Linear(self.l2.freeze()?, false),
+            ],
+            lanes,
+            cells,
+            self.l2.bias.elem_count(),
+        ))
     }
 }
 

@@ -196,6 +196,11 @@ impl PpoAgent {
         candle_nn::ops::softmax(&self.actor.forward(&x)?, D::Minus1)?.to_vec2::<f32>()
     }
 
+    /// A frozen copy of the actor for fast inference (greedy evaluation, deployment).
+    pub fn freeze_actor(&self) -> Result<crate::infer::Frozen> {
+        self.actor.freeze(self.lanes, self.cells)
+    }
+
     /// Samples an action from `probs` with `rng`; returns it and its log-probability.
     pub fn sample(probs: &[f32], rng: &mut ChaCha8Rng) -> (u32, f32) {
         let u: f32 = rng.random();

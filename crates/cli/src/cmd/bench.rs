@@ -21,6 +21,11 @@ pub struct Args {
     /// Model folder for `bench deploy` (default: a freshly initialised VCL-PPO).
     #[arg(long)]
     model: Option<std::path::PathBuf>,
+    /// `bench deploy`: also write its frames as JSON lines to this file, with the
+    /// intersection id `@ID@` and the time `12345.0` as placeholders for a load
+    /// generator to fill in (`scripts/loadtest` does).
+    #[arg(long)]
+    frames_out: Option<std::path::PathBuf>,
 }
 
 /// Runs the command.
@@ -188,6 +193,15 @@ fn bench_rl(a: &Args) -> anyhow::Result<()> {
         },
         iters * 10,
     );
+    let frozen =
+        vclight_rl::checkpoint::Agent::Ppo(PpoAgent::new(PpoConfig::default(), 12, 10, 1)?)
+            .freeze()?;
+    let infer_frozen = median_ms(
+        || {
+            frozen.greedy(&one).expect("policy");
+        },
+        iters * 10,
+    );
     let xs: Vec<f32> = (0..64 * 360)
         .map(|i| ((i as f32) * 0.17).sin().abs())
         .collect();
@@ -243,6 +257,10 @@ fn bench_rl(a: &Args) -> anyhow::Result<()> {
     println!("candle 0.11 CPU, RAYON_NUM_THREADS={threads}");
     println!("  infer_b1 (actor softmax + critic): {:.3} ms", infer);
     println!(
+        "  infer_b1_frozen (actor softmax, vclight_rl::infer, as deployed): {:.3} ms",
+        infer_frozen
+    );
+    println!(
         "  ppo_train_b64 (actor+critic fwd+bwd+Adam): {:.2} ms",
         ppo_step
     );
@@ -293,6 +311,20 @@ fn bench_deploy(a: &Args) -> anyhow::Result<()> {
             let f = vclight_deploy::Frame::from_observation(o, &format!("b{k}"), k as f64, 350.0);
             frames.push(serde_json::to_string(&f)?);
         }
+    }
+    if let Some(path) = &a.frames_out {
+        let mut text = String::new();
+        for (k, f) in frames.iter().enumerate() {
+            let mut frame: vclight_deploy::Frame = serde_json::from_str(f)?;
+            frame.intersection = "@ID@".into();
+            frame.time_s = 12345.0;
+            text.push_str(&serde_json::to_string(&frame)?);
+            text.push('\n');
+            if k >= 200 {
+                break;
+            }
+        }
+        crate::eval::write_atomic(path, text.as_bytes())?;
     }
     let mut lat = Vec::with_capacity(frames.len() * 4);
     for pass in 0..4 {
