@@ -301,6 +301,16 @@ pub fn train<B: Backend + Send>(
                     .epsilon_at(e0 + k, cfg.episodes, cfg.regenerate_every)
             })
             .collect();
+        // Weights change only between rollouts: infer from frozen copies (plain-slice
+        // forward passes, several times faster than candle's at these batch sizes).
+        enum Net {
+            Ppo(vclight_rl::infer::ActorCritic),
+            Dqn(vclight_rl::infer::Frozen),
+        }
+        let net = match &agent {
+            Agent::Ppo(a) => Net::Ppo(a.freeze()?),
+            Agent::Dqn(a) => Net::Dqn(a.freeze()?),
+        };
         while done.iter().any(|d| !d) {
             let active: Vec<usize> = (0..n).filter(|&k| !done[k]).collect();
             let ti = Instant::now();
@@ -311,8 +321,8 @@ pub fn train<B: Backend + Send>(
             }
             let mut actions = Vec::with_capacity(active.len());
             let mut extra: Vec<(f32, f32)> = Vec::with_capacity(active.len());
-            match &agent {
-                Agent::Ppo(a) => {
+            match &net {
+                Net::Ppo(a) => {
                     let (probs, values) = a.policy(&batch)?;
                     for (j, p) in probs.iter().enumerate() {
                         let (act, lp) = PpoAgent::sample(p, &mut rng);
@@ -320,8 +330,8 @@ pub fn train<B: Backend + Send>(
                         extra.push((lp, values[j]));
                     }
                 }
-                Agent::Dqn(a) => {
-                    let q = a.q_values(&batch)?;
+                Net::Dqn(a) => {
+                    let q = vclight_rl::infer::rows(a, &batch)?;
                     for (j, qk) in q.iter().enumerate() {
                         actions.push(DqnAgent::act(qk, eps[active[j]], &mut rng));
                         extra.push((0.0, 0.0));
@@ -387,7 +397,10 @@ pub fn train<B: Backend + Send>(
                     norm.observe(s);
                     let mut x = vec![0.0f32; per];
                     norm.normalise_slice(&s.data, &mut x);
-                    last.push(a.policy(&x)?.1[0]);
+                    let Net::Ppo(frozen) = &net else {
+                        unreachable!("a PPO agent has a PPO net")
+                    };
+                    last.push(frozen.policy(&x)?.1[0]);
                 }
                 let st = a.update(&traj, &last, &mut rng)?;
                 timing.gradient_steps += st.steps as u64;

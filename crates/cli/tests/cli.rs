@@ -580,10 +580,13 @@ fn evaluate_with_sensor_noise_changes_what_controllers_see() {
 
 #[test]
 fn control_drives_live_sumo_and_native_through_the_frame_path() {
+    // The model is trained on the SUMO backend (same code as native, slower).
     let tmp = tempfile::tempdir().unwrap();
     let m = tmp.path().join("m");
     let out = vclight(&[
         "train",
+        "--backend",
+        "sumo",
         "--episodes",
         "1",
         "--horizon",
@@ -599,6 +602,15 @@ fn control_drives_live_sumo_and_native_through_the_frame_path() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    let curve = read(&m.join("learning_curve.csv"));
+    let row: Vec<&str> = curve
+        .lines()
+        .nth(1)
+        .expect("one episode")
+        .split(',')
+        .collect();
+    // 300 s of 15 s greens and 3 s yellows: more than 10 decisions.
+    assert!(row[5].parse::<usize>().unwrap() > 10, "{curve}");
     for backend in ["native", "sumo"] {
         let out = vclight(&[
             "control",

@@ -306,6 +306,38 @@ impl Policy {
     }
 }
 
+/// PPO's actor and critic, frozen: what a training rollout samples from (weights
+/// change only between rollouts).
+#[derive(Debug, Clone)]
+pub struct ActorCritic {
+    /// The actor (8 logits).
+    pub actor: Frozen,
+    /// The critic (1 value).
+    pub critic: Frozen,
+}
+
+impl ActorCritic {
+    /// Action probabilities and values of a batch of normalised states, as
+    /// `PpoAgent::policy` gives them.
+    pub fn policy(&self, states: &[f32]) -> Result<(Vec<Vec<f32>>, Vec<f32>)> {
+        let logits = self.actor.forward(states)?;
+        let probs = logits
+            .chunks(self.actor.outputs())
+            .map(softmax_row)
+            .collect();
+        Ok((probs, self.critic.forward(states)?))
+    }
+}
+
+/// Rows of `outputs` values from a frozen net's flat output.
+pub fn rows(net: &Frozen, states: &[f32]) -> Result<Vec<Vec<f32>>> {
+    Ok(net
+        .forward(states)?
+        .chunks(net.outputs())
+        .map(<[f32]>::to_vec)
+        .collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -375,6 +407,23 @@ mod tests {
             .unwrap();
         assert!(p.greedy(&xs[..100]).is_err(), "a partial state is an error");
         assert!(p.greedy(&[]).is_err());
+    }
+
+    #[test]
+    fn frozen_actor_critic_equals_the_agents_policy() {
+        let a = PpoAgent::new(PpoConfig::default(), 12, 10, 4).unwrap();
+        let xs = states(3, 12, 10);
+        let (p0, v0) = a.policy(&xs).unwrap();
+        let (p1, v1) = a.freeze().unwrap().policy(&xs).unwrap();
+        close(&v1, &v0);
+        for (x, y) in p1.iter().zip(&p0) {
+            close(x, y);
+        }
+        let d = DqnAgent::new(DqnConfig::default(), 12, 10, 4).unwrap();
+        let q0 = d.q_values(&xs).unwrap();
+        for (x, y) in rows(&d.freeze().unwrap(), &xs).unwrap().iter().zip(&q0) {
+            close(x, y);
+        }
     }
 
     #[test]

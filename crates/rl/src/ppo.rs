@@ -201,6 +201,14 @@ impl PpoAgent {
         self.actor.freeze(self.lanes, self.cells)
     }
 
+    /// Frozen copies of the actor and the critic (a training rollout's inference).
+    pub fn freeze(&self) -> Result<crate::infer::ActorCritic> {
+        Ok(crate::infer::ActorCritic {
+            actor: self.actor.freeze(self.lanes, self.cells)?,
+            critic: self.critic.freeze(self.lanes, self.cells)?,
+        })
+    }
+
     /// Samples an action from `probs` with `rng`; returns it and its log-probability.
     pub fn sample(probs: &[f32], rng: &mut ChaCha8Rng) -> (u32, f32) {
         let u: f32 = rng.random();
