@@ -4,21 +4,40 @@ use crate::InputError;
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::testbed::Testbed;
 
+/// The demand flags `demand`, `export` and `simulate` share.
+#[derive(clap::Args, Debug, Clone)]
+pub struct DemandArgs {
+    /// Total flow Q over all four sources (veh/h).
+    #[arg(long, default_value_t = 2000.0)]
+    pub flow: f64,
+    /// Horizon the departures span, and the simulated seconds (s).
+    #[arg(long, default_value_t = 3600.0)]
+    pub duration: f64,
+    /// Seed of the demand (and of the simulator).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Share of heavy vehicles.
+    #[arg(long, default_value_t = 0.1)]
+    pub heavy_share: f64,
+}
+
+impl DemandArgs {
+    /// The demand configuration these flags give.
+    pub fn config(&self) -> DemandConfig {
+        DemandConfig {
+            flow_veh_h: self.flow,
+            duration_s: self.duration,
+            heavy_share: self.heavy_share,
+            ..DemandConfig::default()
+        }
+    }
+}
+
 /// Arguments of `vclight demand`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Total flow Q over all four sources (veh/h).
-    #[arg(long)]
-    flow: f64,
-    /// Horizon the departures span (s).
-    #[arg(long, default_value_t = 3600.0)]
-    duration: f64,
-    /// Seed.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Share of heavy vehicles.
-    #[arg(long, default_value_t = 0.1)]
-    heavy_share: f64,
+    #[command(flatten)]
+    demand: DemandArgs,
     /// Longest route in nodes; longer walks are redrawn.
     #[arg(long, default_value_t = 20)]
     max_route_nodes: usize,
@@ -30,14 +49,11 @@ pub struct Args {
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
     let cfg = DemandConfig {
-        flow_veh_h: a.flow,
-        duration_s: a.duration,
-        heavy_share: a.heavy_share,
         max_route_nodes: a.max_route_nodes,
-        ..DemandConfig::default()
+        ..a.demand.config()
     };
     let tb = Testbed::paper();
-    let d = generate(&tb, &cfg, a.seed).map_err(|e| InputError(e.to_string()))?;
+    let d = generate(&tb, &cfg, a.demand.seed).map_err(|e| InputError(e.to_string()))?;
     if a.json {
         let trips: Vec<serde_json::Value> = d
             .trips
@@ -58,7 +74,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let s = d.summary();
     println!(
         "{} trips, Q = {} veh/h over {} s, seed {}",
-        s.trips, a.flow, a.duration, a.seed
+        s.trips, a.demand.flow, a.demand.duration, a.demand.seed
     );
     println!("per source: {}", fmt_map(&s.per_source));
     println!("per sink:   {}", fmt_map(&s.per_sink));

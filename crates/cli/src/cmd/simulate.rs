@@ -6,7 +6,7 @@ use std::sync::Arc;
 use std::time::Instant;
 use vclight_core::backend::{Backend, Scenario};
 use vclight_core::control::{run_plan, FixedTime};
-use vclight_core::demand::{generate, DemandConfig};
+use vclight_core::demand::generate;
 use vclight_core::guard::{GuardConfig, PhaseGuard};
 use vclight_core::metrics::MetricsAccumulator;
 use vclight_core::testbed::Testbed;
@@ -18,21 +18,11 @@ pub struct Args {
     /// Simulation backend.
     #[arg(long, default_value = "native")]
     backend: String,
-    /// Total demand (veh/h).
-    #[arg(long, default_value_t = 2000.0)]
-    flow: f64,
-    /// Simulated seconds (demand spans the same horizon).
-    #[arg(long, default_value_t = 3600.0)]
-    duration: f64,
-    /// Seed of demand and simulator.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
+    #[command(flatten)]
+    demand: crate::cmd::demand::DemandArgs,
     /// Controller at node 9.
     #[arg(long, default_value = "fixed")]
     controller: String,
-    /// Share of heavy vehicles.
-    #[arg(long, default_value_t = 0.1)]
-    heavy_share: f64,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -76,12 +66,13 @@ pub struct SimSummary {
 /// The testbed scenario for a flow, horizon, seed and heavy share.
 pub fn scenario(flow: f64, duration: f64, seed: u64, heavy_share: f64) -> anyhow::Result<Scenario> {
     let tb = Arc::new(Testbed::paper());
-    let cfg = DemandConfig {
-        flow_veh_h: flow,
-        duration_s: duration,
+    let cfg = crate::cmd::demand::DemandArgs {
+        flow,
+        duration,
+        seed,
         heavy_share,
-        ..DemandConfig::default()
-    };
+    }
+    .config();
     let demand = generate(&tb, &cfg, seed).map_err(|e| InputError(e.to_string()))?;
     Ok(Scenario {
         testbed: tb,
@@ -159,22 +150,36 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if a.controller != "fixed" {
         return Err(InputError(format!("unknown controller {:?} (fixed)", a.controller)).into());
     }
-    if !(a.duration.is_finite() && a.duration > 0.0) {
-        return Err(InputError(format!("--duration must be positive, got {}", a.duration)).into());
+    if !(a.demand.duration.is_finite() && a.demand.duration > 0.0) {
+        return Err(InputError(format!(
+            "--duration must be positive, got {}",
+            a.demand.duration
+        ))
+        .into());
     }
     let s = if a.backend == "sumo" {
-        let sc = scenario(a.flow, a.duration, a.seed, a.heavy_share)?;
+        let sc = scenario(
+            a.demand.flow,
+            a.demand.duration,
+            a.demand.seed,
+            a.demand.heavy_share,
+        )?;
         let mut b = vclight_sumo::SumoBackend::new(vclight_sumo::SumoConfig::default())?;
-        run_fixed(&mut b, &sc, a.duration, sc.trips.len())?
+        run_fixed(&mut b, &sc, a.demand.duration, sc.trips.len())?
     } else {
-        simulate_native(a.flow, a.duration, a.seed, a.heavy_share)?
+        simulate_native(
+            a.demand.flow,
+            a.demand.duration,
+            a.demand.seed,
+            a.demand.heavy_share,
+        )?
     };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&s)?);
     } else {
         println!(
             "{} backend, {} trips, fixed-time control, {} s",
-            s.backend, s.trips, a.duration
+            s.backend, s.trips, a.demand.duration
         );
         println!(
             "departed {}  arrived {}  teleports {}  still running {}  waiting to insert {}",
@@ -189,7 +194,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             "{} vehicle-steps in {:.3} s wall ({:.0} simulated s per wall s)",
             s.vehicle_steps,
             s.wall_s,
-            a.duration / s.wall_s
+            a.demand.duration / s.wall_s
         );
     }
     Ok(())
