@@ -27,6 +27,20 @@ use vclight_core::junction::{IncomingLane, SignalState, N_INCOMING_LANES};
 use vclight_core::testbed::{Testbed, CONTROLLED_NODE};
 
 const NAME: &str = "sumo";
+/// sumo-gui's view for a demonstration: the real-world scheme, node 9 and its full 500 m
+/// approaches in view (zoom 300; netconvert moves the nodes' bounding box to the
+/// origin, so node 9 sits at its offset from the box's corner), and the delay per step.
+fn gui_settings(tb: &vclight_core::testbed::Testbed, delay_ms: u32) -> String {
+    let min = |f: fn(&vclight_core::testbed::Node) -> f64| {
+        tb.nodes.iter().map(f).fold(f64::INFINITY, f64::min)
+    };
+    let c = tb.node(vclight_core::testbed::CONTROLLED_NODE);
+    let (x, y) = (c.x - min(|n| n.x), c.y - min(|n| n.y));
+    format!(
+        "<viewsettings>\n    <scheme name=\"real world\"/>\n    <viewport zoom=\"300\" x=\"{x:.1}\" y=\"{y:.1}\"/>\n    <delay value=\"{delay_ms}\"/>\n</viewsettings>\n"
+    )
+}
+
 /// Petrol density (mg/mL), as the native backend.
 const PETROL_MG_PER_ML: f64 = 742.0;
 
@@ -38,6 +52,9 @@ pub struct SumoConfig {
     pub work_dir: Option<PathBuf>,
     /// Run `sumo-gui` instead of `sumo`.
     pub gui: bool,
+    /// With `gui`: sumo-gui's `--delay` in ms per simulated step, so that a person can
+    /// follow the run (0: as fast as it goes).
+    pub gui_delay_ms: u32,
     /// Timeout of every TraCI read and write.
     pub io_timeout: Duration,
     /// How long to wait for SUMO to accept the connection.
@@ -52,6 +69,7 @@ impl Default for SumoConfig {
         Self {
             work_dir: None,
             gui: false,
+            gui_delay_ms: 0,
             io_timeout: Duration::from_secs(60),
             connect_timeout: Duration::from_secs(30),
             tripinfo: false,
@@ -279,7 +297,15 @@ impl SumoBackend {
             .stdout(log_file.try_clone().map_err(|e| failed(e.to_string()))?)
             .stderr(log_file);
         if self.cfg.gui {
-            c.args(["--start", "--quit-on-end"]);
+            let settings = dir.join("gui.settings.xml");
+            std::fs::write(
+                &settings,
+                gui_settings(&scenario.testbed, self.cfg.gui_delay_ms),
+            )
+            .map_err(|e| failed(format!("{}: {e}", settings.display())))?;
+            c.args(["--start", "--quit-on-end", "--window-size", "1280,960"])
+                .arg("--gui-settings-file")
+                .arg(&settings);
         }
         let child = c
             .spawn()
@@ -597,5 +623,21 @@ impl Drop for SumoBackend {
             let _ = r.client.close();
         }
         self.run = None;
+    }
+}
+
+#[cfg(test)]
+mod gui_tests {
+    use super::gui_settings;
+    use vclight_core::testbed::Testbed;
+
+    #[test]
+    fn gui_view_is_centred_on_node_9() {
+        // Node 9 is at (500, 500) and the nodes span −500 … 1500 m on both axes
+        // (Testbed::build with 500 m spacing), so after netconvert's shift it sits at
+        // (1000, 1000).
+        let s = gui_settings(&Testbed::paper(), 40);
+        assert!(s.contains("x=\"1000.0\" y=\"1000.0\""), "{s}");
+        assert!(s.contains("<delay value=\"40\"/>") && s.contains("real world"));
     }
 }

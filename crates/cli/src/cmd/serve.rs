@@ -92,6 +92,9 @@ pub struct ControlArgs {
     /// Show the run in sumo-gui.
     #[arg(long)]
     gui: bool,
+    /// With --gui: milliseconds per simulated second, so the run can be watched.
+    #[arg(long, default_value_t = 100)]
+    delay_ms: u32,
     /// Demand (veh/h).
     #[arg(long, default_value_t = 1600.0)]
     flow: f64,
@@ -159,6 +162,7 @@ pub fn control(a: ControlArgs) -> anyhow::Result<()> {
             let mut b = vclight_sumo::SumoBackend::new(vclight_sumo::SumoConfig {
                 work_dir: Some(dir),
                 gui: a.gui,
+                gui_delay_ms: a.delay_ms,
                 ..Default::default()
             })?;
             control_loop(&mut b, &a)
