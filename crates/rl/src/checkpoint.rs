@@ -432,6 +432,7 @@ pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
     if let Agent::Dqn(a) = &mut agent {
         let tp = dir.join("target.safetensors");
         set_params(&a.target_params, &load_tensors(&tp)?, &tp)?;
+        a.refresh_target()?;
         let rp = dir.join("replay.safetensors");
         let rm = load_tensors(&rp)?;
         let get = |k: &str| rm.get(k).ok_or_else(|| corrupt(&rp, format!("no {k}")));
@@ -524,8 +525,14 @@ mod tests {
             let dir = tmp.path().join(format!("{}", agent.algo()));
             let mut agent = agent;
             if let Agent::Dqn(a) = &mut agent {
-                a.replay
-                    .push(&vec![0.5; 360], 3, 1.0, &vec![0.25; 360], false);
+                for k in 0..2 {
+                    a.replay
+                        .push(&vec![0.5; 360], 3, 1.0, &vec![0.25 * k as f32; 360], false);
+                }
+                // One step: the online net moves, the target stays behind.
+                a.cfg.batch = 2;
+                let norm = vclight_core::state::Normaliser::default();
+                a.train_step(&norm, &mut init_rng(1)).unwrap().unwrap();
             }
             let mut m = meta(&agent);
             let mut rng = init_rng(9);
@@ -544,6 +551,20 @@ mod tests {
             assert_eq!(r2.random::<u64>(), rng.random::<u64>());
             if let (Agent::Dqn(a), Agent::Dqn(b)) = (&agent, &back) {
                 assert_eq!(a.replay, b.replay);
+                // The same TD loss: the target network came back too.
+                let d = candle_core::Device::Cpu;
+                let x = crate::nets::states_tensor(&states(), 12, 10, &d).unwrap();
+                let x2 = (&x * 0.5).unwrap();
+                let act = candle_core::Tensor::from_vec(vec![1u32, 2, 3, 4], 4, &d).unwrap();
+                let r = candle_core::Tensor::from_vec(vec![0.5f32; 4], 4, &d).unwrap();
+                let done = candle_core::Tensor::from_vec(vec![0f32; 4], 4, &d).unwrap();
+                let loss = |g: &DqnAgent| {
+                    g.loss(&x, &act, &r, &x2, &done, None)
+                        .unwrap()
+                        .to_scalar::<f32>()
+                        .unwrap()
+                };
+                assert_eq!(loss(a), loss(b));
             }
         }
     }

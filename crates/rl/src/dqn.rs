@@ -135,6 +135,9 @@ pub struct DqnAgent {
     /// Target network parameters (`target.c1.weight`, …).
     pub target_params: Params,
     target: DqnNet,
+    /// The target network's weights frozen for its forward pass in the loss (no
+    /// gradient flows there); refreshed by [`DqnAgent::refresh_target`].
+    target_frozen: crate::infer::Frozen,
     /// Optimiser of the online network.
     pub opt: Adam,
     /// Replay ring.
@@ -171,11 +174,13 @@ impl DqnAgent {
         )?;
         let opt = Adam::new(&params, AdamConfig::with_lr(cfg.lr))?;
         let per = 3 * lanes * cells;
+        let target_frozen = target.freeze(lanes, cells)?;
         let mut a = Self {
             params,
             online,
             target_params,
             target,
+            target_frozen,
             opt,
             replay: Replay::new(cfg.replay, per),
             cfg,
@@ -220,6 +225,13 @@ impl DqnAgent {
         for ((_, t), (_, o)) in self.target_params.vars.iter().zip(&self.params.vars) {
             t.set(o.as_tensor())?;
         }
+        self.refresh_target()
+    }
+
+    /// Re-freezes the target network after its weights changed (a sync, or a
+    /// checkpoint restoring `target_params`).
+    pub fn refresh_target(&mut self) -> Result<()> {
+        self.target_frozen = self.target.freeze(self.lanes, self.cells)?;
         Ok(())
     }
 
@@ -233,7 +245,15 @@ impl DqnAgent {
         done: &Tensor,
         mask: Option<&Tensor>,
     ) -> Result<Tensor> {
-        let q_next = self.target.forward(s2)?.max(1)?.detach();
+        // max_a' Q_target(s', a') on the frozen copy: no graph, no candle op per layer.
+        let q2 = self
+            .target_frozen
+            .forward(&s2.flatten_all()?.to_vec1::<f32>()?)?;
+        let q_next: Vec<f32> = q2
+            .chunks(self.target_frozen.outputs())
+            .map(|row| row.iter().copied().fold(f32::NEG_INFINITY, f32::max))
+            .collect();
+        let q_next = Tensor::from_vec(q_next, s2.dim(0)?, &self.dev)?;
         let not_done = (1.0 - done)?;
         let y = (r + (q_next * not_done)? * self.cfg.gamma)?;
         let q = self
