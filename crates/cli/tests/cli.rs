@@ -527,11 +527,31 @@ env = { horizon_s = 300.0 }
     );
     for f in [
         "plots/fig7_fig8_learning_curves.png",
+        "plots/fig7_learning_curve_500m.png",
+        "plots/fig8_learning_curve_300m.png",
         "plots/fig9_transfer_queue.png",
         "plots/fig10_stochastic_learning_curve.png",
     ] {
         assert!(dir.join(f).is_file(), "missing {f}");
     }
+    // The evaluation stage shards (its runs are done: nothing is redone), and a bad
+    // stage is refused.
+    let base = [
+        "experiment",
+        "transfer",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    let out = vclight(&[&base[..], &["--stage", "evaluate", "--shard", "1/2"]].concat());
+    assert!(
+        out.status.success() && String::from_utf8_lossy(&out.stderr).contains("shard done"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = vclight(&[&base[..], &["--stage", "later"]].concat());
+    assert_eq!(out.status.code(), Some(2));
 }
 
 #[test]

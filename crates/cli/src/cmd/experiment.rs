@@ -181,10 +181,24 @@ fn slug(name: &str) -> String {
 
 /// Runs the command.
 pub fn run(a: Args) -> Result<()> {
+    if !["train", "evaluate", "all"].contains(&a.stage.as_str()) {
+        return Err(InputError(format!(
+            "--stage must be train, evaluate or all, not {:?}",
+            a.stage
+        ))
+        .into());
+    }
     match a.name.as_str() {
         "compare" => run_compare(&a, false),
         "sumo-check" => run_compare(&a, true),
-        "transfer" => crate::cmd::transfer::run(&a.out, a.quick, a.config.as_deref(), &a.stage),
+        "transfer" => crate::cmd::transfer::run(
+            &a.out,
+            a.quick,
+            a.config.as_deref(),
+            &a.stage,
+            a.shard,
+            a.jobs,
+        ),
         other => Err(InputError(format!(
             "unknown experiment {other:?} (compare, transfer or sumo-check)"
         ))
@@ -206,13 +220,6 @@ fn run_compare(a: &Args, sumo: bool) -> Result<()> {
     };
     if sumo {
         cfg.backend = "sumo".into();
-    }
-    if !["train", "evaluate", "all"].contains(&a.stage.as_str()) {
-        return Err(InputError(format!(
-            "--stage must be train, evaluate or all, not {:?}",
-            a.stage
-        ))
-        .into());
     }
     std::fs::create_dir_all(&a.out)?;
     eval::write_atomic(

@@ -8,7 +8,7 @@
 //! plot (Fig. 9), `report.md`.
 
 use crate::cmd::evaluate::{factory, make_backend};
-use crate::eval::{self, BackendBox, EvalConfig, Job};
+use crate::eval::{self, BackendBox, EvalConfig, Job, Shard};
 use crate::train::{read_curve, train, DemandSchedule, TrainConfig};
 use crate::{plot, InputError};
 use anyhow::{Context, Result};
@@ -64,8 +64,16 @@ fn model_name(range: f64) -> String {
     format!("PPO-{range:.0}m")
 }
 
-/// Runs the experiment.
-pub fn run(out: &Path, quick: bool, config: Option<&Path>, stage: &str) -> Result<()> {
+/// Runs the experiment; `shard` runs only that slice of the evaluation (no report),
+/// `jobs` sets the evaluation workers (default: the cores).
+pub fn run(
+    out: &Path,
+    quick: bool,
+    config: Option<&Path>,
+    stage: &str,
+    shard: Option<Shard>,
+    jobs: Option<usize>,
+) -> Result<()> {
     let cfg = match config {
         Some(p) => {
             let t = std::fs::read_to_string(p)
@@ -155,6 +163,22 @@ pub fn run(out: &Path, quick: bool, config: Option<&Path>, stage: &str) -> Resul
         &ranges,
         false,
     )?;
+    // One figure per range as the paper has them: Fig. 7 at 500 m, Fig. 8 at 300 m.
+    for (&r, series) in cfg.ranges.iter().zip(&ranges) {
+        let fig = match r {
+            r if r == 500.0 => "fig7".to_string(),
+            r if r == 300.0 => "fig8".to_string(),
+            r => format!("learning_curve_{r:.0}m"),
+        };
+        plot::lines(
+            &out.join(format!("plots/{fig}_learning_curve_{r:.0}m.png")),
+            &format!("learning curve, detection range {r:.0} m"),
+            "episode",
+            "mean reward per decision",
+            std::slice::from_ref(series),
+            false,
+        )?;
+    }
     if cfg.stochastic {
         plot::lines(
             &out.join("plots/fig10_stochastic_learning_curve.png"),
@@ -198,8 +222,13 @@ pub fn run(out: &Path, quick: bool, config: Option<&Path>, stage: &str) -> Resul
     let sumo_dir = out.join("sumo-runs");
     let backend =
         move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend("native", &sumo_dir) };
-    let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
-    eval::evaluate(&ec, &eval_dir, None, workers, &factory, &backend)?;
+    let workers =
+        jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    eval::evaluate(&ec, &eval_dir, shard, workers, &factory, &backend)?;
+    if shard.is_some() {
+        eprintln!("shard done; `vclight merge` the shards' eval folders, then run without --shard for the report");
+        return Ok(());
+    }
     let results = eval::read_results(std::slice::from_ref(&eval_dir))?;
     let order: Vec<String> = ec
         .controllers
@@ -219,7 +248,7 @@ pub fn run(out: &Path, quick: bool, config: Option<&Path>, stage: &str) -> Resul
         ));
         bars.push((c.clone(), vec![(i as f64, st[0].0, st[0].1)]));
     }
-    md.push_str("\nPlots: `plots/fig7_fig8_learning_curves.png`, `plots/fig9_transfer_queue.png` (x: controller index in the table), `plots/fig10_stochastic_learning_curve.png`.\n");
+    md.push_str("\nPlots: `plots/fig7_learning_curve_500m.png`, `plots/fig8_learning_curve_300m.png` (both in `plots/fig7_fig8_learning_curves.png`), `plots/fig9_transfer_queue.png` (x: controller index in the table), `plots/fig10_stochastic_learning_curve.png`.\n");
     plot::lines(
         &out.join("plots/fig9_transfer_queue.png"),
         "cumulative queue at the deployment range",
