@@ -165,13 +165,15 @@ pub fn run(
     )?;
     // One figure per range as the paper has them: Fig. 7 at 500 m, Fig. 8 at 300 m.
     for (&r, series) in cfg.ranges.iter().zip(&ranges) {
-        let fig = match r {
-            r if r == 500.0 => "fig7".to_string(),
-            r if r == 300.0 => "fig8".to_string(),
-            r => format!("learning_curve_{r:.0}m"),
+        let fig = if r == 500.0 {
+            "fig7_"
+        } else if r == 300.0 {
+            "fig8_"
+        } else {
+            ""
         };
         plot::lines(
-            &out.join(format!("plots/{fig}_learning_curve_{r:.0}m.png")),
+            &out.join(format!("plots/{fig}learning_curve_{r:.0}m.png")),
             &format!("learning curve, detection range {r:.0} m"),
             "episode",
             "mean reward per decision",
