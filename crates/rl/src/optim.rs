@@ -4,6 +4,21 @@
 use crate::nets::{Params, Result};
 use candle_core::{backprop::GradStore, Tensor};
 
+/// `x`, or 0 where it is subnormal. The moments of a parameter whose gradient is 0
+/// (a dead ReLU unit's weights) decay geometrically — m by 0.9 a step — and reach the
+/// subnormal range after some hundred steps; x86 then takes ~100 cycles per operation
+/// on them. Measured: Adam went from 3 % to 33 % of a DQN run's time after 20 000
+/// steps, the step from 14 to 24 ms. A value below 1.2·10⁻³⁸ moves no parameter
+/// (the update divides by √v̂ + 10⁻⁸), so flushing it changes nothing else.
+#[inline]
+fn flush(x: f32) -> f32 {
+    if x.abs() < f32::MIN_POSITIVE {
+        0.0
+    } else {
+        x
+    }
+}
+
 /// Adam's settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AdamConfig {
@@ -102,8 +117,8 @@ impl Adam {
             let (m, v) = (&mut self.m[i], &mut self.v[i]);
             for k in 0..p.len() {
                 let gk = g[k] * scale;
-                m[k] = b1 * m[k] + (1.0 - b1) * gk;
-                v[k] = b2 * v[k] + (1.0 - b2) * gk * gk;
+                m[k] = flush(b1 * m[k] + (1.0 - b1) * gk);
+                v[k] = flush(b2 * v[k] + (1.0 - b2) * gk * gk);
                 let mhat = m[k] / bc1;
                 let vhat = v[k] / bc2;
                 p[k] -= lr * mhat / (vhat.sqrt() + eps);
@@ -111,5 +126,42 @@ impl Adam {
             var.set(&Tensor::from_vec(p, var.shape(), var.device())?)?;
         }
         Ok(norm)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use candle_core::{Device, Var};
+
+    #[test]
+    fn moments_of_a_parameter_without_gradient_flush_to_zero() {
+        let mut p = Params::default();
+        let w = p
+            .add(
+                "w".into(),
+                Tensor::new(&[1.0f32, 2.0], &Device::Cpu).unwrap(),
+            )
+            .unwrap();
+        let mut adam = Adam::new(&p, AdamConfig::with_lr(0.01)).unwrap();
+        // One real gradient, then zeros: m = 0.1 · 0.9^t is subnormal (below 1.2e-38,
+        // above 1.4e-45) for t in about 820 … 970; after 900 steps it is 6.9e-43.
+        let grad = |g: [f32; 2], v: &Var| {
+            (v.as_tensor() * Tensor::new(&g, &Device::Cpu).unwrap())
+                .unwrap()
+                .sum_all()
+                .unwrap()
+                .backward()
+                .unwrap()
+        };
+        adam.step(&p, &grad([1.0, 0.5], &w)).unwrap();
+        assert!(adam.m[0][0] > 0.09);
+        for _ in 0..900 {
+            adam.step(&p, &grad([0.0, 0.0], &w)).unwrap();
+        }
+        for x in adam.m[0].iter().chain(&adam.v[0]) {
+            assert!(*x == 0.0 || x.is_normal(), "subnormal moment {x:e}");
+        }
+        assert_eq!(adam.m[0], vec![0.0, 0.0]);
     }
 }
