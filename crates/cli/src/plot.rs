@@ -64,6 +64,42 @@ pub fn lines(
     if let Some(d) = path.parent() {
         std::fs::create_dir_all(d).with_context(|| format!("creating {}", d.display()))?;
     }
+    // A method that fails (a gridlocked run) can sit orders of magnitude above the rest
+    // and flatten every other line: then the y axis is logarithmic (values drawn as
+    // log10, labelled in the original unit).
+    let means: Vec<f64> = series
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .collect();
+    let lo = means.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = means.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let log = lo > 0.0 && hi / lo > 30.0;
+    let series: Vec<Series> = if log {
+        series
+            .iter()
+            .map(|(n, pts)| {
+                let pts = pts
+                    .iter()
+                    .map(|&(x, m, sd)| {
+                        // The bar's lower end clamps at a tenth of the mean.
+                        let low = (m - sd).max(m / 10.0);
+                        let (lm, lh) = (m.log10(), (m + sd).log10());
+                        // Asymmetric in log space: keep the larger half (drawn both ways).
+                        (x, lm, (lh - lm).max(lm - low.log10()))
+                    })
+                    .collect();
+                (n.clone(), pts)
+            })
+            .collect()
+    } else {
+        series.to_vec()
+    };
+    let series = &series[..];
+    let y_label = if log {
+        format!("{y_label} (log scale)")
+    } else {
+        y_label.to_string()
+    };
     let tmp = path.with_extension("tmp.png");
     {
         let root = BitMapBackend::new(&tmp, (900, 560)).into_drawing_area();
@@ -84,10 +120,18 @@ pub fn lines(
             .x_label_area_size(40)
             .y_label_area_size(80)
             .build_cartesian_2d(x0..x1, y0..y1)?;
+        let unlog = |v: &f64| {
+            if log {
+                format!("{:.0}", 10f64.powf(*v))
+            } else {
+                format!("{v:.1}")
+            }
+        };
         chart
             .configure_mesh()
             .x_desc(x_label)
-            .y_desc(y_label)
+            .y_desc(y_label.as_str())
+            .y_label_formatter(&unlog)
             .label_style(("sans-serif", 14))
             .draw()?;
         for (i, (name, pts)) in series.iter().enumerate() {
@@ -118,4 +162,22 @@ pub fn lines(
     }
     std::fs::rename(&tmp, path).with_context(|| format!("writing {}", path.display()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_linear_and_log_plots() {
+        let tmp = std::env::temp_dir().join(format!("vclight-plot-{}", std::process::id()));
+        let a: Series = ("a".into(), vec![(1.0, 10.0, 1.0), (2.0, 20.0, 2.0)]);
+        let b: Series = ("b".into(), vec![(1.0, 12.0, 1.0), (2.0, 9000.0, 9000.0)]);
+        for (name, s) in [("lin", vec![a.clone()]), ("log", vec![a, b])] {
+            let p = tmp.join(format!("{name}.png"));
+            lines(&p, name, "x", "y", &s, true).unwrap();
+            assert!(std::fs::metadata(&p).unwrap().len() > 1000, "{name}");
+        }
+        std::fs::remove_dir_all(&tmp).ok();
+    }
 }
