@@ -443,3 +443,29 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The configurations of the README's full runs stay readable and stay the paper's
+    /// protocol apart from the lines they are documented to change.
+    #[test]
+    fn shipped_configs_are_the_papers_but_for_their_budgets() {
+        let c: CompareConfig =
+            toml::from_str(include_str!("../../../../configs/compare-full.toml")).unwrap();
+        let mut want = CompareConfig::paper();
+        want.methods[1].episodes = Some(1000);
+        want.train.checkpoint_every = 100;
+        assert_eq!(c, want);
+        let s: CompareConfig =
+            toml::from_str(include_str!("../../../../configs/sumo-check.toml")).unwrap();
+        assert_eq!(s, CompareConfig { runs: 2, ..want });
+        let t: crate::cmd::transfer::TransferConfig =
+            toml::from_str(include_str!("../../../../configs/transfer-full.toml")).unwrap();
+        let mut want = crate::cmd::transfer::TransferConfig::paper();
+        want.train.episodes = 1000;
+        want.train.checkpoint_every = 100;
+        assert_eq!(t, want);
+    }
+}
