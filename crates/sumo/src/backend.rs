@@ -41,6 +41,17 @@ fn gui_settings(tb: &vclight_core::testbed::Testbed, delay_ms: u32) -> String {
     )
 }
 
+/// A run folder no other SUMO run uses: parallel evaluation workers share one work
+/// folder and, by design (common random numbers), run different controllers on the
+/// same seed; a name from the seed and a per-backend count alone made two workers export
+/// into one folder and rewrite each other's files mid-run (seen: a missing routes file).
+/// The process id and a process-wide count make it unique across workers and shards.
+fn run_dir(base: &std::path::Path, seed: u64) -> PathBuf {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    base.join(format!("run-{}-{n:05}-seed{seed}", std::process::id()))
+}
+
 /// Petrol density (mg/mL), as the native backend.
 const PETROL_MG_PER_ML: f64 = 742.0;
 
@@ -96,7 +107,6 @@ pub struct SumoBackend {
     tools: SumoTools,
     run: Option<Running>,
     temp: Option<PathBuf>,
-    loads: u32,
     lane_index: HashMap<String, LaneRole>,
     pending_signals: Option<String>,
     last_signals: String,
@@ -160,7 +170,6 @@ impl SumoBackend {
             tools,
             run: None,
             temp: None,
-            loads: 0,
             lane_index: HashMap::new(),
             pending_signals: None,
             last_signals: String::new(),
@@ -243,7 +252,6 @@ impl SumoBackend {
 
     fn start(&mut self, scenario: &Scenario) -> Result<(), BackendError> {
         self.run = None;
-        self.loads += 1;
         let base = match &self.cfg.work_dir {
             Some(d) => d.clone(),
             None => {
@@ -256,7 +264,7 @@ impl SumoBackend {
                 d
             }
         };
-        let dir = base.join(format!("run-{:04}-seed{}", self.loads, scenario.seed));
+        let dir = run_dir(&base, scenario.seed);
         let end = scenario.trips.last().map_or(3600.0, |t| t.depart_s) + 100_000.0;
         let opts = RunOptions {
             end_s: end,
@@ -630,6 +638,14 @@ impl Drop for SumoBackend {
 mod gui_tests {
     use super::gui_settings;
     use vclight_core::testbed::Testbed;
+
+    #[test]
+    fn every_run_gets_its_own_folder() {
+        let base = std::path::Path::new("/tmp/x");
+        let (a, b) = (super::run_dir(base, 7), super::run_dir(base, 7));
+        assert_ne!(a, b, "same seed, two runs");
+        assert!(a.starts_with(base) && a.to_string_lossy().ends_with("seed7"));
+    }
 
     #[test]
     fn gui_view_is_centred_on_node_9() {
