@@ -211,13 +211,7 @@ impl DqnAgent {
         if rng.random::<f64>() < epsilon {
             return rng.random_range(0..q.len() as u32);
         }
-        let mut best = 0;
-        for (i, &x) in q.iter().enumerate() {
-            if x > q[best] {
-                best = i;
-            }
-        }
-        best as u32
+        crate::nets::argmax(q)
     }
 
     /// Copies the online weights into the target network.

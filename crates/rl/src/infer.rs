@@ -294,13 +294,7 @@ impl Policy {
                 } else {
                     row.to_vec()
                 };
-                let mut best = 0;
-                for (i, &v) in scores.iter().enumerate() {
-                    if v > scores[best] {
-                        best = i;
-                    }
-                }
-                (best as u32, scores)
+                (crate::nets::argmax(&scores), scores)
             })
             .collect())
     }

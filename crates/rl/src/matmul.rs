@@ -97,10 +97,7 @@ pub fn gemm_into(dst: &mut [f32], a: Operand, b: Operand, accumulate: bool) -> R
 
 /// The operand a 2-D f32 view of a candle storage is.
 fn view<'a>(s: &'a CpuStorage, l: &Layout) -> Result<Operand<'a>> {
-    let data = match s {
-        CpuStorage::F32(v) => v.as_slice(),
-        _ => candle_core::bail!("vclight matmul takes f32 tensors"),
-    };
+    let data = crate::ops::f32_storage(s)?;
     let (&[rows, cols], &[rs, cs]) = (l.dims(), l.stride()) else {
         candle_core::bail!("vclight matmul takes 2-D tensors, got {:?}", l.dims());
     };

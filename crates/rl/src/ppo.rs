@@ -225,13 +225,7 @@ impl PpoAgent {
 
     /// The most probable action.
     pub fn greedy(probs: &[f32]) -> u32 {
-        let mut best = 0;
-        for (i, &p) in probs.iter().enumerate() {
-            if p > probs[best] {
-                best = i;
-            }
-        }
-        best as u32
+        crate::nets::argmax(probs)
     }
 
     /// The PPO loss of a minibatch: `x [b,3,l,c]`, `actions [b] u32`, `old_log_prob`,
