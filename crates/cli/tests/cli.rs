@@ -657,3 +657,41 @@ fn control_drives_live_sumo_and_native_through_the_frame_path() {
         );
     }
 }
+
+#[test]
+fn serve_names_the_bad_setting_and_the_busy_address() {
+    let tmp = tempfile::tempdir().unwrap();
+    let m = tmp.path().join("m");
+    let out = vclight(&[
+        "train",
+        "--episodes",
+        "1",
+        "--horizon",
+        "120",
+        "--envs",
+        "1",
+        "--quiet",
+        "--out",
+        m.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // A zero watchdog is the flag's fault, not the model's.
+    let out = vclight(&["serve", "--model", m.to_str().unwrap(), "--watchdog", "0"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--watchdog") && !err.contains(m.to_str().unwrap()),
+        "{err}"
+    );
+    // An address in use is named.
+    let busy = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = busy.local_addr().unwrap().to_string();
+    let out = vclight(&["serve", "--model", m.to_str().unwrap(), "--addr", &addr]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(&addr), "{err}");
+}

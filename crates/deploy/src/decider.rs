@@ -5,27 +5,60 @@
 //! model's `n` and `l1` (cached; the paper's transfer property), encodes the state with
 //! the core encoder, normalises it with the model's frozen normaliser, takes the greedy
 //! action and turns it into a timed signal sequence through the same phase guard as
-//! simulation, with the maximum green on. It keeps each intersection's running phase,
-//! so one service serves many intersections. A decision asked for before the running
-//! green has ended answers with the remaining time instead of cutting it. An
-//! intersection whose frames stopped for longer than the watchdog period has been on
-//! the fixed-time plan meanwhile; its next answer says so (`mode: "fallback"`), follows
-//! the fixed-time cycle for that one decision, and the model takes over again after.
+//! simulation, with the maximum green on.
+//!
+//! # The sequence each intersection runs
+//! Every intersection has its own running sequence (the last plan answered with mode
+//! `model` or `fallback`, and when it started). An answer is always a continuation of
+//! what that intersection shows at the frame's time, under the assumption that the
+//! client applied every earlier answer as told and keeps the last interval's signals
+//! after a sequence ends:
+//! - a frame before the running sequence has ended gets `mode: "hold"` and what is left
+//!   of that sequence, from its current point (mid-yellow it is the rest of the yellow,
+//!   then the new green), with `remaining_s` its length;
+//! - a frame at or after its end gets a new decision through the guard, from the phase
+//!   green then and the seconds it has been green.
+//!
+//! # Restarts
+//! A sensor clock that goes back by more than `clock_tolerance_s`, or a silence longer
+//! than `watchdog_s` (sensor time), is a **restart** of that intersection: it is
+//! logged, the running sequence is taken as finished (the client has run it to its end
+//! and still shows its last green), and the next decision is the fixed-time plan's
+//! (`mode: "fallback"`), reached through the guard — minimum green, then yellow — so the
+//! fallback never skips a yellow. The model takes over again at the decision after it.
+//! A clock that goes back by less than the tolerance is read as the last frame's time.
+//! Times above [`MAX_TIME_S`] are refused as malformed.
+//!
+//! # Bounded state
+//! At most `max_intersections` intersections are tracked. Those silent (wall clock) for
+//! longer than `evict_after_s` are forgotten ([`Decider::evict_idle`]; also tried before
+//! refusing a new one with [`DeployError::Full`]). A forgotten intersection that sends
+//! frames again starts afresh, as a new one: its first answer assumes start-up (every
+//! controlled movement red).
 
+use crate::frame::{remainder, render, DecisionOut, Frame};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
+use std::time::{Duration, Instant};
 use thiserror::Error;
 use vclight_core::controllers::{Controller, FixedTimeController};
 use vclight_core::env::ControllerView;
 use vclight_core::guard::{GuardConfig, PhaseGuard, Running, SignalPlan};
-use vclight_core::junction::{Approach, Movement, Phase, N_CONTROLLED_LANES};
+use vclight_core::junction::{Approach, Phase, N_CONTROLLED_LANES, N_PHASES};
 use vclight_core::partition::Partition;
 use vclight_core::state::{encode_lane, Detection, Normaliser, StateTensor};
 use vclight_rl::checkpoint::{self, Meta};
 use vclight_rl::infer::Policy;
 
-/// A frame or model the decider refuses.
+/// The largest sensor time accepted (s): above Unix time for the next 250 years, far
+/// below where an `f64` loses sub-millisecond resolution.
+pub const MAX_TIME_S: f64 = 1e10;
+
+/// Durations below this are rounding slivers (s).
+const SLIVER_S: f64 = 1e-6;
+
+/// A frame, setting or model the decider refuses.
 #[derive(Debug, Error)]
 pub enum DeployError {
     /// A field of the frame is missing, duplicated or out of its domain.
@@ -35,6 +68,22 @@ pub enum DeployError {
         field: String,
         /// What is wrong.
         message: String,
+    },
+    /// A setting of [`DeployConfig`] is out of its domain.
+    #[error("setting {field}: {message}")]
+    Config {
+        /// The setting.
+        field: &'static str,
+        /// What is wrong.
+        message: String,
+    },
+    /// A new intersection while `max_intersections` are tracked and none is idle.
+    #[error("already serving the maximum of {max} intersections (setting max_intersections); none has been silent for {evict_after_s} s")]
+    Full {
+        /// The cap.
+        max: usize,
+        /// The eviction age (s).
+        evict_after_s: f64,
     },
     /// The model could not be loaded or run.
     #[error("model: {0}")]
@@ -48,144 +97,22 @@ fn bad(field: impl Into<String>, message: impl Into<String>) -> DeployError {
     }
 }
 
-impl Frame {
-    /// A frame from a simulator's observation of node 9: the vehicles within `range`
-    /// on each controlled lane (what a radar-video sensor of that range would report).
-    pub fn from_observation(
-        o: &vclight_core::backend::Observation,
-        intersection: &str,
-        time_s: f64,
-        range: f64,
-    ) -> Self {
-        let lanes = o
-            .controlled_detections(range)
-            .into_iter()
-            .enumerate()
-            .map(|(row, dets)| {
-                let l = vclight_core::junction::controlled_lane(row);
-                let (movement, index) = match l.sumo_index {
-                    3 => ("left", 0),
-                    2 => ("through", 0),
-                    _ => ("through", 1),
-                };
-                let vehicles = dets
-                    .into_iter()
-                    .map(|v| VehicleIn {
-                        distance_m: v.distance_m,
-                        speed_mps: v.speed_mps,
-                        length_m: v.length_m,
-                    })
-                    .collect();
-                LaneIn {
-                    approach: l.approach.name().to_string(),
-                    movement: movement.to_string(),
-                    index,
-                    detection_range_m: None,
-                    vehicles,
-                }
-            })
-            .collect();
-        Frame {
-            intersection: intersection.to_string(),
-            time_s,
-            detection_range_m: Some(range),
-            lanes,
-        }
-    }
-}
-
-/// One detected vehicle.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct VehicleIn {
-    /// Front bumper's distance upstream of the stop line (m).
-    pub distance_m: f64,
-    /// Speed (m/s).
-    pub speed_mps: f64,
-    /// Length (m).
-    pub length_m: f64,
-}
-
-/// One controlled lane of a frame.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LaneIn {
-    /// `N`, `E`, `S` or `W`: the side vehicles arrive from.
-    pub approach: String,
-    /// `left` or `through`.
-    pub movement: String,
-    /// 0 for the left lane; 0 (next to the left lane) or 1 for through lanes.
-    pub index: u8,
-    /// Overrides the frame's detection range for this lane (m).
-    #[serde(default)]
-    pub detection_range_m: Option<f64>,
-    /// Detections.
-    #[serde(default)]
-    pub vehicles: Vec<VehicleIn>,
-}
-
-/// A frame of raw detections.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Frame {
-    /// Intersection id.
-    pub intersection: String,
-    /// Sensor time (s), non-decreasing per intersection.
-    pub time_s: f64,
-    /// Detection range of the sensor (m).
-    #[serde(default)]
-    pub detection_range_m: Option<f64>,
-    /// The 12 controlled lanes.
-    pub lanes: Vec<LaneIn>,
-}
-
-/// One interval of the answer.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct IntervalOut {
-    /// Duration (s).
-    pub duration_s: f64,
-    /// `green`, `yellow`, `all-red` or `hold`.
-    pub kind: String,
-    /// Every movement's state, e.g. `"N-left": "red"`.
-    pub movements: BTreeMap<String, String>,
-}
-
-/// The answer to a frame.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct DecisionOut {
-    /// Intersection id.
-    pub intersection: String,
-    /// Phase green at the end of the sequence.
-    pub phase: u8,
-    /// Its name.
-    pub phase_name: String,
-    /// The timed signal sequence.
-    pub signal: Vec<IntervalOut>,
-    /// The model's action probabilities (PPO) or Q-values (DQN); empty in fallback.
-    pub probabilities: Vec<f32>,
-    /// `model`, `hold` (the running green has not ended) or `fallback`.
-    pub mode: String,
-    /// Seconds left of the running green when `mode` is `hold`.
-    pub remaining_s: Option<f64>,
-}
-
-#[derive(Debug, Clone)]
-struct Intersection {
-    running: Option<Running>,
-    green_start_s: f64,
-    plan_end_s: f64,
-    last_time_s: f64,
-    fixed: FixedTimeController,
-}
-
 /// Settings of the decider.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DeployConfig {
     /// The guard (deployment: maximum green on).
     pub guard: GuardConfig,
-    /// Seconds without frames after which an intersection is on the fixed-time plan.
+    /// Seconds (sensor time) without frames after which an intersection restarts on
+    /// the fixed-time plan.
     pub watchdog_s: f64,
+    /// A sensor clock going back by at most this is read as the last frame's time (s);
+    /// further back is a restart.
+    pub clock_tolerance_s: f64,
+    /// Most intersections tracked at once.
+    pub max_intersections: usize,
+    /// Seconds (wall clock) of silence after which an intersection is forgotten.
+    pub evict_after_s: f64,
 }
 
 impl Default for DeployConfig {
@@ -193,8 +120,101 @@ impl Default for DeployConfig {
         Self {
             guard: GuardConfig::deployment(),
             watchdog_s: 30.0,
+            clock_tolerance_s: 1.0,
+            max_intersections: 1000,
+            evict_after_s: 3600.0,
         }
     }
+}
+
+impl DeployConfig {
+    /// Checks every setting's domain (the guard's included).
+    pub fn validate(&self) -> Result<(), DeployError> {
+        let cfg = |field, message: String| Err(DeployError::Config { field, message });
+        if let Err(e) = self.guard.validate() {
+            return cfg("guard", e.to_string());
+        }
+        if !(self.watchdog_s.is_finite() && self.watchdog_s > 0.0) {
+            return cfg(
+                "watchdog_s",
+                format!("must be positive and finite, got {}", self.watchdog_s),
+            );
+        }
+        if !(self.clock_tolerance_s.is_finite() && self.clock_tolerance_s >= 0.0) {
+            return cfg(
+                "clock_tolerance_s",
+                format!(
+                    "must be non-negative and finite, got {}",
+                    self.clock_tolerance_s
+                ),
+            );
+        }
+        if self.max_intersections == 0 {
+            return cfg("max_intersections", "must be at least 1".into());
+        }
+        if !(self.evict_after_s.is_finite() && self.evict_after_s > self.watchdog_s) {
+            return cfg(
+                "evict_after_s",
+                format!(
+                    "must be finite and longer than watchdog_s ({}), got {}",
+                    self.watchdog_s, self.evict_after_s
+                ),
+            );
+        }
+        Ok(())
+    }
+}
+
+/// What the decider keeps of one intersection.
+#[derive(Debug, Clone)]
+struct Intersection {
+    /// The running sequence (last answered with mode `model` or `fallback`).
+    plan: SignalPlan,
+    /// When it started (sensor time).
+    plan_start_s: f64,
+    /// When the phase green at its end started (sensor time).
+    green_start_s: f64,
+    /// The last frame's time (sensor time).
+    last_time_s: f64,
+    /// A restart happened: the next decision is the fixed-time plan's.
+    restart_pending: bool,
+    /// Whether the last decision was a fallback.
+    in_fallback: bool,
+    /// The fixed-time plan used in fallback.
+    fixed: FixedTimeController,
+    /// The sequence of the last answer, from its frame's time.
+    answer: SignalPlan,
+    /// When the last frame arrived (wall clock).
+    last_seen: Instant,
+}
+
+impl Intersection {
+    fn plan_end_s(&self) -> f64 {
+        self.plan_start_s + self.plan.duration_s()
+    }
+}
+
+/// A bounded summary of the tracked intersections (`GET /v1/health`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Health {
+    /// Intersections tracked.
+    pub known: usize,
+    /// Of them, with a frame within the watchdog period (wall clock).
+    pub live: usize,
+    /// Of them, silent for longer than the watchdog period.
+    pub stale: usize,
+    /// Whose last decision was the fixed-time fallback.
+    pub in_fallback: usize,
+    /// The live ids, sorted, at most `limit`.
+    pub live_ids: Vec<String>,
+    /// The stale ids, sorted, at most `limit`.
+    pub stale_ids: Vec<String>,
+    /// Restarts (clock jumps and silences) since start.
+    pub restarts: u64,
+    /// Intersections forgotten after `evict_after_s` of silence since start.
+    pub evicted: u64,
+    /// Decisions where the model failed and the fixed-time plan answered instead.
+    pub model_errors: u64,
 }
 
 /// A trained model serving decisions.
@@ -207,57 +227,47 @@ pub struct Decider {
     cfg: DeployConfig,
     partitions: BTreeMap<u64, Partition>,
     intersections: HashMap<String, Intersection>,
-    last_plan: Option<SignalPlan>,
-}
-
-fn movement_name(m: Movement) -> String {
-    m.name()
-}
-
-fn render(plan: &SignalPlan, skip_s: f64) -> Vec<IntervalOut> {
-    let mut out = Vec::new();
-    let mut skip = skip_s;
-    for iv in &plan.intervals {
-        let d = iv.duration_s - skip;
-        skip = (skip - iv.duration_s).max(0.0);
-        if d <= 1e-9 {
-            continue;
-        }
-        let movements = Movement::all()
-            .map(|m| (movement_name(m), iv.signals[m.index()].name().to_string()))
-            .collect();
-        let kind = serde_json::to_value(iv.kind)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
-        out.push(IntervalOut {
-            duration_s: d,
-            kind,
-            movements,
-        });
-    }
-    out
+    restarts: u64,
+    evicted: u64,
+    model_errors: u64,
 }
 
 impl Decider {
-    /// Loads the model in `dir` (a training output folder or its checkpoint folder).
+    /// Loads the model in `dir` (a training output folder or its checkpoint folder),
+    /// checking that it is a 12-row, 8-action model whose weights are finite.
     pub fn load(dir: &Path, cfg: DeployConfig) -> Result<Self, DeployError> {
+        cfg.validate()?;
         let ck = if dir.join("checkpoint").join("checkpoint.json").is_file() {
             dir.join("checkpoint")
         } else {
             dir.to_path_buf()
         };
         let (agent, meta) = checkpoint::load(&ck).map_err(|e| DeployError::Model(e.to_string()))?;
+        if meta.lanes != N_CONTROLLED_LANES {
+            return Err(DeployError::Model(format!(
+                "the model has {} lane rows; the testbed junction has {N_CONTROLLED_LANES}",
+                meta.lanes
+            )));
+        }
         let policy = agent
             .freeze()
             .map_err(|e| DeployError::Model(e.to_string()))?;
-        let guard = PhaseGuard::new(cfg.guard).map_err(|e| DeployError::Model(e.to_string()))?;
+        let guard = PhaseGuard::new(cfg.guard).map_err(|e| DeployError::Config {
+            field: "guard",
+            message: e.to_string(),
+        })?;
         let mut norm = meta.normaliser.clone();
         norm.frozen = true;
-        if !(cfg.watchdog_s.is_finite() && cfg.watchdog_s > 0.0) {
+        // One forward on an empty state: the action head must score the 8 phases.
+        let probe = policy
+            .greedy(&vec![0.0; meta.lanes * meta.cells * 3])
+            .map_err(|e| DeployError::Model(format!("the model does not run: {e}")))?;
+        let scores = &probe[0].1;
+        if scores.len() != N_PHASES || scores.iter().any(|s| !s.is_finite()) {
             return Err(DeployError::Model(format!(
-                "watchdog must be positive, got {}",
-                cfg.watchdog_s
+                "the model's action head gives {} scores ({:?}), expected {N_PHASES} finite ones",
+                scores.len(),
+                scores
             )));
         }
         Ok(Self {
@@ -268,13 +278,16 @@ impl Decider {
             cfg,
             partitions: BTreeMap::new(),
             intersections: HashMap::new(),
-            last_plan: None,
+            restarts: 0,
+            evicted: 0,
+            model_errors: 0,
         })
     }
 
-    /// The timed signal sequence of the last answer (what a signal controller applies).
-    pub fn last_plan(&self) -> Option<&SignalPlan> {
-        self.last_plan.as_ref()
+    /// The sequence of the last answer to `intersection` (what its signal controller
+    /// applies from that answer's frame time).
+    pub fn last_plan(&self, intersection: &str) -> Option<&SignalPlan> {
+        self.intersections.get(intersection).map(|s| &s.answer)
     }
 
     /// The model's metadata.
@@ -287,27 +300,66 @@ impl Decider {
         &self.cfg
     }
 
-    /// Intersections whose last frame (sensor time) is older than the watchdog at `now_s`.
-    pub fn stale(&self, now_s: &HashMap<String, f64>) -> Vec<String> {
+    /// Known intersection ids, sorted.
+    pub fn intersections(&self) -> Vec<String> {
+        let mut v: Vec<String> = self.intersections.keys().cloned().collect();
+        v.sort();
+        v
+    }
+
+    /// The ids silent (wall clock) for longer than the watchdog at `now`, sorted.
+    pub fn stale(&self, now: Instant) -> Vec<String> {
+        let w = Duration::from_secs_f64(self.cfg.watchdog_s);
         let mut v: Vec<String> = self
             .intersections
             .iter()
-            .filter(|(id, st)| {
-                now_s
-                    .get(*id)
-                    .is_some_and(|&t| t - st.last_time_s > self.cfg.watchdog_s)
-            })
+            .filter(|(_, s)| now.saturating_duration_since(s.last_seen) > w)
             .map(|(id, _)| id.clone())
             .collect();
         v.sort();
         v
     }
 
-    /// Known intersection ids.
-    pub fn intersections(&self) -> Vec<String> {
-        let mut v: Vec<String> = self.intersections.keys().cloned().collect();
-        v.sort();
-        v
+    /// A summary with at most `limit` ids of each kind.
+    pub fn health(&self, now: Instant, limit: usize) -> Health {
+        let stale = self.stale(now);
+        let mut live: Vec<String> = self
+            .intersections
+            .keys()
+            .filter(|id| stale.binary_search(id).is_err())
+            .cloned()
+            .collect();
+        live.sort();
+        Health {
+            known: self.intersections.len(),
+            live: live.len(),
+            stale: stale.len(),
+            in_fallback: self
+                .intersections
+                .values()
+                .filter(|s| s.in_fallback)
+                .count(),
+            live_ids: live.into_iter().take(limit).collect(),
+            stale_ids: stale.into_iter().take(limit).collect(),
+            restarts: self.restarts,
+            evicted: self.evicted,
+            model_errors: self.model_errors,
+        }
+    }
+
+    /// Forgets the intersections silent (wall clock) for longer than `evict_after_s`;
+    /// returns how many.
+    pub fn evict_idle(&mut self, now: Instant) -> usize {
+        let age = Duration::from_secs_f64(self.cfg.evict_after_s);
+        let before = self.intersections.len();
+        self.intersections
+            .retain(|_, s| now.saturating_duration_since(s.last_seen) <= age);
+        let n = before - self.intersections.len();
+        if n > 0 {
+            tracing::info!("forgot {n} intersection(s) silent for over {age:?}");
+        }
+        self.evicted += n as u64;
+        n
     }
 
     fn partition(&mut self, range: f64, field: &str) -> Result<Partition, DeployError> {
@@ -335,10 +387,13 @@ impl Decider {
         if f.intersection.is_empty() || f.intersection.len() > 128 {
             return Err(bad("intersection", "must be 1 to 128 characters"));
         }
-        if !(f.time_s.is_finite() && f.time_s >= 0.0) {
+        if !(f.time_s.is_finite() && (0.0..=MAX_TIME_S).contains(&f.time_s)) {
             return Err(bad(
                 "time_s",
-                format!("must be finite and non-negative, got {}", f.time_s),
+                format!(
+                    "must be finite, from 0 to {MAX_TIME_S:e} s, got {}",
+                    f.time_s
+                ),
             ));
         }
         if f.lanes.len() != N_CONTROLLED_LANES {
@@ -385,17 +440,18 @@ impl Decider {
                     "no detection range (give it per frame or per lane)",
                 )
             })?;
-            if !(range.is_finite() && range > 0.0) {
-                return Err(bad(
-                    at("detection_range_m"),
-                    format!("must be positive and finite, got {range}"),
-                ));
-            }
+            // A frame-level range is reported as the frame's field, a lane's as the lane's.
             let field = if l.detection_range_m.is_some() {
                 at("detection_range_m")
             } else {
                 "detection_range_m".to_string()
             };
+            if !(range.is_finite() && range > 0.0) {
+                return Err(bad(
+                    field,
+                    format!("must be positive and finite, got {range}"),
+                ));
+            }
             let p = self.partition(range, &field)?;
             if l.vehicles.len() > 1000 {
                 return Err(bad(at("vehicles"), "more than 1000 vehicles on one lane"));
@@ -445,77 +501,156 @@ impl Decider {
             .policy
             .greedy(&x)
             .map_err(|e| DeployError::Model(e.to_string()))?;
-        Ok(out.remove(0))
+        let (a, scores) = out.remove(0);
+        if a as usize >= N_PHASES || scores.iter().any(|s| !s.is_finite()) {
+            return Err(DeployError::Model(format!(
+                "non-finite scores or action {a} out of range: {scores:?}"
+            )));
+        }
+        Ok((a, scores))
     }
 
-    /// The decision for a frame.
+    /// The decision for a frame, arrived now.
     pub fn decide(&mut self, f: &Frame) -> Result<DecisionOut, DeployError> {
+        self.decide_at(f, Instant::now())
+    }
+
+    /// The decision for a frame that arrived at `now` (wall clock, for eviction and
+    /// health only; every signal time is the frame's sensor time).
+    pub fn decide_at(&mut self, f: &Frame, now: Instant) -> Result<DecisionOut, DeployError> {
         let (dets, parts) = self.parse(f)?;
-        let t = f.time_s;
-        let watchdog = self.cfg.watchdog_s;
-        let st = self
-            .intersections
-            .entry(f.intersection.clone())
-            .or_insert_with(|| Intersection {
-                running: None,
-                green_start_s: t,
-                plan_end_s: f64::NEG_INFINITY,
-                last_time_s: t,
-                fixed: FixedTimeController::paper(),
-            });
-        if t + 1e-9 < st.last_time_s {
-            return Err(bad(
-                "time_s",
-                format!("went back in time ({t} < {})", st.last_time_s),
-            ));
+        let id = f.intersection.as_str();
+        let Some(mut st) = self.intersections.remove(id) else {
+            return self.start(f, &dets, &parts, now);
+        };
+        let mut t = f.time_s;
+        if t < st.last_time_s - self.cfg.clock_tolerance_s {
+            tracing::warn!(
+                "intersection {id}: sensor clock went back ({t} s after {} s): restart, fixed-time fallback through yellow",
+                st.last_time_s
+            );
+            self.restarts += 1;
+            // The running sequence is taken as run to its end; the green it ended on
+            // counts only the seconds known to have passed (never cut short).
+            let known_green = (st.last_time_s - st.green_start_s).max(0.0);
+            st.plan_start_s = t - st.plan.duration_s();
+            st.green_start_s = t - known_green;
+            st.restart_pending = true;
+        } else if t < st.last_time_s {
+            t = st.last_time_s;
+        } else if t - st.last_time_s > self.cfg.watchdog_s {
+            tracing::warn!(
+                "intersection {id}: no frame for {:.0} s (watchdog {} s): restart, fixed-time fallback through yellow",
+                t - st.last_time_s,
+                self.cfg.watchdog_s
+            );
+            self.restarts += 1;
+            st.restart_pending = true;
         }
-        let gap = t - st.last_time_s;
         st.last_time_s = t;
-        let fallback = gap > watchdog;
-        if !fallback && t < st.plan_end_s - 1e-9 {
-            // The running plan has not finished: answer with what is left of it.
-            let phase = st.running.map_or(Phase::ALL[0], |r| r.phase);
-            let remaining = st.plan_end_s - t;
-            let plan = self
-                .guard
-                .plan(None, phase, remaining)
-                .map_err(|e| DeployError::Model(e.to_string()))?;
-            let signal = render(&plan, 0.0);
-            self.last_plan = Some(plan);
-            return Ok(DecisionOut {
-                intersection: f.intersection.clone(),
-                phase: phase.index() as u8,
-                phase_name: phase.name().to_string(),
-                signal,
+        st.last_seen = now;
+        let out = if t < st.plan_end_s() - SLIVER_S {
+            // The running sequence has not ended: answer with what is left of it.
+            st.answer = remainder(&st.plan, t - st.plan_start_s);
+            Ok(DecisionOut {
+                intersection: id.to_string(),
+                phase: st.plan.phase.index() as u8,
+                phase_name: st.plan.phase.name().to_string(),
+                signal: render(&st.answer),
                 probabilities: Vec::new(),
                 mode: "hold".into(),
-                remaining_s: Some(remaining),
+                remaining_s: Some(st.plan_end_s() - t),
+            })
+        } else {
+            let running = Running {
+                phase: st.plan.phase,
+                green_elapsed_s: (t - st.green_start_s).max(0.0),
+            };
+            self.next(id, &mut st, Some(running), t, &dets, &parts)
+        };
+        self.intersections.insert(id.to_string(), st);
+        out
+    }
+
+    /// The first frame of an intersection: a model decision from start-up (all red).
+    fn start(
+        &mut self,
+        f: &Frame,
+        dets: &[Vec<Detection>],
+        parts: &[Partition],
+        now: Instant,
+    ) -> Result<DecisionOut, DeployError> {
+        if self.intersections.len() >= self.cfg.max_intersections {
+            self.evict_idle(now);
+        }
+        if self.intersections.len() >= self.cfg.max_intersections {
+            return Err(DeployError::Full {
+                max: self.cfg.max_intersections,
+                evict_after_s: self.cfg.evict_after_s,
             });
         }
-        let (phase, green, probs, mode) = if fallback {
-            tracing::warn!(
-                "intersection {}: no frame for {gap:.0} s (watchdog {watchdog} s): fixed-time fallback",
-                f.intersection
-            );
-            let d = st.fixed.decide(&ControllerView::default());
-            (d.phase, d.green_s, Vec::new(), "fallback")
+        let t = f.time_s;
+        let placeholder = SignalPlan {
+            phase: Phase::ALL[0],
+            intervals: Vec::new(),
+            switched: false,
+            forced: false,
+        };
+        let mut st = Intersection {
+            plan: placeholder.clone(),
+            plan_start_s: t,
+            green_start_s: t,
+            last_time_s: t,
+            restart_pending: false,
+            in_fallback: false,
+            fixed: FixedTimeController::paper(),
+            answer: placeholder,
+            last_seen: now,
+        };
+        let out = self.next(&f.intersection, &mut st, None, t, dets, parts);
+        if out.is_ok() {
+            self.intersections.insert(f.intersection.clone(), st);
+        }
+        out
+    }
+
+    /// A new decision at `t` from `running`: the model's, or the fixed-time plan's
+    /// after a restart or when the model fails (logged and counted).
+    fn next(
+        &mut self,
+        id: &str,
+        st: &mut Intersection,
+        running: Option<Running>,
+        t: f64,
+        dets: &[Vec<Detection>],
+        parts: &[Partition],
+    ) -> Result<DecisionOut, DeployError> {
+        let model = if st.restart_pending {
+            None
         } else {
-            let (action, scores) = self.act(&dets, &parts)?;
-            (
-                Phase::new(action as usize).expect("action < 8"),
+            match self.act(dets, parts) {
+                Ok(a) => Some(a),
+                Err(e) => {
+                    tracing::error!(
+                        "intersection {id}: decision at {t} s: {e}; fixed-time plan instead"
+                    );
+                    self.model_errors += 1;
+                    None
+                }
+            }
+        };
+        let (phase, green, probs, mode) = match model {
+            Some((action, scores)) => (
+                Phase::new(action as usize).expect("action checked < 8"),
                 self.meta.green_s,
                 scores,
                 "model",
-            )
+            ),
+            None => {
+                let d = st.fixed.decide(&ControllerView::default());
+                (d.phase, d.green_s, Vec::new(), "fallback")
+            }
         };
-        let st = self
-            .intersections
-            .get_mut(&f.intersection)
-            .expect("intersection state");
-        let running = st.running.map(|r| Running {
-            phase: r.phase,
-            green_elapsed_s: (t - st.green_start_s).max(0.0),
-        });
         let plan = self
             .guard
             .plan(running, phase, green)
@@ -523,21 +658,19 @@ impl Decider {
         if plan.switched || running.is_none() {
             st.green_start_s = t + plan.duration_s() - plan.green_s();
         }
-        st.running = Some(Running {
-            phase: plan.phase,
-            green_elapsed_s: 0.0,
-        });
-        st.plan_end_s = t + plan.duration_s();
-        let out = DecisionOut {
-            intersection: f.intersection.clone(),
-            phase: plan.phase.index() as u8,
-            phase_name: plan.phase.name().to_string(),
-            signal: render(&plan, 0.0),
+        st.restart_pending = false;
+        st.in_fallback = mode == "fallback";
+        st.plan_start_s = t;
+        st.plan = plan.clone();
+        st.answer = plan;
+        Ok(DecisionOut {
+            intersection: id.to_string(),
+            phase: st.plan.phase.index() as u8,
+            phase_name: st.plan.phase.name().to_string(),
+            signal: render(&st.plan),
             probabilities: probs,
             mode: mode.into(),
             remaining_s: None,
-        };
-        self.last_plan = Some(plan);
-        Ok(out)
+        })
     }
 }

@@ -2,10 +2,13 @@
 //!
 //! - [`decider`]: raw sensor frames → state → policy → phase guard → decision, for many
 //!   intersections, with the watchdog fallback;
+//! - [`frame`]: the wire types (frames in, decisions out);
 //! - [`service`]: the HTTP/JSON service (`POST /v1/decide`, `GET /v1/health`,
 //!   `GET /v1/model`).
 
 pub mod decider;
+pub mod frame;
 pub mod service;
 
-pub use decider::{Decider, DecisionOut, DeployConfig, DeployError, Frame};
+pub use decider::{Decider, DeployConfig, DeployError, Health, MAX_TIME_S};
+pub use frame::{DecisionOut, Frame, IntervalOut, LaneIn, VehicleIn};

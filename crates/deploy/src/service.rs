@@ -1,12 +1,15 @@
 //! The HTTP/JSON service around a [`Decider`] (axum + tokio).
 //!
 //! Every bad request gets a JSON error naming the field (`{"error": …, "field": …}`):
-//! 400 for malformed JSON or frames, 413 for bodies over the limit; handlers never
-//! panic on input, and one bad frame never affects another intersection. A background
-//! watchdog logs intersections whose frames stopped (by wall clock) for longer than the
-//! watchdog period; their next answer is a fixed-time fallback (see [`crate::decider`]).
+//! 400 for malformed JSON or frames, 413 for bodies over the limit, 429 for a new
+//! intersection beyond `max_intersections`; handlers never panic on input, and one bad
+//! frame never affects another intersection. A background task, once a second, logs
+//! intersections whose frames stopped (wall clock) for longer than the watchdog period
+//! and forgets those silent for longer than `evict_after_s`, so the service's state and
+//! `/v1/health` stay bounded.
 
-use crate::decider::{Decider, DeployError, Frame};
+use crate::decider::{Decider, DeployError};
+use crate::frame::Frame;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{DefaultBodyLimit, State};
 use axum::http::StatusCode;
@@ -14,19 +17,33 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde_json::{json, Value};
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex};
+use std::collections::BTreeSet;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::Instant;
 
 /// Largest accepted request body (bytes).
 pub const BODY_LIMIT: usize = 256 * 1024;
 
+/// Most ids of each kind (live, stale) listed by `/v1/health`.
+pub const HEALTH_IDS: usize = 100;
+
 /// Shared service state.
 pub struct AppState {
     decider: Mutex<Decider>,
     started: Instant,
-    last_seen: Mutex<HashMap<String, Instant>>,
-    decisions: Mutex<u64>,
+    decisions: AtomicU64,
+}
+
+impl AppState {
+    /// The decider, even if a panicking thread poisoned its lock (its state is updated
+    /// only after a decision succeeded, so it is never half-written).
+    fn decider(&self) -> MutexGuard<'_, Decider> {
+        match self.decider.lock() {
+            Ok(d) => d,
+            Err(p) => p.into_inner(),
+        }
+    }
 }
 
 /// A JSON error response.
@@ -55,67 +72,56 @@ async fn decide(
             return error(status, &field, &text);
         }
     };
-    let id = frame.intersection.clone();
-    let res = {
-        let mut d = match st.decider.lock() {
-            Ok(d) => d,
-            Err(p) => p.into_inner(),
-        };
-        d.decide(&frame)
-    };
+    let res = st.decider().decide(&frame);
     match res {
         Ok(out) => {
-            if let Ok(mut seen) = st.last_seen.lock() {
-                seen.insert(id, Instant::now());
-            }
-            if let Ok(mut n) = st.decisions.lock() {
-                *n += 1;
-            }
+            st.decisions.fetch_add(1, Ordering::Relaxed);
             Json(out).into_response()
         }
         Err(DeployError::BadFrame { field, message }) => {
             error(StatusCode::BAD_REQUEST, &field, &message)
         }
-        Err(e @ DeployError::Model(_)) => {
+        Err(e @ DeployError::Full { .. }) => error(
+            StatusCode::TOO_MANY_REQUESTS,
+            "intersection",
+            &e.to_string(),
+        ),
+        Err(e @ (DeployError::Model(_) | DeployError::Config { .. })) => {
             error(StatusCode::INTERNAL_SERVER_ERROR, "model", &e.to_string())
         }
     }
 }
 
 async fn health(State(st): State<Arc<AppState>>) -> Json<Value> {
-    let watchdog = st
-        .decider
-        .lock()
-        .map(|d| d.config().watchdog_s)
-        .unwrap_or(30.0);
-    let (mut live, mut stale) = (Vec::new(), Vec::new());
-    if let Ok(seen) = st.last_seen.lock() {
-        for (id, t) in seen.iter() {
-            if t.elapsed().as_secs_f64() > watchdog {
-                stale.push(id.clone());
-            } else {
-                live.push(id.clone());
-            }
-        }
-    }
-    live.sort();
-    stale.sort();
-    let n = st.decisions.lock().map(|n| *n).unwrap_or(0);
+    let d = st.decider();
+    let h = d.health(Instant::now(), HEALTH_IDS);
+    let cfg = *d.config();
+    drop(d);
     Json(json!({
         "status": "ok",
         "uptime_s": st.started.elapsed().as_secs_f64(),
-        "decisions": n,
-        "intersections": live,
-        "fallback": stale,
-        "watchdog_s": watchdog,
+        "decisions": st.decisions.load(Ordering::Relaxed),
+        "intersections": h.live_ids,
+        "intersections_omitted": h.live - h.live_ids.len(),
+        "fallback": h.stale_ids,
+        "fallback_omitted": h.stale - h.stale_ids.len(),
+        "counts": {
+            "known": h.known,
+            "live": h.live,
+            "stale": h.stale,
+            "in_fallback": h.in_fallback,
+            "restarts": h.restarts,
+            "evicted": h.evicted,
+            "model_errors": h.model_errors,
+        },
+        "watchdog_s": cfg.watchdog_s,
+        "max_intersections": cfg.max_intersections,
+        "evict_after_s": cfg.evict_after_s,
     }))
 }
 
 async fn model(State(st): State<Arc<AppState>>) -> Json<Value> {
-    let d = match st.decider.lock() {
-        Ok(d) => d,
-        Err(p) => p.into_inner(),
-    };
+    let d = st.decider();
     let m = d.meta();
     Json(json!({
         "algorithm": m.algo,
@@ -129,6 +135,7 @@ async fn model(State(st): State<Arc<AppState>>) -> Json<Value> {
         "episodes": m.episode,
         "training_summary": m.summary,
         "guard": d.config().guard,
+        "settings": d.config(),
     }))
 }
 
@@ -137,8 +144,7 @@ pub fn router(decider: Decider) -> (Router, Arc<AppState>) {
     let state = Arc::new(AppState {
         decider: Mutex::new(decider),
         started: Instant::now(),
-        last_seen: Mutex::new(HashMap::new()),
-        decisions: Mutex::new(0),
+        decisions: AtomicU64::new(0),
     });
     let r = Router::new()
         .route("/v1/decide", post(decide))
@@ -149,33 +155,30 @@ pub fn router(decider: Decider) -> (Router, Arc<AppState>) {
     (r, state)
 }
 
-/// Logs, once per outage, intersections whose frames stopped for longer than the
-/// watchdog period (wall clock).
+/// Once a second: forgets intersections silent for longer than `evict_after_s`, and
+/// logs, once per outage, those whose frames stopped for longer than the watchdog
+/// period (wall clock).
 pub async fn watchdog(state: Arc<AppState>) {
-    let mut reported: HashMap<String, bool> = HashMap::new();
+    let mut reported: BTreeSet<String> = BTreeSet::new();
     loop {
         tokio::time::sleep(std::time::Duration::from_secs(1)).await;
-        let watchdog = state
-            .decider
-            .lock()
-            .map(|d| d.config().watchdog_s)
-            .unwrap_or(30.0);
-        let seen: Vec<(String, f64)> = match state.last_seen.lock() {
-            Ok(s) => s
-                .iter()
-                .map(|(k, t)| (k.clone(), t.elapsed().as_secs_f64()))
-                .collect(),
-            Err(_) => continue,
+        let (stale, known) = {
+            let mut d = state.decider();
+            let now = Instant::now();
+            d.evict_idle(now);
+            (d.stale(now), d.intersections())
         };
-        for (id, age) in seen {
-            let stale = age > watchdog;
-            let was = reported.insert(id.clone(), stale).unwrap_or(false);
-            if stale && !was {
-                tracing::warn!("intersection {id}: no frame for {age:.0} s: on the fixed-time plan until frames return");
-            } else if !stale && was {
-                tracing::info!("intersection {id}: frames are back, model control resumes");
+        for id in &stale {
+            if !reported.contains(id) {
+                tracing::warn!("intersection {id}: no frame for over the watchdog period: its next answer is the fixed-time fallback");
             }
         }
+        for id in reported.iter() {
+            if stale.binary_search(id).is_err() && known.binary_search(id).is_ok() {
+                tracing::info!("intersection {id}: frames are back");
+            }
+        }
+        reported = stale.into_iter().collect();
     }
 }
 
@@ -183,7 +186,9 @@ pub async fn watchdog(state: Arc<AppState>) {
 pub async fn serve(decider: Decider, addr: std::net::SocketAddr) -> std::io::Result<()> {
     let (app, state) = router(decider);
     tokio::spawn(watchdog(state));
-    let listener = tokio::net::TcpListener::bind(addr).await?;
+    let listener = tokio::net::TcpListener::bind(addr)
+        .await
+        .map_err(|e| std::io::Error::new(e.kind(), format!("cannot listen on {addr}: {e}")))?;
     tracing::info!("vclight serving on http://{}", listener.local_addr()?);
     eprintln!("vclight serving on http://{}", listener.local_addr()?);
     axum::serve(listener, app)

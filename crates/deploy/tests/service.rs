@@ -18,7 +18,7 @@ use vclight_deploy::{Decider, DeployConfig, Frame};
 use vclight_rl::checkpoint::{self, Agent, Meta, RngState, FORMAT};
 use vclight_rl::ppo::{PpoAgent, PpoConfig};
 
-fn model(dir: &std::path::Path) -> (Agent, Meta) {
+pub(crate) fn model(dir: &std::path::Path) -> (Agent, Meta) {
     let agent = Agent::Ppo(PpoAgent::new(PpoConfig::default(), 12, 10, 17).unwrap());
     let meta = Meta {
         format: FORMAT,
@@ -46,7 +46,7 @@ fn model(dir: &std::path::Path) -> (Agent, Meta) {
     (agent, meta)
 }
 
-fn frame_json(
+pub(crate) fn frame_json(
     env_obs: &vclight_core::backend::Observation,
     id: &str,
     t: f64,
@@ -71,7 +71,7 @@ fn frame_json(
     serde_json::json!({"intersection": id, "time_s": t, "detection_range_m": range, "lanes": lanes})
 }
 
-async fn post(app: &axum::Router, body: String) -> (StatusCode, serde_json::Value) {
+pub(crate) async fn post(app: &axum::Router, body: String) -> (StatusCode, serde_json::Value) {
     let req = Request::post("/v1/decide")
         .header("content-type", "application/json")
         .body(Body::from(body))
@@ -317,9 +317,12 @@ fn hold_and_watchdog_fallback() {
     assert_eq!(back.mode, "fallback", "a second gap is a second fallback");
     let resumed = d.decide(&at(200.0 + 3.0 + 25.0 + 1.0)).unwrap();
     assert_eq!(resumed.mode, "model");
-    assert!(d
-        .decide(&at(10.0))
-        .unwrap_err()
-        .to_string()
-        .contains("time_s"));
+    // A clock that went back is a restart, not a lock: fixed time, then the model.
+    let reset = d.decide(&at(10.0)).unwrap();
+    assert_eq!(reset.mode, "fallback");
+    let end: f64 = reset.signal.iter().map(|i| i.duration_s).sum();
+    assert_eq!(d.decide(&at(10.0 + end)).unwrap().mode, "model");
 }
+
+#[path = "service/safety.rs"]
+mod safety;

@@ -239,7 +239,34 @@ fn load_tensors(path: &Path) -> Result<HashMap<String, Tensor>> {
     let st = safetensors::SafeTensors::deserialize(&bytes)
         .map_err(|e| corrupt(path, format!("not a valid safetensors file ({e})")))?;
     let _ = st.len();
-    candle_core::safetensors::load_buffer(&bytes, &Device::Cpu).map_err(|e| corrupt(path, e))
+    let map = candle_core::safetensors::load_buffer(&bytes, &Device::Cpu)
+        .map_err(|e| corrupt(path, e))?;
+    // A model with a NaN or an infinity in it gives NaN decisions: refuse it here, so
+    // neither evaluation nor deployment ever runs one.
+    let mut names: Vec<&String> = map.keys().collect();
+    names.sort();
+    for name in names {
+        let t = &map[name];
+        if !t.dtype().is_float() {
+            continue;
+        }
+        let v: Vec<f64> = t
+            .flatten_all()
+            .and_then(|f| f.to_dtype(candle_core::DType::F64))
+            .and_then(|f| f.to_vec1())
+            .map_err(|e| corrupt(path, e))?;
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            let bad = v.iter().filter(|x| !x.is_finite()).count();
+            return Err(corrupt(
+                path,
+                format!(
+                    "tensor {name:?} holds {bad} non-finite value(s) (the first, at {i}, is {}): the training diverged; use an earlier checkpoint",
+                    v[i]
+                ),
+            ));
+        }
+    }
+    Ok(map)
 }
 
 fn params_map(p: &Params) -> HashMap<String, Tensor> {
@@ -598,5 +625,37 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("checkpoint.json"));
+    }
+
+    /// A checkpoint whose weights hold a NaN (or an infinity, in Adam's moments) is
+    /// refused, naming the file and the tensor.
+    #[test]
+    fn non_finite_tensors_are_refused() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("ck");
+        let agent = Agent::Ppo(PpoAgent::new(PpoConfig::default(), 12, 10, 3).unwrap());
+        for (file, bad) in [
+            ("weights.safetensors", f32::NAN),
+            ("optimizer.safetensors", f32::INFINITY),
+        ] {
+            save(&dir, &agent, &meta(&agent)).unwrap();
+            assert!(load(&dir).is_ok());
+            let path = dir.join(file);
+            let mut map = load_tensors(&path).unwrap();
+            let mut names: Vec<String> = map.keys().cloned().collect();
+            names.sort();
+            let name = names[0].clone();
+            let t = &map[&name];
+            let mut v: Vec<f32> = t.flatten_all().unwrap().to_vec1().unwrap();
+            v[1] = bad;
+            let poisoned = Tensor::from_vec(v, t.shape(), &Device::Cpu).unwrap();
+            map.insert(name.clone(), poisoned);
+            candle_core::safetensors::save(&map, &path).unwrap();
+            let e = load(&dir).unwrap_err().to_string();
+            assert!(
+                e.contains(file) && e.contains(&name) && e.contains("non-finite"),
+                "{e}"
+            );
+        }
     }
 }

@@ -3,7 +3,7 @@
 use crate::InputError;
 use std::io::BufRead;
 use std::path::PathBuf;
-use vclight_deploy::{Decider, DeployConfig, Frame};
+use vclight_deploy::{Decider, DeployConfig, DeployError, Frame};
 
 /// Arguments of `vclight serve`.
 #[derive(clap::Args, Debug)]
@@ -14,12 +14,23 @@ pub struct ServeArgs {
     /// Address to listen on.
     #[arg(long, default_value = "127.0.0.1:8080")]
     addr: std::net::SocketAddr,
-    /// Seconds without frames after which an intersection falls back to fixed time.
+    /// Seconds (sensor time) without frames after which an intersection restarts on the
+    /// fixed-time plan.
     #[arg(long, default_value_t = 30.0)]
     watchdog: f64,
     /// Maximum green (s).
     #[arg(long, default_value_t = 120.0)]
     max_green: f64,
+    /// Most intersections served at once (a new one beyond it gets 429).
+    #[arg(long, default_value_t = 1000)]
+    max_intersections: usize,
+    /// Seconds (wall clock) of silence after which an intersection is forgotten.
+    #[arg(long, default_value_t = 3600.0)]
+    evict_after: f64,
+    /// A sensor clock going back by at most this many seconds is tolerated; further
+    /// back restarts the intersection.
+    #[arg(long, default_value_t = 1.0)]
+    clock_tolerance: f64,
 }
 
 /// Arguments of `vclight decide`.
@@ -33,28 +44,45 @@ pub struct DecideArgs {
     frame: String,
 }
 
-fn decider(model: &std::path::Path, watchdog: f64, max_green: f64) -> anyhow::Result<Decider> {
-    let mut cfg = DeployConfig {
-        watchdog_s: watchdog,
-        ..DeployConfig::default()
-    };
-    cfg.guard.max_green_s = Some(max_green);
-    Decider::load(model, cfg).map_err(|e| InputError(format!("{}: {e}", model.display())).into())
+/// The decider for `model` with `cfg`; a bad setting is named as the flag that set it.
+fn decider(model: &std::path::Path, cfg: DeployConfig) -> anyhow::Result<Decider> {
+    Decider::load(model, cfg).map_err(|e| match e {
+        DeployError::Config { field, message } => {
+            let flag = match field {
+                "watchdog_s" => "--watchdog",
+                "max_intersections" => "--max-intersections",
+                "evict_after_s" => "--evict-after",
+                "clock_tolerance_s" => "--clock-tolerance",
+                _ => "--max-green",
+            };
+            InputError(format!("{flag}: {message}")).into()
+        }
+        e => InputError(format!("{}: {e}", model.display())).into(),
+    })
 }
 
 /// Runs `vclight serve`.
 pub fn serve(a: ServeArgs) -> anyhow::Result<()> {
-    let d = decider(&a.model, a.watchdog, a.max_green)?;
+    let mut cfg = DeployConfig {
+        watchdog_s: a.watchdog,
+        max_intersections: a.max_intersections,
+        evict_after_s: a.evict_after,
+        clock_tolerance_s: a.clock_tolerance,
+        ..DeployConfig::default()
+    };
+    cfg.guard.max_green_s = Some(a.max_green);
+    let d = decider(&a.model, cfg)?;
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()?;
-    rt.block_on(vclight_deploy::service::serve(d, a.addr))?;
+    rt.block_on(vclight_deploy::service::serve(d, a.addr))
+        .map_err(|e| InputError(e.to_string()))?;
     Ok(())
 }
 
 /// Runs `vclight decide`.
 pub fn decide(a: DecideArgs) -> anyhow::Result<()> {
-    let mut d = decider(&a.model, 30.0, 120.0)?;
+    let mut d = decider(&a.model, DeployConfig::default())?;
     let answer = |d: &mut Decider, text: &str| -> anyhow::Result<String> {
         let f: Frame = serde_json::from_str(text).map_err(|e| InputError(format!("frame: {e}")))?;
         let out = d.decide(&f).map_err(|e| InputError(e.to_string()))?;
@@ -116,7 +144,7 @@ fn control_loop<B: vclight_core::backend::Backend>(
 ) -> anyhow::Result<()> {
     use vclight_core::control::steps_of;
     use vclight_core::junction::lane_signals;
-    let mut d = decider(&a.model, 30.0, 120.0)?;
+    let mut d = decider(&a.model, DeployConfig::default())?;
     let sc = crate::cmd::simulate::scenario(a.flow, a.duration, a.seed, 0.1)?;
     b.load(&sc)?;
     let mut acc = vclight_core::metrics::MetricsAccumulator::new(0.0);
@@ -129,7 +157,7 @@ fn control_loop<B: vclight_core::backend::Backend>(
             .map_err(|e| anyhow::anyhow!("decision at {} s: {e}", b.time_s()))?;
         *modes.entry(out.mode.clone()).or_insert(0usize) += 1;
         decisions += 1;
-        let plan = d.last_plan().cloned().expect("a decision has a plan");
+        let plan = d.last_plan("n9").cloned().expect("a decision has a plan");
         for iv in &plan.intervals {
             b.set_signals(&lane_signals(&iv.signals))?;
             for _ in 0..steps_of(iv.duration_s) {
