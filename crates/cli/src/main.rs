@@ -48,6 +48,8 @@ enum Command {
     Decide(cmd::serve::DecideArgs),
     /// A trained model driving node 9 in a live SUMO (or the native simulator).
     Control(cmd::serve::ControlArgs),
+    /// What vclight makes of a SUMO scenario (`scenario info PATH`).
+    Scenario(cmd::scenario::Args),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -116,6 +118,7 @@ fn main() -> ExitCode {
         Command::Serve(a) => cmd::serve::serve(a),
         Command::Decide(a) => cmd::serve::decide(a),
         Command::Control(a) => cmd::serve::control(a),
+        Command::Scenario(a) => cmd::scenario::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,6 +4,7 @@
 //!   and one cell per lane);
 //! - [`state`]: detections → the 3-channel `[3, lanes, cells]` state and its normaliser;
 //! - [`junction`]: approaches, lanes, movements and the 8 phases;
+//! - [`layout`]: any traffic light of a SUMO network as an agent sees it;
 //! - [`guard`]: the phase guard, the one place signal safety is decided;
 //! - [`reward`]: the paper's weighted reward;
 //! - [`testbed`]: the paper's 13-node network as data;
@@ -12,7 +13,8 @@
 //! - [`env`]: the signal-control environment over any backend;
 //! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
 //! - [`control`]: the fixed-time plan and running signal plans on a backend;
-//! - [`metrics`]: node-9 metrics over a measurement window.
+//! - [`metrics`]: node-9 metrics over a measurement window;
+//! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`).
 //!
 //! Plain Rust types only: tensors live in `vclight-rl`.
 
@@ -23,7 +25,9 @@ pub mod demand;
 pub mod env;
 pub mod guard;
 pub mod junction;
+pub mod layout;
 pub mod metrics;
+pub mod netinfo;
 pub mod partition;
 pub mod reward;
 pub mod state;

@@ -182,6 +182,27 @@ pub fn build_net(
     Ok(out.to_path_buf())
 }
 
+/// A SUMO tool's output without its leading `<!-- generated on … -->` comment (it
+/// carries the date and the paths), so two builds of the same input compare equal.
+pub fn strip_generated_comment(text: &str) -> String {
+    match (text.find("<!-- generated on"), text.find("-->")) {
+        (Some(a), Some(b)) if b > a => {
+            let rest = text[b + 3..].trim_start_matches('\n');
+            format!("{}{}", &text[..a], rest)
+        }
+        _ => text.to_string(),
+    }
+}
+
+/// The testbed's `.net.xml` as netconvert builds it from the export (built in `dir`),
+/// without the generator's comment: the file `scenarios/testbed/testbed.net.xml` holds.
+pub fn testbed_net(tools: &SumoTools, dir: &Path) -> Result<String, SumoError> {
+    let plain = write_plain(&Testbed::paper(), dir)?;
+    let net = build_net(tools, &plain, &dir.join("testbed.net.xml"))?;
+    let text = std::fs::read_to_string(&net).map_err(|e| SumoError::io(&net, e))?;
+    Ok(strip_generated_comment(&text))
+}
+
 pub(crate) fn tail(s: &str) -> String {
     let lines: Vec<&str> = s.lines().collect();
     lines[lines.len().saturating_sub(10)..].join("\n")

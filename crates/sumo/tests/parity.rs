@@ -199,3 +199,24 @@ fn sumo_killed_mid_run_is_a_clear_error() {
     b.load(&sc).unwrap();
     b.step().unwrap();
 }
+
+/// `scenarios/testbed/testbed.net.xml` is netconvert's build of today's export
+/// (regenerate with `UPDATE_GOLDEN=1`): the network the layout is derived from is the
+/// one SUMO runs.
+#[test]
+fn checked_in_testbed_net_is_netconverts_build_of_the_export() {
+    let Some(tools) = tools() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let built = vclight_sumo::export::testbed_net(&tools, tmp.path()).unwrap();
+    let golden = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/testbed/testbed.net.xml");
+    if std::env::var("UPDATE_GOLDEN").is_ok() {
+        std::fs::create_dir_all(golden.parent().unwrap()).unwrap();
+        std::fs::write(&golden, &built).unwrap();
+    }
+    let want = std::fs::read_to_string(&golden).expect("scenarios/testbed/testbed.net.xml");
+    assert!(
+        want == built,
+        "the testbed's net changed: rebuild it with UPDATE_GOLDEN=1 and review the diff"
+    );
+}

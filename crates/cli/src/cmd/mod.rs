@@ -6,6 +6,7 @@ pub mod evaluate;
 pub mod experiment;
 pub mod export;
 pub mod partition;
+pub mod scenario;
 pub mod serve;
 pub mod simulate;
 pub mod train;

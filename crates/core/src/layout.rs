@@ -1,0 +1,472 @@
+//! A traffic light as an agent sees it (NETWORKS.md §3), derived from the network
+//! model for any junction.
+//!
+//! - **Rows** (the state tensor's lanes): every incoming lane with at least one link of
+//!   this traffic light whose state is not green in every phase of its program (yellow
+//!   and all-red phases included). Approaches (incoming edges) are ordered by the
+//!   compass bearing of travel on the lane's last shape segment, starting from the one
+//!   nearest 180° (arriving from the north) and going clockwise, ties by edge id;
+//!   within an approach from the highest lane index (leftmost) down. On the testbed
+//!   this is SPEC §3's order (N, E, S, W; lanes 3, 2, 1).
+//! - **Stages**: the program's green phases (a `G` or `g`, no `y`/`u`) in program
+//!   order, duplicates dropped; fewer than two make the light not controllable (it
+//!   replays its program).
+//! - **Actions**: the stages, or the traffic light's entry of a phase-set file.
+//! - **Transitions**: [`JunctionLayout::transition`] — a link losing green (`G`/`g` →
+//!   `r`/`s`) shows `y` for the yellow, then `r` for the all-red; `G`→`g` is no loss.
+//! - **Detection**: per row, the lanes a sensor of range `range_m` covers: the row's own
+//!   lane (`lane`), or also, where it is shorter than the range, every lane feeding it,
+//!   through the internal lanes of any junction, each reached once at its shortest
+//!   distance (`upstream`).
+//! - **Scoring lanes**: every incoming lane with a link of this traffic light, full
+//!   length.
+
+use serde::{Deserialize, Serialize};
+use std::cmp::Ordering;
+use std::collections::{BTreeMap, BinaryHeap, HashMap};
+use std::path::Path;
+use thiserror::Error;
+use vclight_net::{LaneIdx, Network, TlsIdx};
+
+/// A layout that cannot be derived, or a bad phase-set file.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum LayoutError {
+    /// A `--tls` id or phase-set entry naming no traffic light.
+    #[error("{file}:{line}: traffic light {id:?} is not in the network (it has {known})")]
+    UnknownTls {
+        /// Where it was named.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// The id.
+        id: String,
+        /// Some ids it has.
+        known: String,
+    },
+    /// A state string of the wrong length or with a bad character.
+    #[error("{file}:{line}: traffic light {id}: {message}")]
+    BadState {
+        /// Where.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// The traffic light.
+        id: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The file is not a phase-set file.
+    #[error("{file}: {message}")]
+    BadFile {
+        /// The file.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// How far a row's detection reaches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Detection {
+    /// The row's own lane only (the paper preset; SPEC §3 on the testbed).
+    Lane,
+    /// Onto the lanes feeding a lane shorter than the range.
+    Upstream,
+}
+
+/// Settings of a layout.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LayoutConfig {
+    /// Detection mode.
+    pub detection: Detection,
+    /// Sensor range (m).
+    pub range_m: f64,
+}
+
+impl Default for LayoutConfig {
+    fn default() -> Self {
+        Self {
+            detection: Detection::Upstream,
+            range_m: 500.0,
+        }
+    }
+}
+
+/// A row: one controlled incoming lane.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Row {
+    /// SUMO lane id.
+    pub lane: String,
+    /// Its edge (the approach).
+    pub edge: String,
+    /// Bearing of travel at the stop line (degrees, 0 = north, clockwise).
+    pub bearing_deg: f64,
+    /// Directions of its links (`s`, `l`, `r`, `L`, `R`, `t`), sorted, unique.
+    pub movements: Vec<String>,
+    /// Its link indices in the traffic light's state.
+    pub links: Vec<usize>,
+    #[serde(skip)]
+    /// Its lane in the network.
+    pub lane_idx: LaneIdx,
+}
+
+/// A lane covered by a row's sensor.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DetectionLane {
+    /// SUMO lane id.
+    pub lane: String,
+    /// Distance from the row's stop line to this lane's downstream end (m).
+    pub offset_m: f64,
+    /// How much of it is covered, from its downstream end (m).
+    pub covered_m: f64,
+    #[serde(skip)]
+    /// Its lane in the network.
+    pub lane_idx: LaneIdx,
+}
+
+/// A traffic light as an agent sees it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JunctionLayout {
+    /// SUMO id.
+    pub id: String,
+    /// Whether it is an agent (two or more stages).
+    pub controllable: bool,
+    /// Links in its state strings.
+    pub links: usize,
+    /// The rows, in tensor order.
+    pub rows: Vec<Row>,
+    /// Its program's green phases.
+    pub stages: Vec<String>,
+    /// The phases an agent may choose.
+    pub actions: Vec<String>,
+    /// Per row, the lanes its sensor covers.
+    pub detection: Vec<Vec<DetectionLane>>,
+    /// Lanes scored by rewards and junction metrics.
+    pub scoring_lanes: Vec<String>,
+    #[serde(skip)]
+    /// Its program in the network.
+    pub tls: TlsIdx,
+}
+
+fn is_green(c: char) -> bool {
+    matches!(c, 'G' | 'g')
+}
+
+fn is_red(c: char) -> bool {
+    matches!(c, 'r' | 's')
+}
+
+/// Checks a state string against a traffic light's link count.
+fn check_state(s: &str, links: usize) -> Result<(), String> {
+    if let Some(c) = s.chars().find(|c| !"GgyursoO".contains(*c)) {
+        return Err(format!("state {s:?} has {c:?}; expected G g y u r s o O"));
+    }
+    let n = s.chars().count();
+    if n != links {
+        return Err(format!(
+            "state {s:?} has {n} links, the traffic light has {links}"
+        ));
+    }
+    Ok(())
+}
+
+/// Per-traffic-light phase sets: id → state strings, as read from a file.
+pub type PhaseSets = BTreeMap<String, Vec<String>>;
+
+/// Reads a phase-set file: a JSON object from traffic-light id to its list of phase
+/// states, e.g. `{"9": ["grrrgGGr…", …]}` — and checks it against `net`.
+pub fn read_phase_sets(path: &Path, net: &Network) -> Result<PhaseSets, LayoutError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| LayoutError::BadFile {
+        file: file.clone(),
+        message: e.to_string(),
+    })?;
+    let sets: PhaseSets = serde_json::from_str(&text).map_err(|e| LayoutError::BadFile {
+        file: file.clone(),
+        message: format!(
+            "line {}: expected {{\"tls id\": [\"state\", …]}}: {e}",
+            e.line()
+        ),
+    })?;
+    // The line of a key or value, for messages.
+    let line_of = |needle: &str| {
+        text.lines()
+            .position(|l| l.contains(needle))
+            .map_or(1, |i| i + 1)
+    };
+    for (id, states) in &sets {
+        let Some(t) = net.tl(id) else {
+            let mut known: Vec<&str> = net.tls.iter().map(|t| t.id.as_str()).take(5).collect();
+            if net.tls.len() > 5 {
+                known.push("…");
+            }
+            return Err(LayoutError::UnknownTls {
+                file,
+                line: line_of(&format!("\"{id}\"")),
+                id: id.clone(),
+                known: known.join(", "),
+            });
+        };
+        let links = net.tls[t.ix()].links();
+        for s in states {
+            check_state(s, links).map_err(|message| LayoutError::BadState {
+                file: file.clone(),
+                line: line_of(&format!("\"{s}\"")),
+                id: id.clone(),
+                message,
+            })?;
+        }
+    }
+    Ok(sets)
+}
+
+#[derive(PartialEq)]
+struct Near(f64, u32);
+impl Eq for Near {}
+impl PartialOrd for Near {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Near {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // A min-heap on distance, ties by lane index.
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+
+impl JunctionLayout {
+    /// The layout of traffic light `tls`; `actions` replaces its stages as the choice
+    /// set (a phase-set file's entry).
+    pub fn derive(
+        net: &Network,
+        tls: TlsIdx,
+        cfg: &LayoutConfig,
+        actions: Option<&[String]>,
+    ) -> Result<Self, LayoutError> {
+        let prog = &net.tls[tls.ix()];
+        let links = prog.links();
+        let by_link = net.tl_links(tls);
+        let phases: Vec<Vec<char>> = prog
+            .phases
+            .iter()
+            .map(|p| p.state.chars().collect())
+            .collect();
+        // Incoming lanes and their links.
+        let mut lanes: BTreeMap<LaneIdx, (Vec<usize>, Vec<String>)> = BTreeMap::new();
+        for (k, conns) in by_link.iter().enumerate() {
+            for c in conns {
+                let c = &net.connections[c.ix()];
+                let e = lanes.entry(c.from).or_default();
+                if !e.0.contains(&k) {
+                    e.0.push(k);
+                }
+                if !e.1.contains(&c.dir) {
+                    e.1.push(c.dir.clone());
+                }
+            }
+        }
+        let scoring_lanes: Vec<String> =
+            lanes.keys().map(|l| net.lanes[l.ix()].id.clone()).collect();
+        let always_green = |k: usize| {
+            phases
+                .iter()
+                .all(|p| p.get(k).copied().is_some_and(is_green))
+        };
+        let mut rows: Vec<Row> = lanes
+            .into_iter()
+            .filter(|(_, (ks, _))| ks.iter().any(|&k| !always_green(k)))
+            .map(|(l, (mut ks, mut dirs))| {
+                ks.sort_unstable();
+                dirs.sort();
+                let lane = &net.lanes[l.ix()];
+                Row {
+                    lane: lane.id.clone(),
+                    edge: net.edges[lane.edge.ix()].id.clone(),
+                    bearing_deg: lane.end_bearing_deg(),
+                    movements: dirs,
+                    links: ks,
+                    lane_idx: l,
+                }
+            })
+            .collect();
+        // Approaches: one bearing per edge (its lanes' mean), from the one nearest 180°
+        // clockwise, ties by edge id; lanes leftmost first.
+        let mut edge_bearing: BTreeMap<String, f64> = BTreeMap::new();
+        for r in &rows {
+            edge_bearing.entry(r.edge.clone()).or_insert(r.bearing_deg);
+        }
+        let start = edge_bearing
+            .values()
+            .copied()
+            .min_by(|a, b| {
+                let d = |x: f64| {
+                    let d = (x - 180.0).abs();
+                    d.min(360.0 - d)
+                };
+                d(*a).total_cmp(&d(*b))
+            })
+            .unwrap_or(180.0);
+        let key = |r: &Row| (edge_bearing[&r.edge] - start + 360.0) % 360.0;
+        rows.sort_by(|a, b| {
+            key(a)
+                .total_cmp(&key(b))
+                .then_with(|| a.edge.cmp(&b.edge))
+                .then_with(|| {
+                    net.lanes[b.lane_idx.ix()]
+                        .index
+                        .cmp(&net.lanes[a.lane_idx.ix()].index)
+                })
+        });
+        let mut stages: Vec<String> = Vec::new();
+        for p in &prog.phases {
+            let green = p.state.chars().any(is_green);
+            let transit = p.state.chars().any(|c| matches!(c, 'y' | 'u'));
+            if green && !transit && !stages.contains(&p.state) {
+                stages.push(p.state.clone());
+            }
+        }
+        let actions = match actions {
+            Some(a) => {
+                for s in a {
+                    check_state(s, links).map_err(|message| LayoutError::BadState {
+                        file: prog.source.clone(),
+                        line: 0,
+                        id: prog.id.clone(),
+                        message,
+                    })?;
+                }
+                a.to_vec()
+            }
+            None => stages.clone(),
+        };
+        let detection = rows.iter().map(|r| detect(net, r.lane_idx, cfg)).collect();
+        Ok(Self {
+            id: prog.id.clone(),
+            controllable: stages.len() >= 2 && actions.len() >= 2,
+            links,
+            rows,
+            stages,
+            actions,
+            detection,
+            scoring_lanes,
+            tls,
+        })
+    }
+
+    /// The layouts of every traffic light of `net`, phase sets applied.
+    pub fn all(
+        net: &Network,
+        cfg: &LayoutConfig,
+        phase_sets: &PhaseSets,
+    ) -> Result<Vec<Self>, LayoutError> {
+        (0..net.tls.len())
+            .map(|i| {
+                let t = TlsIdx(i as u32);
+                let set = phase_sets.get(&net.tls[i].id).map(Vec::as_slice);
+                Self::derive(net, t, cfg, set)
+            })
+            .collect()
+    }
+
+    /// The timed states from phase `from` to phase `to`: yellow for the links losing
+    /// green, then all-red (when `all_red_s` > 0); empty when no link loses green.
+    pub fn transition(from: &str, to: &str, yellow_s: f64, all_red_s: f64) -> Vec<(f64, String)> {
+        let (a, b): (Vec<char>, Vec<char>) = (from.chars().collect(), to.chars().collect());
+        let loses = a.iter().zip(&b).any(|(&x, &y)| is_green(x) && is_red(y));
+        if !loses {
+            return Vec::new();
+        }
+        let clear = |lost: char| -> String {
+            a.iter()
+                .zip(&b)
+                .map(|(&x, &y)| match (is_green(x), is_green(y)) {
+                    (true, true) => x,
+                    (true, false) if is_red(y) => lost,
+                    (true, false) => y,
+                    _ if is_red(x) || is_red(y) => 'r',
+                    _ => x,
+                })
+                .collect()
+        };
+        let mut out = vec![(yellow_s, clear('y'))];
+        if all_red_s > 0.0 {
+            out.push((all_red_s, clear('r')));
+        }
+        out
+    }
+}
+
+/// The lanes row lane `lane`'s sensor covers (see the module doc).
+fn detect(net: &Network, lane: LaneIdx, cfg: &LayoutConfig) -> Vec<DetectionLane> {
+    let range = cfg.range_m;
+    let mk = |l: LaneIdx, offset: f64| DetectionLane {
+        lane: net.lanes[l.ix()].id.clone(),
+        offset_m: offset,
+        covered_m: net.lanes[l.ix()].length.min(range - offset),
+        lane_idx: l,
+    };
+    if cfg.detection == Detection::Lane {
+        return vec![mk(lane, 0.0)];
+    }
+    // Predecessors of each lane: (from lane, length of the junction crossing between).
+    let mut preds: HashMap<LaneIdx, Vec<(LaneIdx, f64)>> = HashMap::new();
+    let internal_to: HashMap<LaneIdx, Vec<(LaneIdx, Option<LaneIdx>)>> = {
+        let mut m: HashMap<LaneIdx, Vec<(LaneIdx, Option<LaneIdx>)>> = HashMap::new();
+        for c in &net.connections {
+            if c.is_internal(net) {
+                m.entry(c.from).or_default().push((c.to, c.via));
+            }
+        }
+        m
+    };
+    for c in &net.connections {
+        if c.is_internal(net) {
+            continue;
+        }
+        // The crossing: the via lane, and any internal lane it chains into.
+        let mut cross = 0.0;
+        let mut at = c.via;
+        let mut guard = 0;
+        while let Some(v) = at {
+            cross += net.lanes[v.ix()].length;
+            at = internal_to
+                .get(&v)
+                .and_then(|outs| outs.iter().find(|(to, _)| *to == c.to))
+                .and_then(|(_, via)| *via);
+            guard += 1;
+            if guard > 8 {
+                break;
+            }
+        }
+        preds.entry(c.to).or_default().push((c.from, cross));
+    }
+    let mut best: BTreeMap<LaneIdx, f64> = BTreeMap::new();
+    let mut heap = BinaryHeap::new();
+    heap.push(Near(0.0, lane.0));
+    while let Some(Near(d, l)) = heap.pop() {
+        let l = LaneIdx(l);
+        if best.contains_key(&l) || d >= range {
+            continue;
+        }
+        best.insert(l, d);
+        let end = d + net.lanes[l.ix()].length;
+        if end >= range {
+            continue;
+        }
+        for &(p, cross) in preds.get(&l).map(Vec::as_slice).unwrap_or(&[]) {
+            let dp = end + cross;
+            if dp < range && !best.contains_key(&p) {
+                heap.push(Near(dp, p.0));
+            }
+        }
+    }
+    let mut v: Vec<DetectionLane> = best.into_iter().map(|(l, d)| mk(l, d)).collect();
+    v.sort_by(|a, b| a.offset_m.total_cmp(&b.offset_m).then(a.lane.cmp(&b.lane)));
+    v
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,273 @@
+//! Layouts of the testbed (against SPEC §3/§4's tables), the generated T junction and
+//! grid (upstream detection), and hand-edited programs (all-red phases, right on red,
+//! a single stage); phase-set files with errors.
+
+use super::*;
+use crate::guard::{GuardConfig, IntervalKind, PhaseGuard, Running};
+use crate::junction::{controlled_lane, lane_signals, Phase};
+use crate::testbed::{Testbed, CONTROLLED_NODE};
+use std::path::PathBuf;
+use vclight_net::{netxml, Scenario};
+
+fn scenarios() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
+}
+
+fn chars(p: Phase) -> String {
+    lane_signals(&p.signals())
+        .iter()
+        .map(|s| s.sumo_char())
+        .collect()
+}
+
+/// The testbed's phase-set file holds SPEC §4's 8 phases in index order, as link
+/// states of the exported net (link = approach·4 + SUMO lane); regenerate with
+/// `UPDATE_GOLDEN=1`.
+#[test]
+fn testbed_phase_set_file_is_spec_4() {
+    let path = scenarios().join("testbed/testbed.phases.json");
+    let want: PhaseSets = [("9".to_string(), Phase::ALL.map(chars).to_vec())].into();
+    if std::env::var("UPDATE_GOLDEN").is_ok() {
+        std::fs::write(&path, serde_json::to_string_pretty(&want).unwrap() + "\n").unwrap();
+    }
+    let net = netxml::read(&scenarios().join("testbed/testbed.net.xml")).unwrap();
+    assert_eq!(read_phase_sets(&path, &net).unwrap(), want);
+}
+
+/// The testbed's layout, derived from its `.net.xml` and phase set like any other
+/// junction's, is SPEC §3/§4 exactly: 12 rows N, E, S, W × lanes 3, 2, 1 (right-turn
+/// lanes are `g` throughout and drop out), the 8 phases as actions, the fixed-time
+/// plan's four stages, and the guard's yellows as transitions.
+#[test]
+fn testbed_layout_is_spec_3_and_4() {
+    let net = netxml::read(&scenarios().join("testbed/testbed.net.xml")).unwrap();
+    let sets = read_phase_sets(&scenarios().join("testbed/testbed.phases.json"), &net).unwrap();
+    let cfg = LayoutConfig {
+        detection: Detection::Lane,
+        range_m: 500.0,
+    };
+    let all = JunctionLayout::all(&net, &cfg, &sets).unwrap();
+    assert_eq!(all.len(), 1);
+    let l = &all[0];
+    assert_eq!(l.id, "9");
+    assert!(l.controllable);
+    assert_eq!(l.links, 16);
+    let tb = Testbed::paper();
+    let edge_of = |a| {
+        tb.edges
+            .iter()
+            .find(|e| e.to == CONTROLLED_NODE && tb.approach_of(e.id) == Some(a))
+            .unwrap()
+            .name
+            .clone()
+    };
+    assert_eq!(l.rows.len(), 12);
+    for (row, r) in l.rows.iter().enumerate() {
+        let want = controlled_lane(row);
+        assert_eq!(
+            r.lane,
+            format!("{}_{}", edge_of(want.approach), want.sumo_index),
+            "row {row}"
+        );
+        assert_eq!(r.links, vec![want.index()], "row {row}");
+        let dir = if want.sumo_index == 3 { "l" } else { "s" };
+        assert_eq!(r.movements, vec![dir.to_string()], "row {row}");
+        // Headings 6→9 180°, 10→9 270°, 12→9 0°, 8→9 90° (NETWORKS §3).
+        let bearing = [180.0, 270.0, 0.0, 90.0][row / 3];
+        assert!(
+            (r.bearing_deg - bearing).abs() < 1e-6,
+            "row {row}: {}",
+            r.bearing_deg
+        );
+        assert_eq!(l.detection[row].len(), 1);
+        assert_eq!(l.detection[row][0].lane, r.lane);
+    }
+    assert_eq!(l.actions, Phase::ALL.map(chars).to_vec());
+    let stages: Vec<String> = (0..4).map(|i| chars(Phase::new(i).unwrap())).collect();
+    assert_eq!(l.stages, stages);
+    assert_eq!(l.scoring_lanes.len(), 16);
+    // Every transition is the guard's yellow.
+    let guard = PhaseGuard::new(GuardConfig::default()).unwrap();
+    for a in Phase::ALL {
+        for b in Phase::ALL {
+            let plan = guard
+                .plan(
+                    Some(Running {
+                        phase: a,
+                        green_elapsed_s: 30.0,
+                    }),
+                    b,
+                    15.0,
+                )
+                .unwrap();
+            let want: Vec<(f64, String)> = plan
+                .intervals
+                .iter()
+                .filter(|i| i.kind == IntervalKind::Yellow)
+                .map(|i| {
+                    (
+                        i.duration_s,
+                        lane_signals(&i.signals)
+                            .iter()
+                            .map(|s| s.sumo_char())
+                            .collect(),
+                    )
+                })
+                .collect();
+            assert_eq!(
+                JunctionLayout::transition(&chars(a), &chars(b), 3.0, 0.0),
+                want,
+                "{a:?} -> {b:?}"
+            );
+        }
+    }
+}
+
+/// The T junction: 8 links; WC_0's right turn (link 5) is green in every phase but its
+/// through link is not, so every incoming lane is a row. Bearings: EC 270°, SC 0°,
+/// WC 90°; EC and WC are equally near 180°, EC wins by id; then clockwise.
+#[test]
+fn t_junction_rows_stages_and_transitions() {
+    let s = Scenario::load(&scenarios().join("tjunction/tjunction.sumocfg")).unwrap();
+    let l = JunctionLayout::derive(&s.net, TlsIdx(0), &LayoutConfig::default(), None).unwrap();
+    let lanes: Vec<&str> = l.rows.iter().map(|r| r.lane.as_str()).collect();
+    assert_eq!(lanes, ["EC_1", "EC_0", "SC_0", "WC_1", "WC_0"]);
+    assert_eq!(l.rows[0].movements, ["l", "s"]);
+    assert_eq!(l.rows[2].movements, ["l", "r"]);
+    assert_eq!(l.stages, ["GGgrrGGG", "rrrGGGrr"]);
+    assert!(l.controllable);
+    // GGgrrGGG -> rrrGGGrr: links 0,1,2,6,7 lose green; 5 (G in both) keeps it.
+    let t = JunctionLayout::transition("GGgrrGGG", "rrrGGGrr", 3.0, 2.0);
+    assert_eq!(
+        t,
+        [(3.0, "yyyrrGyy".to_string()), (2.0, "rrrrrGrr".to_string())]
+    );
+    // G -> g is no loss of green: no transition.
+    assert!(JunctionLayout::transition("GG", "gG", 3.0, 0.0).is_empty());
+    // 300 m approaches, a 500 m range: upstream detection stops at the dead ends.
+    for d in &l.detection {
+        assert_eq!(d.len(), 1);
+        assert!((d[0].covered_m - s.net.lanes[d[0].lane_idx.ix()].length).abs() < 1e-9);
+    }
+}
+
+/// Hand-edited programs on the T junction: an all-red phase and a right-on-red `s` are
+/// no stages; a program with a single green phase is not controllable.
+#[test]
+fn all_red_right_on_red_and_single_stage_programs() {
+    let text = std::fs::read_to_string(scenarios().join("tjunction/tjunction.net.xml")).unwrap();
+    let program = |phases: &str| {
+        let start = text.find("<tlLogic").unwrap();
+        let end = text.find("</tlLogic>").unwrap();
+        let t = format!(
+            "{}<tlLogic id=\"C\" type=\"static\" programID=\"0\" offset=\"0\">{phases}{}",
+            &text[..start],
+            &text[end..]
+        );
+        let net = netxml::parse(Path::new("t.net.xml"), &t).unwrap();
+        JunctionLayout::derive(&net, TlsIdx(0), &LayoutConfig::default(), None).unwrap()
+    };
+    let l = program(
+        r#"<phase duration="30" state="GGgrrGGG"/><phase duration="3" state="yyyrrGyy"/><phase duration="2" state="rrrrrrrr"/><phase duration="20" state="rrrGsGrr"/><phase duration="3" state="rrryrGrr"/><phase duration="2" state="rrrrrrrr"/>"#,
+    );
+    assert_eq!(l.stages, ["GGgrrGGG", "rrrGsGrr"]);
+    // Link 5 is red in the all-red phase now: WC_0 is a row for two reasons.
+    assert_eq!(l.rows.len(), 5);
+    let single = program(r#"<phase duration="30" state="GGgGGGGG"/>"#);
+    assert!(!single.controllable);
+    // Every link green in the only phase: no rows at all.
+    assert!(single.rows.is_empty());
+    assert_eq!(single.scoring_lanes.len(), 5);
+}
+
+/// Upstream detection on the 4×4 grid: a left-turn lane of 50-m turn bays (shorter than
+/// the 200-m range) continues onto the lane feeding the bay, through the internal lane
+/// of the split junction; every lane once, at increasing offsets, never beyond range;
+/// the grid's loops do not make the search revisit a lane.
+#[test]
+fn upstream_detection_on_the_grid() {
+    let s = Scenario::load(&scenarios().join("grid4/grid4.sumocfg")).unwrap();
+    let cfg = LayoutConfig {
+        detection: Detection::Upstream,
+        range_m: 400.0,
+    };
+    let t = s.net.tl("B1").unwrap();
+    let l = JunctionLayout::derive(&s.net, t, &cfg, None).unwrap();
+    assert!(l.controllable);
+    // Two lanes a bay, two rows an approach (the right turn shares lane 0 with through).
+    assert_eq!(
+        l.rows.len(),
+        8,
+        "{:?}",
+        l.rows.iter().map(|r| &r.lane).collect::<Vec<_>>()
+    );
+    for (row, det) in l.rows.iter().zip(&l.detection) {
+        let own = &s.net.lanes[row.lane_idx.ix()];
+        assert!(own.length < 60.0, "a turn bay: {}", own.length);
+        assert_eq!(det[0].lane, row.lane);
+        assert_eq!(det[0].offset_m, 0.0);
+        let mut seen = std::collections::BTreeSet::new();
+        let mut last = 0.0;
+        for d in det {
+            assert!(seen.insert(d.lane.clone()), "{} twice", d.lane);
+            assert!(d.offset_m >= last && d.offset_m < 400.0);
+            assert!(d.offset_m + d.covered_m <= 400.0 + 1e-9);
+            last = d.offset_m;
+        }
+        // The bay's feeder is covered right behind the bay and the internal lane.
+        let feeder = &det[1];
+        assert!(
+            feeder.offset_m > own.length && feeder.offset_m < own.length + 15.0,
+            "{feeder:?}"
+        );
+        assert!(
+            det.len() > 2,
+            "detection goes on past the upstream junction: {det:?}"
+        );
+    }
+    // Lane mode sees the bay only.
+    let lane = JunctionLayout::derive(
+        &s.net,
+        t,
+        &LayoutConfig {
+            detection: Detection::Lane,
+            range_m: 400.0,
+        },
+        None,
+    )
+    .unwrap();
+    assert!(lane.detection.iter().all(|d| d.len() == 1));
+}
+
+#[test]
+fn phase_set_errors_name_file_line_and_light() {
+    let net = netxml::read(&scenarios().join("tjunction/tjunction.net.xml")).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let p = tmp.path().join("p.json");
+    std::fs::write(&p, "{\n  \"C\": [\"GGgrrGGG\"],\n  \"Z\": [\"GG\"]\n}\n").unwrap();
+    let e = read_phase_sets(&p, &net).unwrap_err().to_string();
+    assert!(
+        e.contains("p.json:3") && e.contains("\"Z\"") && e.contains("not in the network"),
+        "{e}"
+    );
+    std::fs::write(
+        &p,
+        "{\n  \"C\": [\n    \"GGgrrGGG\",\n    \"GGg\"\n  ]\n}\n",
+    )
+    .unwrap();
+    let e = read_phase_sets(&p, &net).unwrap_err().to_string();
+    assert!(
+        e.contains("p.json:4") && e.contains("3 links") && e.contains("has 8"),
+        "{e}"
+    );
+    std::fs::write(&p, "{\"C\": [\"GGgrrGGX\"]}").unwrap();
+    assert!(read_phase_sets(&p, &net)
+        .unwrap_err()
+        .to_string()
+        .contains("'X'"));
+    std::fs::write(&p, "[1, 2]").unwrap();
+    assert!(read_phase_sets(&p, &net)
+        .unwrap_err()
+        .to_string()
+        .contains("expected"));
+}

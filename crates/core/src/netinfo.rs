@@ -1,0 +1,186 @@
+//! What vclight makes of a scenario (`vclight scenario info`, NETWORKS.md §8): its
+//! time span, demand and, per traffic light, the layout an agent sees. The paper's
+//! testbed ships as data (its `.net.xml`, netconvert's build of the export, and its
+//! 8-phase phase set), embedded here so `testbed` needs no file.
+
+use crate::layout::{read_phase_sets, JunctionLayout, LayoutConfig, LayoutError, PhaseSets};
+use serde::Serialize;
+use std::path::Path;
+use thiserror::Error;
+use vclight_net::{netxml, NetError, Network, Scenario};
+
+/// The testbed's network (`scenarios/testbed/testbed.net.xml`).
+pub const TESTBED_NET_XML: &str = include_str!("../../../scenarios/testbed/testbed.net.xml");
+/// The testbed's phase set: SPEC §4's 8 phases.
+pub const TESTBED_PHASES_JSON: &str =
+    include_str!("../../../scenarios/testbed/testbed.phases.json");
+
+/// A scenario that cannot be read.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum InfoError {
+    /// A network, route or configuration file.
+    #[error(transparent)]
+    Net(#[from] NetError),
+    /// A layout or phase-set file.
+    #[error(transparent)]
+    Layout(#[from] LayoutError),
+}
+
+/// The testbed's network and phase set, from the embedded files.
+pub fn testbed() -> (Network, PhaseSets) {
+    let net = netxml::parse(Path::new("testbed.net.xml"), TESTBED_NET_XML)
+        .expect("the embedded testbed net parses");
+    let sets: PhaseSets =
+        serde_json::from_str(TESTBED_PHASES_JSON).expect("the embedded phase set parses");
+    (net, sets)
+}
+
+/// A row as `scenario info` reports it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RowInfo {
+    /// SUMO lane id.
+    pub lane: String,
+    /// Bearing of travel at the stop line (degrees).
+    pub bearing_deg: f64,
+    /// Link directions.
+    pub movements: Vec<String>,
+    /// Lanes its sensor covers (with `upstream` detection, more than its own).
+    pub detection_lanes: usize,
+}
+
+/// A traffic light as `scenario info` reports it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrafficLightInfo {
+    /// SUMO id.
+    pub id: String,
+    /// Whether it is an agent.
+    pub controllable: bool,
+    /// Links of its state strings.
+    pub links: usize,
+    /// Its rows, in tensor order.
+    pub rows: Vec<RowInfo>,
+    /// Its program's green phases.
+    pub stages: Vec<String>,
+    /// The actions (phase set or stages).
+    pub phases: Vec<String>,
+    /// Its program's type and offset.
+    pub program: String,
+}
+
+/// `scenario info`'s answer (NETWORKS.md §8's fields, and a few more).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ScenarioInfo {
+    /// What was loaded.
+    pub path: String,
+    /// Begin (s).
+    pub begin: f64,
+    /// End (s), if given.
+    pub end: Option<f64>,
+    /// Vehicles in the demand (after `begin`), flows expanded.
+    pub vehicles: usize,
+    /// Of them, trips routed by vclight.
+    pub routed_trips: usize,
+    /// What was warned about and ignored.
+    pub ignored: Vec<String>,
+    /// Junctions, edges and lanes of the network (normal ones).
+    pub junctions: usize,
+    /// Normal edges.
+    pub edges: usize,
+    /// Lanes of normal edges.
+    pub lanes: usize,
+    /// Every traffic light.
+    pub traffic_lights: Vec<TrafficLightInfo>,
+}
+
+/// The info of `path` (`testbed`, a `.sumocfg` or a `.net.xml`), with the phase sets of
+/// `phases` (a file) if given.
+pub fn info(
+    path: &str,
+    cfg: &LayoutConfig,
+    phases: Option<&Path>,
+) -> Result<ScenarioInfo, InfoError> {
+    let (net, sets, begin, end, vehicles, routed, ignored) = if path == "testbed" {
+        let (net, sets) = testbed();
+        // The testbed's demand is generated per run (SPEC §6).
+        (net, sets, 0.0, Some(7200.0), 0, 0, Vec::new())
+    } else {
+        let s = Scenario::load(Path::new(path))?;
+        let sets = match phases {
+            Some(p) => read_phase_sets(p, &s.net)?,
+            None => PhaseSets::new(),
+        };
+        let n = s.vehicles.len();
+        (s.net, sets, s.begin, s.end, n, s.routed_trips, s.ignored)
+    };
+    let layouts = JunctionLayout::all(&net, cfg, &sets)?;
+    let normal: Vec<&vclight_net::Edge> = net
+        .edges
+        .iter()
+        .filter(|e| e.function != vclight_net::EdgeFunction::Internal)
+        .collect();
+    let traffic_lights = layouts
+        .into_iter()
+        .map(|l| {
+            let prog = &net.tls[l.tls.ix()];
+            TrafficLightInfo {
+                id: l.id,
+                controllable: l.controllable,
+                links: l.links,
+                rows: l
+                    .rows
+                    .iter()
+                    .zip(&l.detection)
+                    .map(|(r, d)| RowInfo {
+                        lane: r.lane.clone(),
+                        bearing_deg: (r.bearing_deg * 10.0).round() / 10.0,
+                        movements: r.movements.clone(),
+                        detection_lanes: d.len(),
+                    })
+                    .collect(),
+                stages: l.stages,
+                phases: l.actions,
+                program: format!(
+                    "{} {} (offset {} s)",
+                    prog.kind, prog.program_id, prog.offset
+                ),
+            }
+        })
+        .collect();
+    Ok(ScenarioInfo {
+        path: path.to_string(),
+        begin,
+        end,
+        vehicles,
+        routed_trips: routed,
+        ignored,
+        junctions: net
+            .junctions
+            .iter()
+            .filter(|j| j.kind != vclight_net::JunctionKind::Internal)
+            .count(),
+        edges: normal.len(),
+        lanes: normal.iter().map(|e| e.lanes.len()).sum(),
+        traffic_lights,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The embedded testbed: one traffic light, 12 rows, 8 phases, 4 stages; 13 nodes.
+    #[test]
+    fn testbed_info() {
+        let cfg = LayoutConfig {
+            detection: crate::layout::Detection::Lane,
+            ..Default::default()
+        };
+        let i = info("testbed", &cfg, None).unwrap();
+        assert_eq!(i.junctions, 13);
+        assert_eq!(i.traffic_lights.len(), 1);
+        let t = &i.traffic_lights[0];
+        assert_eq!((t.rows.len(), t.phases.len(), t.stages.len()), (12, 8, 4));
+        assert!(t.controllable);
+        assert_eq!(t.rows[0].bearing_deg, 180.0);
+    }
+}
