@@ -42,6 +42,13 @@ pub trait Controller: Send {
     fn reset(&mut self);
     /// The next decision.
     fn decide(&mut self, view: &ControllerView) -> Decision;
+    /// The next decision, or why none could be made. Runs ([`run_controller`]) go
+    /// through this, so a controller that fails (a trained model whose network cannot
+    /// run) stops the run with its error instead of being reported as a result. The
+    /// classical controllers cannot fail: the default is [`Controller::decide`].
+    fn try_decide(&mut self, view: &ControllerView) -> Result<Decision, String> {
+        Ok(self.decide(view))
+    }
 }
 
 /// The four stages, in cycle order.
@@ -331,7 +338,11 @@ pub struct Sotl {
     pub omega_m: f64,
     /// Minimum green (s).
     pub min_green_s: f64,
+    /// Σ over time of the vehicles on red since the last switch (veh·s).
     kappa: f64,
+    /// Time of the previous decision (s): κ grows by the vehicles on red times the
+    /// seconds since then.
+    last_s: f64,
     stage: usize,
     started: bool,
 }
@@ -344,6 +355,7 @@ impl Default for Sotl {
             omega_m: 25.0,
             min_green_s: 10.0,
             kappa: 0.0,
+            last_s: 0.0,
             stage: 0,
             started: false,
         }
@@ -374,12 +386,14 @@ impl Controller for Sotl {
     }
     fn reset(&mut self) {
         self.kappa = 0.0;
+        self.last_s = 0.0;
         self.stage = 0;
         self.started = false;
     }
     fn decide(&mut self, view: &ControllerView) -> Decision {
         if !self.started {
             self.started = true;
+            self.last_s = view.time_s;
             return Decision {
                 phase: stage_phase(0),
                 green_s: self.min_green_s,
@@ -397,7 +411,11 @@ impl Controller for Sotl {
             }
         }
         debug_assert!(green_lanes.iter().all(|&l| Self::row_of(l).is_some()));
-        self.kappa += on_red as f64;
+        // κ in veh·s (SPEC §8): the vehicles on red, integrated over the seconds since
+        // the previous decision (1 s while holding, longer after a switch).
+        let dt = (view.time_s - self.last_s).max(0.0);
+        self.last_s = view.time_s;
+        self.kappa += on_red as f64 * dt;
         let elapsed = view.running.map_or(0.0, |r| r.green_elapsed_s);
         let platoon = near_green > 0 && near_green < self.mu;
         if elapsed >= self.min_green_s && self.kappa >= self.theta && !platoon {
@@ -442,7 +460,14 @@ pub fn run_controller<B: crate::backend::Backend>(
 ) -> Result<(), crate::Error> {
     controller.reset();
     while !env.done() {
-        let d = controller.decide(&env.view());
+        let view = env.view();
+        let d = controller
+            .try_decide(&view)
+            .map_err(|message| crate::Error::Controller {
+                name: controller.name().to_string(),
+                time_s: view.time_s,
+                message,
+            })?;
         env.step_for(d.phase, d.green_s)?;
     }
     Ok(())
@@ -537,11 +562,14 @@ mod tests {
         let mut s = Sotl::default();
         let mut v = view();
         assert_eq!(s.decide(&v).phase, Phase::new(0).unwrap());
+        v.time_s = 12.0;
         v.running = Some(Running {
             phase: Phase::new(0).unwrap(),
             green_elapsed_s: 12.0,
         });
-        // 30 vehicles on red (N through): κ reaches 50 after two decisions.
+        assert_eq!(s.decide(&v).green_s, 1.0, "no vehicle on red: hold");
+        // 30 vehicles on red (N through), one decision per second: κ = 30 veh·s after
+        // one, 60 veh·s after two.
         v.lanes[1] = vec![
             Detection {
                 distance_m: 50.0,
@@ -550,6 +578,7 @@ mod tests {
             };
             30
         ];
+        v.time_s += 1.0;
         assert_eq!(s.decide(&v).green_s, 1.0);
         // A 2-vehicle platoon within 25 m on green (E through 0 = row 4) holds the green.
         v.lanes[4] = vec![
@@ -560,11 +589,60 @@ mod tests {
             };
             2
         ];
+        v.time_s += 1.0;
         assert_eq!(s.decide(&v).phase, Phase::new(0).unwrap());
         v.lanes[4].clear();
+        v.time_s += 1.0;
         let d = s.decide(&v);
         assert_eq!(d.phase, Phase::new(1).unwrap());
         assert_eq!(s.kappa, 0.0);
+    }
+
+    /// κ is in veh·s (SPEC §8: θ = 50 veh·s): 5 vehicles on red for 10 s reach θ in one
+    /// decision (it used to add 5 per decision, whatever the interval).
+    #[test]
+    fn sotl_kappa_integrates_over_time() {
+        let mut s = Sotl::default();
+        let mut v = view();
+        s.decide(&v);
+        v.lanes[1] = vec![
+            Detection {
+                distance_m: 50.0,
+                speed_mps: 0.0,
+                length_m: 5.0
+            };
+            5
+        ];
+        v.time_s = 10.0;
+        v.running = Some(Running {
+            phase: Phase::new(0).unwrap(),
+            green_elapsed_s: 10.0,
+        });
+        assert_eq!(s.decide(&v).phase, stage_phase(1), "5 veh × 10 s = 50 veh·s");
+        // Half the time, half the demand: 5 veh × 1 s per decision takes 10 decisions.
+        v.running = Some(Running {
+            phase: stage_phase(1),
+            green_elapsed_s: 10.0,
+        });
+        v.lanes[1].clear();
+        v.lanes[4] = v.lanes[1].clone();
+        let mut switched_after = None;
+        for k in 1..=12 {
+            v.lanes[4] = vec![
+                Detection {
+                    distance_m: 50.0,
+                    speed_mps: 0.0,
+                    length_m: 5.0
+                };
+                5
+            ];
+            v.time_s += 1.0;
+            if s.decide(&v).phase == stage_phase(2) {
+                switched_after = Some(k);
+                break;
+            }
+        }
+        assert_eq!(switched_after, Some(10));
     }
 
     #[test]

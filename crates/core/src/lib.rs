@@ -29,6 +29,23 @@ pub mod reward;
 pub mod state;
 pub mod testbed;
 
+/// A number as a person reads it: the shortest exact decimal within `[1e-4, 1e15)`
+/// (so `500`, `0.25`), scientific notation outside it (`1e12`, `4e9`, not 309 digits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        let a = x.abs();
+        if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&a) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
 pub use backend::{Backend, BackendError, Observation, Scenario};
 pub use guard::{GuardConfig, PhaseGuard, SignalPlan};
 pub use junction::{Approach, Movement, Phase, SignalState, Turn};
@@ -60,4 +77,29 @@ pub enum Error {
     /// A configuration value is out of its domain.
     #[error("configuration: {0}")]
     Config(String),
+    /// A controller could not decide (e.g. a model that cannot run at this range).
+    #[error("controller {name} could not decide at t = {time_s} s: {message}")]
+    Controller {
+        /// The controller's name.
+        name: String,
+        /// Simulation time of the failed decision (s).
+        time_s: f64,
+        /// Why.
+        message: String,
+    },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Num;
+
+    #[test]
+    fn numbers_print_short() {
+        assert_eq!(Num(500.0).to_string(), "500");
+        assert_eq!(Num(0.25).to_string(), "0.25");
+        assert_eq!(Num(1e308).to_string(), "1e308");
+        assert_eq!(Num(-4e9).to_string(), "-4000000000");
+        assert_eq!(Num(1e-300).to_string(), "1e-300");
+        assert_eq!(Num(f64::NAN).to_string(), "NaN");
+    }
 }

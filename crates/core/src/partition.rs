@@ -30,15 +30,28 @@ use thiserror::Error;
 /// The default first-cell length (m): one car plus a safe space headway (paper §2.1).
 pub const DEFAULT_FIRST_CELL_M: f64 = 7.0;
 
+/// The most cells a partition may have: far beyond any sensor's resolution (the paper
+/// uses up to 20), small enough that a state tensor stays a few hundred KiB.
+pub const MAX_CELLS: usize = 200;
+
+/// The longest detection range accepted (m): far beyond any road sensor's.
+pub const MAX_RANGE_M: f64 = 10_000.0;
+
 /// Why a partition could not be built.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum PartitionError {
-    /// The detection range is not a positive finite number.
-    #[error("detection range must be positive and finite, got {0}")]
+    /// The detection range is not a positive finite number of at most [`MAX_RANGE_M`].
+    #[error("detection range must be positive and at most {MAX_RANGE_M} m, got {}", crate::Num(*.0))]
     BadRange(f64),
     /// The first-cell length is not a positive finite number.
-    #[error("first-cell length must be positive and finite, got {0}")]
+    #[error("first-cell length must be positive and shorter than the range, got {}", crate::Num(*.0))]
     BadFirstCell(f64),
+    /// More cells than [`MAX_CELLS`].
+    #[error("{cells} cells is too many: at most {MAX_CELLS} cells per lane")]
+    TooManyCells {
+        /// Cells asked for.
+        cells: usize,
+    },
     /// Zero cells, or one cell under VCL (its formula divides by zero at n = 1).
     #[error("{scheme} needs at least {min} cells, got {cells}")]
     TooFewCells {
@@ -51,9 +64,10 @@ pub enum PartitionError {
     },
     /// The range is too short for `n` strictly growing cells starting at `l1`.
     #[error(
-        "infeasible VCL partition: range {range} m with {cells} cells and first cell {first} m \
+        "infeasible VCL partition: range {} m with {cells} cells and first cell {} m \
          gives cell lengths that do not grow strictly with distance; the range must exceed \
-         {min_range:.2} m for these cells (or use fewer cells or a shorter first cell)"
+         {min_range:.2} m for these cells (or use fewer cells or a shorter first cell)",
+        crate::Num(*.range), crate::Num(*.first)
     )]
     Infeasible {
         /// Range asked for (m).
@@ -168,7 +182,7 @@ pub struct Partition {
 }
 
 fn check_range(range_m: f64) -> Result<(), PartitionError> {
-    if range_m.is_finite() && range_m > 0.0 {
+    if range_m.is_finite() && range_m > 0.0 && range_m <= MAX_RANGE_M {
         Ok(())
     } else {
         Err(PartitionError::BadRange(range_m))
@@ -197,7 +211,7 @@ impl Partition {
     /// Variable cell length (the paper's eqs. 1–5).
     pub fn vcl(range_m: f64, cells: usize, first_cell_m: f64) -> Result<Self, PartitionError> {
         check_range(range_m)?;
-        if !(first_cell_m.is_finite() && first_cell_m > 0.0) {
+        if !(first_cell_m.is_finite() && first_cell_m > 0.0 && first_cell_m < range_m) {
             return Err(PartitionError::BadFirstCell(first_cell_m));
         }
         if cells < 2 {
@@ -206,6 +220,9 @@ impl Partition {
                 cells,
                 min: 2,
             });
+        }
+        if cells > MAX_CELLS {
+            return Err(PartitionError::TooManyCells { cells });
         }
         let (s, t) = vcl_sums(cells);
         let ln2 = std::f64::consts::LN_2;
@@ -239,6 +256,9 @@ impl Partition {
                 cells,
                 min: 1,
             });
+        }
+        if cells > MAX_CELLS {
+            return Err(PartitionError::TooManyCells { cells });
         }
         let lengths = vec![range_m / cells as f64; cells];
         Ok(Self::from_lengths(Scheme::Fcl, range_m, None, &lengths))
@@ -354,6 +374,25 @@ mod tests {
         assert!((a - -5.5769).abs() < 5e-5, "a = {a}");
         assert!((b - 10.8656).abs() < 5e-5, "b = {b}");
         assert_eq!(p.bounds()[10], 500.0);
+    }
+
+    /// Absurd sizes are refused up front (they used to abort on allocation).
+    #[test]
+    fn too_many_cells_and_absurd_ranges_are_refused() {
+        assert_eq!(
+            Partition::vcl(500.0, 4_000_000_000, 7.0),
+            Err(PartitionError::TooManyCells {
+                cells: 4_000_000_000
+            })
+        );
+        assert!(matches!(
+            Partition::fcl(500.0, MAX_CELLS + 1),
+            Err(PartitionError::TooManyCells { .. })
+        ));
+        assert!(Partition::fcl(500.0, MAX_CELLS).is_ok());
+        let e = Partition::lane(1e308).unwrap_err().to_string();
+        assert!(e.contains("1e308") && e.len() < 100, "{e}");
+        assert!(Partition::vcl(500.0, 10, 600.0).is_err());
     }
 
     #[test]
