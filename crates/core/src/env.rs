@@ -121,13 +121,23 @@ impl EnvConfig {
         self.reward.validate()?;
         let p = self.partition.build(self.range_m)?;
         let bad = |what: &str, v: f64| {
-            crate::Error::Config(format!("{what} must be positive and finite, got {v}"))
+            crate::Error::Config(format!(
+                "{what} must be positive and finite, got {}",
+                crate::Num(v)
+            ))
         };
         if !(self.green_s.is_finite() && self.green_s > 0.0) {
             return Err(bad("green_s", self.green_s));
         }
         if !(self.horizon_s.is_finite() && self.horizon_s > 0.0) {
             return Err(bad("horizon_s", self.horizon_s));
+        }
+        if self.horizon_s > crate::demand::MAX_DURATION_S {
+            return Err(crate::Error::Config(format!(
+                "horizon_s must be at most {} s (7 days), got {}",
+                crate::demand::MAX_DURATION_S,
+                crate::Num(self.horizon_s)
+            )));
         }
         if !(self.warmup_s.is_finite() && self.warmup_s >= 0.0 && self.warmup_s < self.horizon_s) {
             return Err(crate::Error::Config(format!(
@@ -232,7 +242,7 @@ impl<B: Backend> Env<B> {
             seen: Vec::new(),
             fuel_ml: 0.0,
             crossing_m: 21.0,
-            noise_rng: ChaCha8Rng::seed_from_u64(0),
+            noise_rng: noise_rng(0),
         })
     }
 
@@ -285,6 +295,7 @@ impl<B: Backend> Env<B> {
         self.running = None;
         self.metrics = MetricsAccumulator::new(self.cfg.warmup_s);
         self.timeline.clear();
+        self.noise_rng = noise_rng(scenario.seed);
         Ok(self.state())
     }
 
@@ -455,6 +466,16 @@ impl<B: Backend> Env<B> {
             end_s: t1,
         });
     }
+}
+
+/// The sensor-noise stream of a run: seeded from the run's seed (SplitMix64-mixed with
+/// a tag, so it is independent of the simulator's own stream of the same seed), and
+/// reseeded at every reset, so each run draws its own noise and a rerun the same.
+fn noise_rng(seed: u64) -> ChaCha8Rng {
+    let mut z = (seed ^ 0x5EA5_0A15_E000_0001).wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    ChaCha8Rng::seed_from_u64(z ^ (z >> 31))
 }
 
 /// A standard normal draw (Box–Muller).

@@ -219,6 +219,13 @@ impl Engine {
             if edges.len() < 2 {
                 return Err(format!("trip {i}: route needs at least two edges"));
             }
+            if let Some((k, from, to)) = net.unconnected_step(&edges) {
+                return Err(format!(
+                    "trip {i}: no lane of edge {} leads to edge {} (step {k} of its route; \
+                     U-turns are not allowed at the testbed's junctions)",
+                    from.0, to.0
+                ));
+            }
             if !sources.contains(&edges[0]) {
                 sources.push(edges[0]);
             }

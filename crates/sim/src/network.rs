@@ -340,6 +340,17 @@ impl Network {
         }
     }
 
+    /// The first step of `edges` that no lane connects (e.g. a U-turn, which the
+    /// testbed's junctions do not allow), as `(k, from, to)`: `edges[k]` → `edges[k+1]`.
+    pub fn unconnected_step(&self, edges: &[EdgeId]) -> Option<(usize, EdgeId, EdgeId)> {
+        edges.windows(2).enumerate().find_map(|(k, w)| {
+            let connected = self.edge_lanes[w[0].index()]
+                .iter()
+                .any(|&l| self.link_to(l, w[1]).is_some());
+            (!connected).then_some((k, w[0], w[1]))
+        })
+    }
+
     /// The link from normal lane `lane` to edge `to`, if any.
     pub fn link_to(&self, lane: LaneIdx, to: EdgeId) -> Option<LinkIdx> {
         self.lane_links[lane as usize]

@@ -272,3 +272,19 @@ fn platoon_never_closes_below_min_gap() {
         assert_eq!(close, 0, "step {k}");
     }
 }
+
+/// A route turning back where it came from (1 → 6 → 1: a U-turn at node 6) is refused
+/// by `Engine::new` with an error naming the trip; it used to pass and then panic in
+/// the engine when the vehicle reached the junction.
+#[test]
+fn u_turn_routes_are_refused_up_front() {
+    let tb = Testbed::paper();
+    let trips = vec![
+        trip(0, 0.0, &[1, 6, 9, 12, 4]),
+        trip(1, 1.0, &[1, 6, 9, 6, 1]),
+    ];
+    let err = Engine::new(&tb, &trips, 1, exact())
+        .err()
+        .expect("a U-turn must be refused");
+    assert!(err.contains("trip 1") && err.contains("U-turn"), "{err}");
+}

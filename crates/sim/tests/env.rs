@@ -141,3 +141,41 @@ fn bad_config_is_refused() {
     };
     assert!(Env::new(NativeBackend::default(), cfg).is_err());
 }
+
+/// Sensor noise is drawn from a stream seeded by the run's seed: a rerun of the same
+/// seed on the same environment sees the same noise (it used to continue one stream
+/// seeded 0 across runs).
+#[test]
+fn sensor_noise_is_seeded_by_the_run() {
+    let cfg = EnvConfig {
+        horizon_s: 1200.0,
+        sensor_noise: vclight_core::env::SensorNoise::parse("position=2,speed=0.5,miss=0.1")
+            .unwrap(),
+        ..Default::default()
+    };
+    let noisy_views = |env: &mut Env<NativeBackend>, sc: &Scenario| {
+        env.reset(sc).unwrap();
+        let mut views = Vec::new();
+        for _ in 0..20 {
+            env.step(Phase::new(0).unwrap()).unwrap();
+            let v = env.view();
+            views.push(
+                v.lanes
+                    .iter()
+                    .flatten()
+                    .map(|d| (d.distance_m.to_bits(), d.speed_mps.to_bits()))
+                    .collect::<Vec<_>>(),
+            );
+        }
+        views
+    };
+    let mut env = Env::new(NativeBackend::default(), cfg).unwrap();
+    let a = noisy_views(&mut env, &scenario(1500.0, 3));
+    let again = noisy_views(&mut env, &scenario(1500.0, 3));
+    assert_eq!(a, again, "the same run must see the same noise");
+    // Another run seed (another run of the grid) draws its own noise.
+    let mut env2 = Env::new(NativeBackend::default(), cfg).unwrap();
+    let b = noisy_views(&mut env2, &scenario(1500.0, 4));
+    assert!(a.iter().map(Vec::len).sum::<usize>() > 0, "vehicles are seen");
+    assert_ne!(a, b);
+}
