@@ -5,6 +5,15 @@
 //! (and its signal timeline to `timelines/…csv`) as soon as it finishes, so a killed
 //! evaluation resumes where it stopped and shards merge by reading those files.
 //! `runs.csv`, `summary.csv`, `summary.md` and the plots are rebuilt from them.
+//!
+//! Stale results: a result file is named by controller, flow and seed only, so an
+//! output folder holds the results of one configuration. `config.toml` records it,
+//! with a fingerprint of every trained model's checkpoint; rerunning into a folder
+//! that already holds results refuses when anything that changes a run's result
+//! differs (seed, backend, heavy share, any environment setting — range, duration,
+//! warm-up, sensor noise, partition, guard, reward — or a model's checkpoint), naming
+//! the differing fields. Only the grid may change (more controllers, flows or runs);
+//! the summaries then cover exactly the requested grid.
 
 use crate::plot;
 use anyhow::{Context, Result};
@@ -56,6 +65,10 @@ pub struct EvalConfig {
     pub heavy_share: f64,
     /// Environment (horizon = duration, warm-up, range, guard, reward).
     pub env: EnvConfig,
+    /// Fingerprints of the trained models' checkpoints, by controller spec (filled in
+    /// by [`evaluate`]; a retrained model makes earlier results stale).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub models: BTreeMap<String, String>,
 }
 
 /// One cell of the grid.
@@ -233,6 +246,22 @@ pub fn evaluate(
     backend: &(dyn Fn(&Job) -> Result<Box<dyn BackendBox>> + Sync),
 ) -> Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let mut cfg = cfg.clone();
+    for c in &cfg.controllers {
+        if let Some(m) = c.strip_prefix("model:") {
+            let dir = Path::new(m.split_once('=').map_or(m, |(_, d)| d));
+            cfg.models.insert(c.clone(), model_fingerprint(dir)?);
+            // A model that cannot run at this range is refused once, before any run.
+            crate::model::ModelController::load(&display_name(c), dir)
+                .map_err(|e| crate::InputError(format!("{e:#}")))?
+                .check_range(cfg.env.range_m)?;
+        }
+    }
+    let cfg = &cfg;
+    if !cfg.models.is_empty() {
+        crate::warn_pedestrian(cfg.env.green_s);
+    }
+    refuse_stale(cfg, out)?;
     write_atomic(
         &out.join("config.toml"),
         toml::to_string_pretty(cfg)?.as_bytes(),
@@ -257,6 +286,10 @@ pub fn evaluate(
         .expect("progress template")
         .progress_chars("=> "),
     );
+    // A backend that cannot start (SUMO not installed) fails here once, not per run.
+    if let Some(j) = mine.first() {
+        drop(backend(j)?);
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(workers.max(1))
         .build()?;
@@ -303,9 +336,124 @@ pub fn evaluate(
     if !errors.is_empty() {
         anyhow::bail!("{} run(s) failed:\n{}", errors.len(), errors.join("\n"));
     }
-    let results = read_results(&[out.to_path_buf()])?;
+    // The summaries cover the requested grid (the folder may hold more of it).
+    let grid: std::collections::BTreeSet<(String, u64, u64)> = cfg
+        .jobs()
+        .iter()
+        .map(|j| (display_name(&j.controller), j.flow.to_bits(), j.seed))
+        .collect();
+    let results: Vec<RunResult> = read_results(&[out.to_path_buf()])?
+        .into_iter()
+        .filter(|r| grid.contains(&(r.controller.clone(), r.flow.to_bits(), r.seed)))
+        .collect();
     let order: Vec<String> = cfg.controllers.iter().map(|c| display_name(c)).collect();
     write_outputs(out, &order, &results)
+}
+
+/// A fingerprint of a model's checkpoint (FNV-1a over its files' names and bytes).
+pub fn model_fingerprint(dir: &Path) -> Result<String> {
+    let ck = crate::train::checkpoint_dir(dir);
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&ck)
+        .with_context(|| format!("reading model {}", ck.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.is_file())
+        .collect();
+    files.sort();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |bytes: &[u8]| {
+        for &b in bytes {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x100_0000_01b3);
+        }
+    };
+    for f in &files {
+        eat(f.file_name().map_or(&[][..], |n| n.as_encoded_bytes()));
+        eat(&std::fs::read(f).with_context(|| format!("reading {}", f.display()))?);
+    }
+    Ok(format!("{h:016x}"))
+}
+
+/// Every leaf of a JSON value as `(dotted.path, value)`.
+fn leaves(prefix: &str, v: &serde_json::Value, out: &mut BTreeMap<String, String>) {
+    match v {
+        serde_json::Value::Object(m) => {
+            for (k, x) in m {
+                let p = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                leaves(&p, x, out);
+            }
+        }
+        other => {
+            out.insert(prefix.to_string(), other.to_string());
+        }
+    }
+}
+
+/// The fields that differ between two configurations, as `field: saved X, now Y`.
+pub fn differing_fields<T: Serialize>(saved: &T, now: &T) -> Result<Vec<String>> {
+    let (mut a, mut b) = (BTreeMap::new(), BTreeMap::new());
+    leaves("", &serde_json::to_value(saved)?, &mut a);
+    leaves("", &serde_json::to_value(now)?, &mut b);
+    let keys: std::collections::BTreeSet<&String> = a.keys().chain(b.keys()).collect();
+    Ok(keys
+        .into_iter()
+        .filter(|k| a.get(*k) != b.get(*k))
+        .map(|k| {
+            let show = |m: &BTreeMap<String, String>| m.get(k).cloned().unwrap_or("-".into());
+            format!("{k}: saved {}, now {}", show(&a), show(&b))
+        })
+        .collect())
+}
+
+/// Refuses to run into `out` when it holds results of a configuration that differs
+/// in anything but the grid (see the module docs).
+fn refuse_stale(cfg: &EvalConfig, out: &Path) -> Result<()> {
+    let has_results = std::fs::read_dir(out.join("results")).is_ok_and(|mut d| {
+        d.any(|e| {
+            e.is_ok_and(|e| e.path().extension().and_then(|x| x.to_str()) == Some("json"))
+        })
+    });
+    let path = out.join("config.toml");
+    if !has_results {
+        return Ok(());
+    }
+    let saved: EvalConfig = std::fs::read_to_string(&path)
+        .ok()
+        .and_then(|t| toml::from_str(&t).ok())
+        .ok_or_else(|| {
+            crate::InputError(format!(
+                "{} holds results but no readable config.toml: use another --out, or delete \
+                 its results/ to start over",
+                out.display()
+            ))
+        })?;
+    // The grid may change; models only matter where both name the same one.
+    let strip = |c: &EvalConfig, other: &EvalConfig| EvalConfig {
+        controllers: Vec::new(),
+        flows: Vec::new(),
+        runs: 0,
+        models: c
+            .models
+            .iter()
+            .filter(|(k, _)| other.models.contains_key(*k))
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect(),
+        ..c.clone()
+    };
+    let diff = differing_fields(&strip(&saved, cfg), &strip(cfg, &saved))?;
+    if diff.is_empty() {
+        return Ok(());
+    }
+    Err(crate::InputError(format!(
+        "{} holds results of another configuration ({}); its runs would be mixed into this \
+         summary: use another --out, or delete its results/ to start over",
+        out.display(),
+        diff.join("; ")
+    ))
+    .into())
 }
 
 fn kind_name(k: vclight_core::guard::IntervalKind) -> &'static str {
@@ -520,4 +668,55 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
         write_atomic(&out.join("config.toml"), t.as_bytes())?;
     }
     write_outputs(out, &order, &results)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cfg(runs: usize) -> EvalConfig {
+        EvalConfig {
+            controllers: vec!["fixed".into()],
+            flows: vec![500.0],
+            runs,
+            seed: 0,
+            backend: "native".into(),
+            heavy_share: 0.1,
+            env: EnvConfig {
+                horizon_s: 120.0,
+                ..Default::default()
+            },
+            models: BTreeMap::new(),
+        }
+    }
+
+    /// A backend that cannot start (SUMO not installed) is reported once, not once
+    /// per run of the grid.
+    #[test]
+    fn a_backend_that_cannot_start_is_reported_once() {
+        let tmp = tempfile::tempdir().unwrap();
+        let backend = |_: &Job| -> Result<Box<dyn BackendBox>> {
+            anyhow::bail!("SUMO not found: looked everywhere")
+        };
+        let e = evaluate(&cfg(4), tmp.path(), None, 2, &classical_factory, &backend)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e.matches("SUMO not found").count(), 1, "{e}");
+    }
+
+    #[test]
+    fn differing_fields_names_the_leaves() {
+        let a = cfg(1);
+        let mut b = cfg(1);
+        b.env.range_m = 300.0;
+        b.seed = 2;
+        let d = differing_fields(&a, &b).unwrap();
+        assert_eq!(
+            d,
+            vec![
+                "env.range_m: saved 500.0, now 300.0".to_string(),
+                "seed: saved 0, now 2".to_string()
+            ]
+        );
+    }
 }

@@ -62,6 +62,16 @@ impl std::fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
+/// Says once per command, up front, that a green is below the pedestrian minimum
+/// (README: "Pedestrian minimum green"); the runs that follow stay quiet about it.
+pub fn warn_pedestrian(green_s: f64) {
+    let crossing = vclight_core::testbed::Testbed::paper()
+        .crossing_length_m(vclight_core::junction::Approach::N);
+    if let Some(w) = vclight_core::junction::pedestrian_warning_once(green_s, crossing) {
+        eprintln!("warning: {w} (see the README, \"Pedestrian minimum green\")");
+    }
+}
+
 /// Keeps freed tensor buffers in the heap instead of returning them to the kernel:
 /// candle allocates and frees many buffers of a few hundred KiB per training step, and
 /// glibc's defaults turn each into fresh mmaps and page faults (measured: the PPO step

@@ -1,6 +1,12 @@
 //! A trained model as a signal controller: detections → state (partition recomputed
 //! for the evaluation range with the model's n and l1) → frozen normaliser → greedy
 //! action → the model's fixed green, through the same environment as every controller.
+//!
+//! A model that cannot run is refused, never reported as a result: the evaluation
+//! checks the model's partition at the evaluation range when it loads the model
+//! ([`ModelController::check_range`], naming the smallest range that model can run
+//! at), and a decision that fails anyway stops the run with its error
+//! ([`Controller::try_decide`]).
 
 use anyhow::{Context, Result};
 use std::path::Path;
@@ -42,13 +48,34 @@ impl ModelController {
         })
     }
 
+    /// Refuses a detection range this model's partition cannot be built for, naming
+    /// the smallest range it can run at (e.g. n = 20, l1 = 7 m needs more than 381.7 m).
+    pub fn check_range(&self, range_m: f64) -> Result<()> {
+        let spec = self.meta.partition;
+        spec.build(range_m).map(|_| ()).map_err(|e| {
+            let min = spec.min_range();
+            let need = if min > 0.0 {
+                format!("; this model can run only at a range above {min:.1} m")
+            } else {
+                String::new()
+            };
+            crate::InputError(format!(
+                "model {} ({:?} partition, {} cells, first cell {} m) cannot run at range \
+                 {} m: {e}{need}",
+                self.name,
+                spec.scheme,
+                spec.cells,
+                spec.first_cell_m,
+                vclight_core::Num(range_m)
+            ))
+            .into()
+        })
+    }
+
     fn partition_for(&mut self, range: f64) -> Result<&Partition> {
         if self.partition.as_ref().is_none_or(|(r, _)| *r != range) {
-            let p = self
-                .meta
-                .partition
-                .build(range)
-                .map_err(|e| crate::InputError(format!("model {}: {e}", self.name)))?;
+            self.check_range(range)?;
+            let p = self.meta.partition.build(range)?;
             self.partition = Some((range, p));
         }
         Ok(&self.partition.as_ref().expect("partition").1)
@@ -75,16 +102,21 @@ impl Controller for ModelController {
         &self.name
     }
     fn reset(&mut self) {}
+    /// The infallible form holds the running phase when the model fails; runs use
+    /// [`Controller::try_decide`], which reports the failure instead.
     fn decide(&mut self, view: &ControllerView) -> Decision {
-        // A model that cannot act (e.g. an infeasible range) is refused when loaded by
-        // the evaluation; here a failure falls back to holding the running phase.
-        let phase = match self.act(view) {
-            Ok((a, _)) => Phase::new(a as usize).expect("action < 8"),
-            Err(_) => view.running.map_or(Phase::ALL[0], |r| r.phase),
-        };
-        Decision {
+        self.try_decide(view).unwrap_or(Decision {
+            phase: view.running.map_or(Phase::ALL[0], |r| r.phase),
+            green_s: self.meta.green_s,
+        })
+    }
+    fn try_decide(&mut self, view: &ControllerView) -> std::result::Result<Decision, String> {
+        let (a, _) = self.act(view).map_err(|e| format!("{e:#}"))?;
+        let phase = Phase::new(a as usize)
+            .ok_or_else(|| format!("model {} chose action {a}, not a phase", self.name))?;
+        Ok(Decision {
             phase,
             green_s: self.meta.green_s,
-        }
+        })
     }
 }

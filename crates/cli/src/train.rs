@@ -3,6 +3,17 @@
 //! episodes, the state normaliser updated as it goes, learning curves, and atomic
 //! checkpoints from which `--resume` continues exactly.
 //!
+//! Nothing lost: a checkpoint is written every `checkpoint_every` episodes and at
+//! least every `checkpoint_every_s` seconds of wall time (default 60), atomically, so
+//! a killed run loses at most a minute; `--resume` on a folder whose run never reached
+//! a checkpoint starts it from the beginning (and says so). A non-finite loss stops the
+//! run with an error before anything else is written, so the last checkpoint is the
+//! last good model.
+//!
+//! Episodes end only at the horizon, which truncates them: PPO bootstraps the cut with
+//! the value of the last state, and the DQN stores these transitions as non-terminal
+//! so its target bootstraps from the next state too (`r + γ·max Q(s')`).
+//!
 //! Determinism (SPEC §7): the same seed, number of environments and thread count give
 //! the same model. Environments are merged in index order, every random draw comes
 //! from seeded host RNGs (the agent's RNG for actions, minibatches and dropout; demand
@@ -65,6 +76,9 @@ pub struct TrainConfig {
     pub regenerate_every: usize,
     /// Checkpoint every this many episodes (and at the end).
     pub checkpoint_every: usize,
+    /// Also checkpoint whenever this many seconds of wall time have passed since the
+    /// last checkpoint, so a killed run loses at most that much.
+    pub checkpoint_every_s: f64,
     /// Environment: partition, range, green, horizon, guard, reward.
     pub env: EnvConfig,
     /// PPO settings.
@@ -84,6 +98,7 @@ impl Default for TrainConfig {
             demand: DemandSchedule::Paper,
             regenerate_every: 25,
             checkpoint_every: 50,
+            checkpoint_every_s: 60.0,
             env: EnvConfig::default(),
             ppo: PpoConfig::default(),
             dqn: DqnConfig::default(),
@@ -112,9 +127,15 @@ impl TrainConfig {
                 return bad("demand flow must be positive");
             }
         }
-        if self.ppo.minibatch == 0 || self.dqn.batch == 0 || self.ppo.epochs == 0 {
-            return bad("batch sizes and epochs must be at least 1");
+        if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {
+            return bad("checkpoint_every_s must be a positive number of seconds");
         }
+        self.ppo
+            .validate()
+            .map_err(|e| crate::InputError(e.to_string()))?;
+        self.dqn
+            .validate()
+            .map_err(|e| crate::InputError(e.to_string()))?;
         Ok(())
     }
 }
@@ -194,6 +215,46 @@ pub struct Timing {
     pub episodes: u64,
 }
 
+impl Timing {
+    /// The sum of two timings (e.g. the runs before a resume and this one).
+    pub fn plus(&self, o: &Timing) -> Timing {
+        Timing {
+            simulation_s: self.simulation_s + o.simulation_s,
+            inference_s: self.inference_s + o.inference_s,
+            learning_s: self.learning_s + o.learning_s,
+            total_s: self.total_s + o.total_s,
+            decisions: self.decisions + o.decisions,
+            gradient_steps: self.gradient_steps + o.gradient_steps,
+            episodes: self.episodes + o.episodes,
+        }
+    }
+}
+
+/// Whether `out` holds a checkpoint (or the `.old` twin of an interrupted save).
+pub fn has_checkpoint(out: &Path) -> bool {
+    out.join("checkpoint").join("checkpoint.json").is_file()
+        || out.join("checkpoint.old").join("checkpoint.json").is_file()
+}
+
+/// Refuses a non-finite loss: training stops there, and the last checkpoint (written
+/// before this update) stays the last good model.
+pub fn check_loss(loss: f64, episode: usize, out: &Path, last_saved: Option<usize>) -> Result<()> {
+    if loss.is_finite() {
+        return Ok(());
+    }
+    let kept = match last_saved {
+        Some(e) => format!(
+            "the last good checkpoint (after episode {e}) is kept in {}",
+            out.join("checkpoint").display()
+        ),
+        None => "no checkpoint had been written yet".to_string(),
+    };
+    anyhow::bail!(
+        "training diverged: non-finite loss ({loss}) in the update after episode {episode}; \
+         stopped, {kept}; lower the learning rate or check the reward and loss settings"
+    )
+}
+
 /// A backend factory for the environments.
 pub type MakeBackend<'a, B> = dyn Fn(usize) -> Result<B> + 'a;
 
@@ -206,10 +267,21 @@ pub fn train<B: Backend + Send>(
     quiet: bool,
 ) -> Result<Vec<CurveRow>> {
     cfg.validate()?;
+    crate::warn_pedestrian(cfg.env.green_s);
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let ck_dir = out.join("checkpoint");
     let lanes = vclight_core::junction::N_CONTROLLED_LANES;
     let cells = cfg.env.partition.n_cells();
+    let resume = if resume && !has_checkpoint(out) {
+        eprintln!(
+            "{}: the run never reached a checkpoint; starting it from the beginning",
+            out.display()
+        );
+        false
+    } else {
+        resume
+    };
+    let mut earlier = Timing::default();
     let (mut agent, mut norm, mut rng, mut curve, start) = if resume {
         let (agent, meta) = checkpoint::load(&ck_dir)
             .with_context(|| format!("resuming from {}", ck_dir.display()))?;
@@ -229,6 +301,11 @@ pub fn train<B: Backend + Send>(
             .into_iter()
             .take(meta.episode)
             .collect();
+        // Older checkpoints hold only the timing of their own process.
+        earlier = ["timing_total", "timing"]
+            .iter()
+            .find_map(|k| serde_json::from_value(meta.summary.get(*k)?.clone()).ok())
+            .unwrap_or_default();
         (agent, meta.normaliser, rng, curve, meta.episode)
     } else {
         let init = train_seed(cfg.seed, 2, 0);
@@ -267,6 +344,8 @@ pub fn train<B: Backend + Send>(
     bar.set_position(start as u64);
     let mut timing = Timing::default();
     let t_start = Instant::now();
+    let mut last_save = Instant::now();
+    let mut last_saved: Option<usize> = resume.then_some(start);
     let mut trips_cache: Option<(usize, Arc<Vec<Trip>>, DemandConfig)> = None;
     let mut e0 = start;
     while e0 < cfg.episodes {
@@ -374,12 +453,14 @@ pub fn train<B: Backend + Send>(
                         reward: t.reward as f32,
                         done: false,
                     }),
+                    // The horizon truncates the episode, it does not end it: the
+                    // transition is not terminal, so the target bootstraps from s'.
                     Agent::Dqn(a) => a.replay.push(
                         &states[k].data,
                         actions[j],
                         t.reward as f32,
                         &t.state.data,
-                        t.done,
+                        false,
                     ),
                 }
                 states[k] = t.state;
@@ -403,12 +484,14 @@ pub fn train<B: Backend + Send>(
                     last.push(frozen.policy(&x)?.1[0]);
                 }
                 let st = a.update(&traj, &last, &mut rng)?;
+                check_loss(st.loss, e0 + n, out, last_saved)?;
                 timing.gradient_steps += st.steps as u64;
             }
             Agent::Dqn(a) => {
                 for _ in 0..n {
                     for _ in 0..a.cfg.train_steps_per_episode {
-                        if a.train_step(&norm, &mut rng)?.is_some() {
+                        if let Some(loss) = a.train_step(&norm, &mut rng)? {
+                            check_loss(loss as f64, e0 + n, out, last_saved)?;
                             timing.gradient_steps += 1;
                         }
                     }
@@ -435,11 +518,14 @@ pub fn train<B: Backend + Send>(
         let rate = timing.episodes as f64 / t_start.elapsed().as_secs_f64().max(1e-9);
         bar.set_position(e0 as u64);
         bar.set_message(format!("mean reward (25 ep) {mean:.3}  {rate:.2} ep/s"));
-        let due =
-            (e0 / cfg.checkpoint_every) != ((e0 - n) / cfg.checkpoint_every) || e0 == cfg.episodes;
+        let due = (e0 / cfg.checkpoint_every) != ((e0 - n) / cfg.checkpoint_every)
+            || e0 == cfg.episodes
+            || last_save.elapsed().as_secs_f64() >= cfg.checkpoint_every_s;
         if due {
             timing.total_s = t_start.elapsed().as_secs_f64();
-            save_all(out, cfg, &agent, &norm, &rng, e0, &curve, &timing)?;
+            save_all(out, cfg, &agent, &norm, &rng, e0, &curve, &timing, &earlier)?;
+            last_save = Instant::now();
+            last_saved = Some(e0);
         }
     }
     bar.finish_and_clear();
@@ -456,6 +542,7 @@ fn save_all(
     episode: usize,
     curve: &[CurveRow],
     timing: &Timing,
+    earlier: &Timing,
 ) -> Result<()> {
     let mut csv = String::from(CURVE_HEADER);
     csv.push('\n');
@@ -494,7 +581,14 @@ fn save_all(
         false,
     )?;
     let (lanes, cells) = agent.shape();
-    let summary = serde_json::json!({ "timing": timing, "episodes_done": episode });
+    // `timing` is this process's; `timing_earlier` the processes before a resume;
+    // `timing_total` their sum, the whole run.
+    let summary = serde_json::json!({
+        "timing": timing,
+        "timing_earlier": earlier,
+        "timing_total": earlier.plus(timing),
+        "episodes_done": episode,
+    });
     let meta = Meta {
         format: checkpoint::FORMAT,
         algo: agent.algo(),
@@ -569,5 +663,76 @@ pub fn checkpoint_dir(model: &Path) -> PathBuf {
         model.join("checkpoint")
     } else {
         model.to_path_buf()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tiny(algo: Algo) -> TrainConfig {
+        let mut c = TrainConfig {
+            algo,
+            episodes: 2,
+            envs: 1,
+            checkpoint_every: 1,
+            ..Default::default()
+        };
+        c.env.horizon_s = 120.0;
+        c.dqn.batch = 4;
+        c.dqn.replay = 64;
+        c.dqn.train_steps_per_episode = 2;
+        c
+    }
+
+    fn native(_: usize) -> Result<vclight_sim::NativeBackend> {
+        Ok(vclight_sim::NativeBackend::default())
+    }
+
+    /// The horizon truncates an episode: the DQN's last transition of each episode is
+    /// stored as non-terminal, so its target bootstraps from the next state (it was
+    /// stored as terminal, teaching the network that the world ends at the horizon).
+    #[test]
+    fn dqn_stores_truncated_episodes_as_non_terminal() {
+        let tmp = tempfile::tempdir().unwrap();
+        let cfg = tiny(Algo::Dqn);
+        train(&cfg, tmp.path(), false, &native, true).unwrap();
+        let (agent, _) = checkpoint::load(&tmp.path().join("checkpoint")).unwrap();
+        let Agent::Dqn(a) = agent else {
+            panic!("a DQN")
+        };
+        assert!(a.replay.len >= 2 * 8, "{} transitions", a.replay.len);
+        assert!(a.replay.dones[..a.replay.len].iter().all(|&d| d == 0.0));
+    }
+
+    /// A non-finite loss stops the run with an error naming it, and the checkpoint
+    /// on disk stays the last good one (it used to train on and save a NaN model).
+    #[test]
+    fn a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint() {
+        let tmp = tempfile::tempdir().unwrap();
+        let good = tiny(Algo::Ppo);
+        train(&good, tmp.path(), false, &native, true).unwrap();
+        let before = std::fs::read(tmp.path().join("checkpoint/weights.safetensors")).unwrap();
+        // Rewards of 1e30 per decision: the critic's squared error overflows f32, so
+        // the next update's loss is not finite.
+        let mut bad = good.clone();
+        bad.episodes = 4;
+        bad.env.reward.speed_weight = 1e30;
+        let e = train(&bad, tmp.path(), true, &native, true).unwrap_err();
+        let msg = format!("{e:#}");
+        assert!(msg.contains("non-finite loss"), "{msg}");
+        assert!(msg.contains("after episode 2"), "{msg}");
+        let after = std::fs::read(tmp.path().join("checkpoint/weights.safetensors")).unwrap();
+        assert_eq!(before, after);
+        let (_, meta) = checkpoint::load(&tmp.path().join("checkpoint")).unwrap();
+        assert_eq!(meta.episode, 2);
+    }
+
+    #[test]
+    fn check_loss_passes_finite_and_names_the_kept_checkpoint() {
+        let d = Path::new("runs/x");
+        assert!(check_loss(0.5, 3, d, None).is_ok());
+        let e = check_loss(f64::NAN, 3, d, Some(2)).unwrap_err().to_string();
+        assert!(e.contains("episode 2") && e.contains("runs/x"), "{e}");
     }
 }

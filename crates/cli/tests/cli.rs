@@ -2,6 +2,10 @@
 
 use std::process::Command;
 
+// The checks of issue 13 (refusals, stale results, resume, rough edges).
+#[path = "cli/checks.rs"]
+mod checks;
+
 fn vclight(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_vclight"))
         .args(args)
@@ -127,7 +131,7 @@ fn bad_arguments_are_clear_errors() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("carla"));
     let out = vclight(&["demand", "--flow=-5"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("flow_veh_h"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--flow"));
 }
 
 fn read(p: &std::path::Path) -> String {

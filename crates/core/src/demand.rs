@@ -20,7 +20,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum DemandError {
     /// A field is out of its domain.
-    #[error("demand: {field} must be {expect}, got {value}")]
+    #[error("demand: {field} must be {expect}, got {}", crate::Num(*.value))]
     BadConfig {
         /// Field.
         field: &'static str,
@@ -40,6 +40,14 @@ pub enum DemandError {
         tries: usize,
     },
 }
+
+/// The largest total demand accepted (veh/h): the testbed's four entries carry a few
+/// thousand vehicles per hour, so this is several times their capacity (the paper's
+/// grid stops at 3000) and keeps a generated demand within memory.
+pub const MAX_FLOW_VEH_H: f64 = 20_000.0;
+
+/// The longest demand horizon, and simulated time, accepted (s): 7 days.
+pub const MAX_DURATION_S: f64 = 7.0 * 24.0 * 3600.0;
 
 /// Vehicle class.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
@@ -169,11 +177,22 @@ impl DemandConfig {
                 value,
             })
         };
-        if !(self.flow_veh_h.is_finite() && self.flow_veh_h >= 0.0) {
-            return bad("flow_veh_h", "finite and non-negative", self.flow_veh_h);
+        if !(self.flow_veh_h.is_finite() && (0.0..=MAX_FLOW_VEH_H).contains(&self.flow_veh_h)) {
+            return bad(
+                "flow_veh_h",
+                "within [0, 20000] veh/h (several times what the testbed's entries can carry)",
+                self.flow_veh_h,
+            );
         }
-        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
-            return bad("duration_s", "finite and positive", self.duration_s);
+        if !(self.duration_s.is_finite()
+            && self.duration_s > 0.0
+            && self.duration_s <= MAX_DURATION_S)
+        {
+            return bad(
+                "duration_s",
+                "positive and at most 604800 s (7 days)",
+                self.duration_s,
+            );
         }
         if !(0.0..=1.0).contains(&self.heavy_share) {
             return bad("heavy_share", "within [0, 1]", self.heavy_share);
@@ -348,6 +367,26 @@ impl Demand {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn absurd_flows_and_durations_are_refused_up_front() {
+        let tb = Testbed::paper();
+        for (flow, duration) in [(1e12, 3600.0), (2000.0, 1e8), (20_001.0, 3600.0)] {
+            let cfg = DemandConfig {
+                flow_veh_h: flow,
+                duration_s: duration,
+                ..Default::default()
+            };
+            let e = generate(&tb, &cfg, 1).unwrap_err().to_string();
+            assert!(e.len() < 200 && !e.contains("000000000000"), "{e}");
+        }
+        let ok = DemandConfig {
+            flow_veh_h: MAX_FLOW_VEH_H,
+            duration_s: 60.0,
+            ..Default::default()
+        };
+        assert!(ok.validate().is_ok());
+    }
 
     #[test]
     fn routes_are_valid_walks() {

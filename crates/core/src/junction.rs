@@ -361,11 +361,21 @@ pub fn pedestrian_warning(green_s: f64, crossing_m: f64) -> Option<String> {
     })
 }
 
-/// Logs [`pedestrian_warning`] once per process (training calls this every episode).
+static PEDESTRIAN_WARNED: std::sync::atomic::AtomicBool =
+    std::sync::atomic::AtomicBool::new(false);
+
+/// [`pedestrian_warning`] the first time it applies in this process, `None` after:
+/// a command shows it once, up front, however many runs or episodes follow.
+pub fn pedestrian_warning_once(green_s: f64, crossing_m: f64) -> Option<String> {
+    let w = pedestrian_warning(green_s, crossing_m)?;
+    (!PEDESTRIAN_WARNED.swap(true, std::sync::atomic::Ordering::Relaxed)).then_some(w)
+}
+
+/// Logs [`pedestrian_warning_once`] (training calls this every episode; it says
+/// nothing when the command has already shown the warning).
 pub fn warn_pedestrian_once(green_s: f64, crossing_m: f64) {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    if let Some(w) = pedestrian_warning(green_s, crossing_m) {
-        ONCE.call_once(|| tracing::warn!("{w}"));
+    if let Some(w) = pedestrian_warning_once(green_s, crossing_m) {
+        tracing::warn!("{w}");
     }
 }
 
@@ -454,5 +464,9 @@ mod tests {
         let w = pedestrian_warning(15.0, 21.0).unwrap();
         assert!(w.contains("19.1"), "{w}");
         assert!(pedestrian_warning(20.0, 21.0).is_none());
+        // Once per process: the first caller gets it, later ones nothing.
+        assert!(pedestrian_warning_once(20.0, 21.0).is_none());
+        assert!(pedestrian_warning_once(15.0, 21.0).is_some());
+        assert!(pedestrian_warning_once(15.0, 21.0).is_none());
     }
 }

@@ -11,3 +11,4 @@ pub mod nets;
 pub mod ops;
 pub mod optim;
 pub mod ppo;
+pub mod settings;

@@ -179,3 +179,32 @@ fn sensor_noise_is_seeded_by_the_run() {
     assert!(a.iter().map(Vec::len).sum::<usize>() > 0, "vehicles are seen");
     assert_ne!(a, b);
 }
+
+/// A controller that cannot decide stops its run with an error naming it (a trained
+/// model's failures used to be turned into "hold the running phase" and reported).
+#[test]
+fn a_failing_controller_stops_the_run() {
+    struct Broken;
+    impl vclight_core::controllers::Controller for Broken {
+        fn name(&self) -> &str {
+            "broken"
+        }
+        fn reset(&mut self) {}
+        fn decide(
+            &mut self,
+            _: &vclight_core::env::ControllerView,
+        ) -> vclight_core::controllers::Decision {
+            unreachable!("runs use try_decide")
+        }
+        fn try_decide(
+            &mut self,
+            _: &vclight_core::env::ControllerView,
+        ) -> Result<vclight_core::controllers::Decision, String> {
+            Err("no network".into())
+        }
+    }
+    let mut env = Env::new(NativeBackend::default(), EnvConfig::default()).unwrap();
+    env.reset(&scenario(500.0, 1)).unwrap();
+    let e = run_controller(&mut env, &mut Broken).unwrap_err().to_string();
+    assert!(e.contains("broken") && e.contains("no network"), "{e}");
+}

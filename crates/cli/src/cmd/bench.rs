@@ -6,8 +6,10 @@ use std::time::Instant;
 /// Arguments of `vclight bench`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// What to measure: `sim` (native simulator, one hour at 2000 veh/h, fixed time)
-    /// or `sumo` (the SUMO backend reading the full state each step, beside bare `sumo`).
+    /// What to measure: `sim` (native simulator, one hour at 2000 veh/h, fixed time),
+    /// `sumo` (the SUMO backend reading the full state each step, beside bare `sumo`),
+    /// `rl` (a batch-64 training step of PPO and of the DQN) or `deploy` (decisions of
+    /// the deployment path on recorded frames).
     target: String,
     /// Repetitions (the median is reported).
     #[arg(long, default_value_t = 7)]

@@ -22,6 +22,32 @@ pub struct DemandArgs {
 }
 
 impl DemandArgs {
+    /// Refuses out-of-range flags up front (exit 2), naming the flag and its bounds.
+    pub fn check(&self) -> Result<(), InputError> {
+        use vclight_core::demand::{MAX_DURATION_S, MAX_FLOW_VEH_H};
+        use vclight_core::Num;
+        if !(self.flow.is_finite() && (0.0..=MAX_FLOW_VEH_H).contains(&self.flow)) {
+            return Err(InputError(format!(
+                "--flow must be within [0, {MAX_FLOW_VEH_H}] veh/h (several times what the \
+                 testbed's entries can carry), got {}",
+                Num(self.flow)
+            )));
+        }
+        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= MAX_DURATION_S) {
+            return Err(InputError(format!(
+                "--duration must be positive and at most {MAX_DURATION_S} s (7 days), got {}",
+                Num(self.duration)
+            )));
+        }
+        if !(0.0..=1.0).contains(&self.heavy_share) {
+            return Err(InputError(format!(
+                "--heavy-share must be within [0, 1], got {}",
+                Num(self.heavy_share)
+            )));
+        }
+        Ok(())
+    }
+
     /// The demand configuration these flags give.
     pub fn config(&self) -> DemandConfig {
         DemandConfig {
@@ -48,6 +74,7 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    a.demand.check()?;
     let cfg = DemandConfig {
         max_route_nodes: a.max_route_nodes,
         ..a.demand.config()
@@ -74,7 +101,10 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let s = d.summary();
     println!(
         "{} trips, Q = {} veh/h over {} s, seed {}",
-        s.trips, a.demand.flow, a.demand.duration, a.demand.seed
+        s.trips,
+        vclight_core::Num(a.demand.flow),
+        vclight_core::Num(a.demand.duration),
+        a.demand.seed
     );
     println!("per source: {}", fmt_map(&s.per_source));
     println!("per sink:   {}", fmt_map(&s.per_sink));

@@ -114,8 +114,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     };
     for m in &a.model {
         // Load once here so a bad model is refused before any run starts.
-        crate::model::ModelController::load("check", m)
-            .map_err(|e| InputError(format!("{e:#}")))?;
+        crate::model::ModelController::load(&m.display().to_string(), m)
+            .map_err(|e| InputError(format!("{e:#}")))?
+            .check_range(env.range_m)?;
         controllers.push(format!("model:{}", m.display()));
     }
     if controllers.is_empty() {
@@ -129,6 +130,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         backend: a.backend.clone(),
         heavy_share: a.heavy_share,
         env,
+        models: Default::default(),
     };
     let workers = a
         .jobs

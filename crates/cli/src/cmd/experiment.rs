@@ -150,9 +150,10 @@ pub struct Args {
     /// A TOML experiment configuration (as the saved experiment.toml).
     #[arg(long)]
     config: Option<PathBuf>,
-    /// Output folder.
-    #[arg(long, default_value = "runs/compare")]
-    out: PathBuf,
+    /// Output folder [default: runs/compare, runs/transfer or runs/sumo-check, after
+    /// the experiment]
+    #[arg(long)]
+    out: Option<PathBuf>,
     /// Use models trained elsewhere: a folder with one subfolder per method name.
     #[arg(long)]
     models: Option<PathBuf>,
@@ -188,11 +189,15 @@ pub fn run(a: Args) -> Result<()> {
         ))
         .into());
     }
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("runs/{}", a.name)));
     match a.name.as_str() {
-        "compare" => run_compare(&a, false),
-        "sumo-check" => run_compare(&a, true),
+        "compare" => run_compare(&a, &out, false),
+        "sumo-check" => run_compare(&a, &out, true),
         "transfer" => crate::cmd::transfer::run(
-            &a.out,
+            &out,
             a.quick,
             a.config.as_deref(),
             &a.stage,
@@ -208,7 +213,7 @@ pub fn run(a: Args) -> Result<()> {
 
 /// `compare`, or with `sumo` the `sumo-check`: the same evaluation of the same models and
 /// controllers on the SUMO backend, into `sumo-eval/` and `report-sumo.md`.
-fn run_compare(a: &Args, sumo: bool) -> Result<()> {
+fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
     let mut cfg: CompareConfig = match &a.config {
         Some(p) => {
             let t = std::fs::read_to_string(p)
@@ -221,12 +226,12 @@ fn run_compare(a: &Args, sumo: bool) -> Result<()> {
     if sumo {
         cfg.backend = "sumo".into();
     }
-    std::fs::create_dir_all(&a.out)?;
+    std::fs::create_dir_all(out)?;
     eval::write_atomic(
-        &a.out.join("experiment.toml"),
+        &out.join("experiment.toml"),
         toml::to_string_pretty(&cfg)?.as_bytes(),
     )?;
-    let models_dir = a.models.clone().unwrap_or_else(|| a.out.join("models"));
+    let models_dir = a.models.clone().unwrap_or_else(|| out.join("models"));
     let t0 = std::time::Instant::now();
     if sumo {
         for m in &cfg.methods {
@@ -290,19 +295,20 @@ fn run_compare(a: &Args, sumo: bool) -> Result<()> {
             warmup_s: cfg.warmup_s,
             ..cfg.train.env
         },
+        models: Default::default(),
     };
-    let eval_dir = a.out.join(if sumo { "sumo-eval" } else { "eval" });
+    let eval_dir = out.join(if sumo { "sumo-eval" } else { "eval" });
     let workers = a
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let sumo_dir = a.out.join("sumo-runs");
+    let sumo_dir = out.join("sumo-runs");
     let backend_name = cfg.backend.clone();
     let backend =
         move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend(&backend_name, &sumo_dir) };
     eval::evaluate(&ec, &eval_dir, a.shard, workers, &factory, &backend)?;
     if a.shard.is_none() {
         report(
-            &a.out,
+            out,
             &cfg,
             &eval_dir,
             if sumo { "report-sumo.md" } else { "report.md" },
@@ -311,7 +317,7 @@ fn run_compare(a: &Args, sumo: bool) -> Result<()> {
     eprintln!(
         "compare finished in {:.1} s; report in {}",
         t0.elapsed().as_secs_f64(),
-        a.out.join("report.md").display()
+        out.join("report.md").display()
     );
     Ok(())
 }

@@ -1,4 +1,5 @@
 //! `vclight export`: the testbed and its demand as SUMO files (openable in sumo-gui).
+//! It needs SUMO installed: `netconvert` builds the network file.
 
 use crate::InputError;
 use vclight_core::demand::generate;
@@ -18,6 +19,7 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    a.demand.check()?;
     let tb = Testbed::paper();
     let dem = &a.demand;
     let d = generate(&tb, &dem.config(), dem.seed).map_err(|e| InputError(e.to_string()))?;

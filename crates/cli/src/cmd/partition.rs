@@ -10,9 +10,9 @@ pub struct Args {
     /// Detection range d (m).
     #[arg(long)]
     range: f64,
-    /// Number of cells n.
+    /// Number of cells n (vcl and fcl; the lane scheme has one cell).
     #[arg(long)]
-    cells: usize,
+    cells: Option<usize>,
     /// First-cell length l1 (m), VCL only.
     #[arg(long, default_value_t = DEFAULT_FIRST_CELL_M)]
     first: f64,
@@ -26,9 +26,23 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    let cells = match (a.scheme, a.cells) {
+        (Scheme::Lane, None | Some(1)) => 1,
+        (Scheme::Lane, Some(c)) => {
+            return Err(InputError(format!(
+                "--cells {c} does not apply to --scheme lane (one cell per lane): drop --cells \
+                 or use --scheme vcl or fcl"
+            ))
+            .into())
+        }
+        (_, Some(c)) => c,
+        (s, None) => {
+            return Err(InputError(format!("--scheme {s} needs --cells")).into());
+        }
+    };
     let p = match a.scheme {
-        Scheme::Vcl => Partition::vcl(a.range, a.cells, a.first),
-        Scheme::Fcl => Partition::fcl(a.range, a.cells),
+        Scheme::Vcl => Partition::vcl(a.range, cells, a.first),
+        Scheme::Fcl => Partition::fcl(a.range, cells),
         Scheme::Lane => Partition::lane(a.range),
     }
     .map_err(|e| InputError(e.to_string()))?;
@@ -54,7 +68,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     println!(
         "{} partition of {} m into {} cells",
         p.scheme(),
-        p.range_m(),
+        vclight_core::Num(p.range_m()),
         p.n_cells()
     );
     if let (Some(x), Some(y)) = (ca, cb) {

@@ -1,4 +1,8 @@
 //! `vclight simulate`: one run of the testbed under a classical controller.
+//!
+//! Fixed time runs its plans straight on the backend (as it always has: the same
+//! numbers); the other controllers decide through the environment, as in `evaluate`
+//! (range 500 m, no warm-up), with the same summary counted from every step.
 
 use crate::InputError;
 use serde::Serialize;
@@ -20,7 +24,7 @@ pub struct Args {
     backend: String,
     #[command(flatten)]
     demand: crate::cmd::demand::DemandArgs,
-    /// Controller at node 9.
+    /// Controller at node 9: fixed, webster, actuated, max-pressure or sotl.
     #[arg(long, default_value = "fixed")]
     controller: String,
     /// Print one JSON object.
@@ -142,22 +146,119 @@ pub fn run_fixed<B: Backend>(
     })
 }
 
+/// A backend that counts, step by step, what [`SimSummary`] reports.
+struct Counting<B> {
+    inner: B,
+    departed: u64,
+    teleports: u64,
+    vehicle_steps: u64,
+    acc: MetricsAccumulator,
+}
+
+impl<B: Backend> Backend for Counting<B> {
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+    fn load(&mut self, scenario: &Scenario) -> Result<(), vclight_core::BackendError> {
+        self.inner.load(scenario)
+    }
+    fn set_signals(
+        &mut self,
+        signals: &[vclight_core::SignalState; vclight_core::junction::N_INCOMING_LANES],
+    ) -> Result<(), vclight_core::BackendError> {
+        self.inner.set_signals(signals)
+    }
+    fn step(&mut self) -> Result<&vclight_core::Observation, vclight_core::BackendError> {
+        let o = self.inner.step()?;
+        self.acc.observe(o);
+        self.departed += o.departed.len() as u64;
+        self.teleports += o.teleports as u64;
+        self.vehicle_steps += o.running as u64;
+        Ok(o)
+    }
+    fn observation(&self) -> &vclight_core::Observation {
+        self.inner.observation()
+    }
+}
+
+/// Runs a classical controller other than fixed time through the environment.
+pub fn run_controller_on<B: Backend>(
+    backend: B,
+    scenario: &Scenario,
+    controller: &str,
+    duration: f64,
+) -> anyhow::Result<SimSummary> {
+    let start = Instant::now();
+    let counting = Counting {
+        inner: backend,
+        departed: 0,
+        teleports: 0,
+        vehicle_steps: 0,
+        acc: MetricsAccumulator::new(0.0),
+    };
+    let cfg = vclight_core::env::EnvConfig {
+        horizon_s: duration,
+        ..Default::default()
+    };
+    let mut ctl = crate::eval::classical_factory(controller, scenario)?;
+    let mut env = vclight_core::env::Env::new(counting, cfg)?;
+    env.reset(scenario)?;
+    vclight_core::controllers::run_controller(&mut env, ctl.as_mut())?;
+    let wall_s = start.elapsed().as_secs_f64();
+    let b = env.backend();
+    let m = b.acc.metrics();
+    let o = b.observation();
+    Ok(SimSummary {
+        backend: b.name().to_string(),
+        trips: scenario.trips.len(),
+        departed: b.departed,
+        arrived: b.acc.all_arrived,
+        teleports: b.teleports,
+        vehicle_steps: b.vehicle_steps,
+        mean_travel_time_s: if b.acc.all_arrived > 0 {
+            b.acc.all_travel_s / b.acc.all_arrived as f64
+        } else {
+            0.0
+        },
+        node9_throughput: m.throughput,
+        node9_mean_waiting_s: m.mean_waiting_per_vehicle_s,
+        node9_cumulative_queue_veh_s: m.cumulative_queue_veh_s,
+        node9_cumulative_waiting_s: m.cumulative_waiting_s,
+        node9_fuel_l: m.fuel_l,
+        waiting_to_insert: o.waiting_to_insert,
+        running: o.running,
+        wall_s,
+    })
+}
+
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
     if a.backend != "native" && a.backend != "sumo" {
         return Err(InputError(format!("unknown backend {:?} (native or sumo)", a.backend)).into());
     }
-    if a.controller != "fixed" {
-        return Err(InputError(format!("unknown controller {:?} (fixed)", a.controller)).into());
-    }
-    if !(a.demand.duration.is_finite() && a.demand.duration > 0.0) {
+    if !vclight_core::controllers::NAMES.contains(&a.controller.as_str()) {
         return Err(InputError(format!(
-            "--duration must be positive, got {}",
-            a.demand.duration
+            "unknown controller {:?} (one of {})",
+            a.controller,
+            vclight_core::controllers::NAMES.join(", ")
         ))
         .into());
     }
-    let s = if a.backend == "sumo" {
+    a.demand.check()?;
+    let s = if a.controller != "fixed" {
+        let sc = scenario(
+            a.demand.flow,
+            a.demand.duration,
+            a.demand.seed,
+            a.demand.heavy_share,
+        )?;
+        if a.backend == "sumo" {
+            let b = vclight_sumo::SumoBackend::new(vclight_sumo::SumoConfig::default())?;
+            run_controller_on(b, &sc, &a.controller, a.demand.duration)?
+        } else {
+            run_controller_on(NativeBackend::default(), &sc, &a.controller, a.demand.duration)?
+        }
+    } else if a.backend == "sumo" {
         let sc = scenario(
             a.demand.flow,
             a.demand.duration,
@@ -178,8 +279,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&s)?);
     } else {
         println!(
-            "{} backend, {} trips, fixed-time control, {} s",
-            s.backend, s.trips, a.demand.duration
+            "{} backend, {} trips, {} control, {} s",
+            s.backend,
+            s.trips,
+            a.controller,
+            vclight_core::Num(a.demand.duration)
         );
         println!(
             "departed {}  arrived {}  teleports {}  still running {}  waiting to insert {}",

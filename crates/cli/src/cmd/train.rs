@@ -1,48 +1,49 @@
 //! `vclight train`: train a DQN or PPO signal controller.
 
-use crate::train::{train, DemandSchedule, TrainConfig};
+use crate::train::{has_checkpoint, train, DemandSchedule, TrainConfig};
 use crate::InputError;
 use std::path::PathBuf;
-use vclight_core::partition::{PartitionSpec, Scheme};
+use vclight_core::partition::Scheme;
 use vclight_rl::checkpoint::Algo;
 
-/// Arguments of `vclight train`.
+/// Arguments of `vclight train`. Settings left out come from `--config` (or, with
+/// `--resume`, from the run's saved config.toml), else from the defaults shown.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Algorithm: ppo or dqn.
-    #[arg(long, default_value = "ppo", value_parser = parse_algo)]
-    algo: Algo,
-    /// State partition: vcl, fcl or lane (one cell per lane).
-    #[arg(long, default_value = "vcl")]
-    state: Scheme,
-    /// Detection range (m).
-    #[arg(long, default_value_t = 500.0)]
-    range: f64,
-    /// Cells per lane.
-    #[arg(long, default_value_t = 10)]
-    cells: usize,
-    /// First-cell length (m, VCL).
-    #[arg(long, default_value_t = 7.0)]
-    first: f64,
-    /// Episodes.
+    /// Algorithm: ppo or dqn [default: ppo]
+    #[arg(long, value_parser = parse_algo)]
+    algo: Option<Algo>,
+    /// State partition: vcl, fcl or lane (one cell per lane) [default: vcl]
+    #[arg(long)]
+    state: Option<Scheme>,
+    /// Detection range (m) [default: 500]
+    #[arg(long)]
+    range: Option<f64>,
+    /// Cells per lane, vcl and fcl (lane has one) [default: 10]
+    #[arg(long)]
+    cells: Option<usize>,
+    /// First-cell length (m, VCL) [default: 7]
+    #[arg(long)]
+    first: Option<f64>,
+    /// Episodes, one simulated horizon each [default: 3000]
     #[arg(long)]
     episodes: Option<usize>,
-    /// Seed.
+    /// Seed [default: 0]
     #[arg(long)]
     seed: Option<u64>,
-    /// A fixed demand (veh/h) instead of the paper's 400·U{3..6}.
-    #[arg(long)]
+    /// A fixed demand (veh/h) instead of the paper's 400·U{3..6} [default: the paper's]
+    #[arg(long, conflicts_with = "stochastic")]
     flow: Option<f64>,
     /// Use the paper's stochastic-demand schedule.
     #[arg(long)]
     stochastic: bool,
-    /// Parallel environments.
+    /// Parallel environments [default: 2]
     #[arg(long)]
     envs: Option<usize>,
-    /// Episode length (s).
+    /// Episode length (s) [default: 3600]
     #[arg(long)]
     horizon: Option<f64>,
-    /// Simulation backend: native or sumo.
+    /// Simulation backend: native or sumo [default: native]
     #[arg(long)]
     backend: Option<String>,
     /// A TOML configuration (any field of the saved config.toml); flags override it.
@@ -51,9 +52,14 @@ pub struct Args {
     /// Output folder.
     #[arg(long, default_value = "runs/train")]
     out: PathBuf,
-    /// Continue the run in --out from its last checkpoint.
+    /// Continue the run in --out from its last checkpoint (from the beginning if it
+    /// never reached one). Flags given with it must agree with the saved run, but
+    /// --episodes may extend it.
     #[arg(long)]
     resume: bool,
+    /// Train a new model into an --out that already holds one, replacing it.
+    #[arg(long, conflicts_with = "resume")]
+    force: bool,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -67,33 +73,28 @@ fn parse_algo(s: &str) -> Result<Algo, String> {
     }
 }
 
-/// Builds the configuration from flags (over `--config`, or over the saved config when
-/// resuming).
-pub fn config_from(a: &Args) -> anyhow::Result<TrainConfig> {
-    let mut cfg = if a.resume {
-        let p = a.out.join("config.toml");
-        let t = std::fs::read_to_string(&p)
-            .map_err(|e| InputError(format!("--resume: {}: {e}", p.display())))?;
-        let mut c: TrainConfig =
-            toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?;
-        if let Some(e) = a.episodes {
-            c.episodes = e;
-        }
-        return Ok(c);
-    } else if let Some(p) = &a.config {
-        let t =
-            std::fs::read_to_string(p).map_err(|e| InputError(format!("{}: {e}", p.display())))?;
-        toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?
-    } else {
-        TrainConfig::default()
-    };
-    cfg.algo = a.algo;
-    cfg.env.partition = PartitionSpec {
-        scheme: a.state,
-        cells: a.cells,
-        first_cell_m: a.first,
-    };
-    cfg.env.range_m = a.range;
+fn read_config(p: &std::path::Path) -> anyhow::Result<TrainConfig> {
+    let t = std::fs::read_to_string(p).map_err(|e| InputError(format!("{}: {e}", p.display())))?;
+    Ok(toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?)
+}
+
+/// Applies the flags that were given (and only those) over `cfg`.
+fn apply_flags(cfg: &mut TrainConfig, a: &Args) {
+    if let Some(x) = a.algo {
+        cfg.algo = x;
+    }
+    if let Some(x) = a.state {
+        cfg.env.partition.scheme = x;
+    }
+    if let Some(x) = a.cells {
+        cfg.env.partition.cells = x;
+    }
+    if let Some(x) = a.first {
+        cfg.env.partition.first_cell_m = x;
+    }
+    if let Some(x) = a.range {
+        cfg.env.range_m = x;
+    }
     if let Some(e) = a.episodes {
         cfg.episodes = e;
     }
@@ -115,6 +116,55 @@ pub fn config_from(a: &Args) -> anyhow::Result<TrainConfig> {
     if let Some(b) = &a.backend {
         cfg.backend = b.clone();
     }
+}
+
+/// Builds the configuration: the flags given, over `--config` (or the defaults), or
+/// when resuming over the saved config.toml — refusing flags that differ from it.
+pub fn config_from(a: &Args) -> anyhow::Result<TrainConfig> {
+    let saved_path = a.out.join("config.toml");
+    let saved = if a.resume && saved_path.is_file() {
+        Some(read_config(&saved_path).map_err(|e| InputError(format!("--resume: {e:#}")))?)
+    } else if a.resume && has_checkpoint(&a.out) {
+        return Err(InputError(format!(
+            "--resume: {} has a checkpoint but no config.toml",
+            a.out.display()
+        ))
+        .into());
+    } else {
+        None
+    };
+    let mut cfg = match (&a.config, &saved) {
+        (Some(p), _) => read_config(p)?,
+        (None, Some(s)) => s.clone(),
+        (None, None) => TrainConfig::default(),
+    };
+    apply_flags(&mut cfg, a);
+    if let Some(c) = a.cells {
+        if cfg.env.partition.scheme == Scheme::Lane && c != 1 {
+            return Err(InputError(format!(
+                "--cells {c} does not apply to the lane state (one cell per lane): drop --cells \
+                 or use --state vcl or fcl"
+            ))
+            .into());
+        }
+    }
+    if let Some(saved) = saved {
+        // --episodes may extend a run; anything else must be the run's own.
+        let asked = TrainConfig {
+            episodes: saved.episodes,
+            ..cfg.clone()
+        };
+        let diff = crate::eval::differing_fields(&saved, &asked)?;
+        if !diff.is_empty() {
+            return Err(InputError(format!(
+                "--resume: the settings given differ from the run saved in {} ({}); drop them \
+                 to resume it as it was, or train into another --out",
+                a.out.display(),
+                diff.join("; ")
+            ))
+            .into());
+        }
+    }
     Ok(cfg)
 }
 
@@ -122,6 +172,29 @@ pub fn config_from(a: &Args) -> anyhow::Result<TrainConfig> {
 pub fn run(a: Args) -> anyhow::Result<()> {
     let cfg = config_from(&a)?;
     cfg.validate()?;
+    if !a.resume && has_checkpoint(&a.out) {
+        if !a.force {
+            return Err(InputError(format!(
+                "{} already holds a trained model: --resume to continue it, --force to train \
+                 a new one in its place, or choose another --out",
+                a.out.display()
+            ))
+            .into());
+        }
+        // The old run's files go first, so a kill cannot leave them beside the new config.
+        for f in ["checkpoint", "checkpoint.old", "checkpoint.new"] {
+            let d = a.out.join(f);
+            if d.is_dir() {
+                std::fs::remove_dir_all(&d)?;
+            }
+        }
+        for f in ["learning_curve.csv", "learning_curve.png", "summary.json"] {
+            let p = a.out.join(f);
+            if p.is_file() {
+                std::fs::remove_file(&p)?;
+            }
+        }
+    }
     let t = std::time::Instant::now();
     let curve = match cfg.backend.as_str() {
         "native" => train(

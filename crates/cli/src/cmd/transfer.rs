@@ -219,6 +219,7 @@ pub fn run(
             warmup_s: 0.0,
             ..cfg.train.env
         },
+        models: Default::default(),
     };
     let eval_dir = out.join("eval");
     let sumo_dir = out.join("sumo-runs");
