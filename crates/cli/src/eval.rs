@@ -412,9 +412,7 @@ pub fn differing_fields<T: Serialize>(saved: &T, now: &T) -> Result<Vec<String>>
 /// in anything but the grid (see the module docs).
 fn refuse_stale(cfg: &EvalConfig, out: &Path) -> Result<()> {
     let has_results = std::fs::read_dir(out.join("results")).is_ok_and(|mut d| {
-        d.any(|e| {
-            e.is_ok_and(|e| e.path().extension().and_then(|x| x.to_str()) == Some("json"))
-        })
+        d.any(|e| e.is_ok_and(|e| e.path().extension().and_then(|x| x.to_str()) == Some("json")))
     });
     let path = out.join("config.toml");
     if !has_results {

@@ -123,8 +123,8 @@ impl TrainConfig {
             return bad("regenerate_every and checkpoint_every must be at least 1");
         }
         if let DemandSchedule::Fixed { flow } = self.demand {
-            if !(flow.is_finite() && flow > 0.0) {
-                return bad("demand flow must be positive");
+            if !(flow.is_finite() && flow > 0.0 && flow <= vclight_core::demand::MAX_FLOW_VEH_H) {
+                return bad("demand flow must be positive and at most 20000 veh/h");
             }
         }
         if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {

@@ -618,7 +618,11 @@ mod tests {
             phase: Phase::new(0).unwrap(),
             green_elapsed_s: 10.0,
         });
-        assert_eq!(s.decide(&v).phase, stage_phase(1), "5 veh × 10 s = 50 veh·s");
+        assert_eq!(
+            s.decide(&v).phase,
+            stage_phase(1),
+            "5 veh × 10 s = 50 veh·s"
+        );
         // Half the time, half the demand: 5 veh × 1 s per decision takes 10 decisions.
         v.running = Some(Running {
             phase: stage_phase(1),

@@ -361,8 +361,7 @@ pub fn pedestrian_warning(green_s: f64, crossing_m: f64) -> Option<String> {
     })
 }
 
-static PEDESTRIAN_WARNED: std::sync::atomic::AtomicBool =
-    std::sync::atomic::AtomicBool::new(false);
+static PEDESTRIAN_WARNED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 /// [`pedestrian_warning`] the first time it applies in this process, `None` after:
 /// a command shows it once, up front, however many runs or episodes follow.

@@ -93,7 +93,8 @@ pub struct Replay {
     pub actions: Vec<u32>,
     /// Rewards.
     pub rewards: Vec<f32>,
-    /// 1 when the episode ended after the transition.
+    /// 1 when the transition is terminal (no bootstrap from its next state). An
+    /// episode cut by the horizon is not terminal: training stores those as 0.
     pub dones: Vec<f32>,
 }
 

@@ -132,25 +132,66 @@ mod tests {
         assert_eq!(PpoConfig::default().validate(), Ok(()));
         assert_eq!(DqnConfig::default().validate(), Ok(()));
         let bad_ppo = [
-            PpoConfig { lr: f64::NAN, ..Default::default() },
-            PpoConfig { lr: -0.001, ..Default::default() },
-            PpoConfig { gamma: 1.5, ..Default::default() },
-            PpoConfig { clip: -1.0, ..Default::default() },
-            PpoConfig { lambda: 2.0, ..Default::default() },
-            PpoConfig { max_grad_norm: f64::INFINITY, ..Default::default() },
-            PpoConfig { epochs: 0, ..Default::default() },
+            PpoConfig {
+                lr: f64::NAN,
+                ..Default::default()
+            },
+            PpoConfig {
+                lr: -0.001,
+                ..Default::default()
+            },
+            PpoConfig {
+                gamma: 1.5,
+                ..Default::default()
+            },
+            PpoConfig {
+                clip: -1.0,
+                ..Default::default()
+            },
+            PpoConfig {
+                lambda: 2.0,
+                ..Default::default()
+            },
+            PpoConfig {
+                max_grad_norm: f64::INFINITY,
+                ..Default::default()
+            },
+            PpoConfig {
+                epochs: 0,
+                ..Default::default()
+            },
         ];
-        let names = ["lr", "lr", "gamma", "clip", "lambda", "max_grad_norm", "epochs"];
+        let names = [
+            "lr",
+            "lr",
+            "gamma",
+            "clip",
+            "lambda",
+            "max_grad_norm",
+            "epochs",
+        ];
         for (c, n) in bad_ppo.iter().zip(names) {
             let e = c.validate().unwrap_err();
             assert_eq!(e.name, n);
             assert!(e.to_string().starts_with(&format!("ppo.{n} = ")), "{e}");
         }
         let bad_dqn = [
-            DqnConfig { lr: f64::NAN, ..Default::default() },
-            DqnConfig { gamma: 1.5, ..Default::default() },
-            DqnConfig { dropout: 1.0, ..Default::default() },
-            DqnConfig { replay: 10, ..Default::default() },
+            DqnConfig {
+                lr: f64::NAN,
+                ..Default::default()
+            },
+            DqnConfig {
+                gamma: 1.5,
+                ..Default::default()
+            },
+            DqnConfig {
+                dropout: 1.0,
+                ..Default::default()
+            },
+            DqnConfig {
+                replay: 10,
+                ..Default::default()
+            },
         ];
         for (c, n) in bad_dqn.iter().zip(["lr", "gamma", "dropout", "replay"]) {
             assert_eq!(c.validate().unwrap_err().name, n);

@@ -283,8 +283,8 @@ fn u_turn_routes_are_refused_up_front() {
         trip(0, 0.0, &[1, 6, 9, 12, 4]),
         trip(1, 1.0, &[1, 6, 9, 6, 1]),
     ];
-    let err = Engine::new(&tb, &trips, 1, exact())
-        .err()
-        .expect("a U-turn must be refused");
+    let Err(err) = Engine::new(&tb, &trips, 1, exact()) else {
+        panic!("a U-turn must be refused");
+    };
     assert!(err.contains("trip 1") && err.contains("U-turn"), "{err}");
 }

@@ -176,7 +176,10 @@ fn sensor_noise_is_seeded_by_the_run() {
     // Another run seed (another run of the grid) draws its own noise.
     let mut env2 = Env::new(NativeBackend::default(), cfg).unwrap();
     let b = noisy_views(&mut env2, &scenario(1500.0, 4));
-    assert!(a.iter().map(Vec::len).sum::<usize>() > 0, "vehicles are seen");
+    assert!(
+        a.iter().map(Vec::len).sum::<usize>() > 0,
+        "vehicles are seen"
+    );
     assert_ne!(a, b);
 }
 
@@ -205,6 +208,8 @@ fn a_failing_controller_stops_the_run() {
     }
     let mut env = Env::new(NativeBackend::default(), EnvConfig::default()).unwrap();
     env.reset(&scenario(500.0, 1)).unwrap();
-    let e = run_controller(&mut env, &mut Broken).unwrap_err().to_string();
+    let e = run_controller(&mut env, &mut Broken)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("broken") && e.contains("no network"), "{e}");
 }

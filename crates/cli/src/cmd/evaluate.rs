@@ -88,8 +88,23 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             .into());
         }
     }
-    if a.flows.is_empty() || a.flows.iter().any(|f| !(f.is_finite() && *f >= 0.0)) {
-        return Err(InputError("--flows must be non-negative numbers".into()).into());
+    let max_flow = vclight_core::demand::MAX_FLOW_VEH_H;
+    if a.flows.is_empty()
+        || a.flows
+            .iter()
+            .any(|f| !(f.is_finite() && (0.0..=max_flow).contains(f)))
+    {
+        return Err(InputError(format!(
+            "--flows must be numbers within [0, {max_flow}] veh/h"
+        ))
+        .into());
+    }
+    if !(0.0..=1.0).contains(&a.heavy_share) {
+        return Err(InputError(format!(
+            "--heavy-share must be within [0, 1], got {}",
+            vclight_core::Num(a.heavy_share)
+        ))
+        .into());
     }
     if a.runs == 0 {
         return Err(InputError("--runs must be at least 1".into()).into());

@@ -256,7 +256,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             let b = vclight_sumo::SumoBackend::new(vclight_sumo::SumoConfig::default())?;
             run_controller_on(b, &sc, &a.controller, a.demand.duration)?
         } else {
-            run_controller_on(NativeBackend::default(), &sc, &a.controller, a.demand.duration)?
+            run_controller_on(
+                NativeBackend::default(),
+                &sc,
+                &a.controller,
+                a.demand.duration,
+            )?
         }
     } else if a.backend == "sumo" {
         let sc = scenario(

@@ -75,7 +75,10 @@ fn evaluate_refuses_an_out_holding_another_configuration() {
         assert!(err(&out).contains(field), "{field}: {}", err(&out));
     }
     // Another controller and more runs into the same folder: allowed.
-    ok(&evaluate(&ev, &["--controller", "fixed,sotl", "--runs", "2"]));
+    ok(&evaluate(
+        &ev,
+        &["--controller", "fixed,sotl", "--runs", "2"],
+    ));
     assert_eq!(read(&ev.join("runs.csv")).lines().count(), 5);
     // Back to the smaller grid: the summary holds only its run.
     ok(&evaluate(&ev, &[]));
@@ -95,7 +98,10 @@ fn evaluate_refuses_a_model_that_cannot_run_at_the_range() {
     assert_eq!(out.status.code(), Some(2), "{}", err(&out));
     assert!(err(&out).contains("above 381.7 m"), "{}", err(&out));
     assert!(!ev.join("runs.csv").exists());
-    ok(&evaluate(&ev, &["--model", s(&m), "--models-only", "--range", "400"]));
+    ok(&evaluate(
+        &ev,
+        &["--model", s(&m), "--models-only", "--range", "400"],
+    ));
 }
 
 /// `--resume` used to check only the algorithm and silently ignore other flags; a
@@ -135,7 +141,11 @@ fn train_resume_without_a_checkpoint_starts_from_the_beginning() {
     let d = tmp.path().join("never");
     let out = train(&d, "1", &["--resume"]);
     ok(&out);
-    assert!(err(&out).contains("starting it from the beginning"), "{}", err(&out));
+    assert!(
+        err(&out).contains("starting it from the beginning"),
+        "{}",
+        err(&out)
+    );
     assert!(d.join("checkpoint/checkpoint.json").is_file());
 }
 
@@ -145,7 +155,11 @@ fn train_resume_without_a_checkpoint_starts_from_the_beginning() {
 fn train_checkpoints_by_wall_time_so_a_kill_loses_little() {
     let tmp = tempfile::tempdir().unwrap();
     let cfg = tmp.path().join("c.toml");
-    std::fs::write(&cfg, "checkpoint_every = 1000000\ncheckpoint_every_s = 0.5\n").unwrap();
+    std::fs::write(
+        &cfg,
+        "checkpoint_every = 1000000\ncheckpoint_every_s = 0.5\n",
+    )
+    .unwrap();
     let d = tmp.path().join("t");
     let mut child = Command::new(env!("CARGO_BIN_EXE_vclight"))
         .args([
@@ -194,8 +208,8 @@ fn summary_timing_after_resume_reports_both_parts_and_the_total() {
     assert_eq!(v["timing_earlier"]["episodes"].as_u64(), Some(2));
     assert_eq!(v["timing_total"]["episodes"].as_u64(), Some(3));
     let total = v["timing_total"]["total_s"].as_f64().unwrap();
-    let parts = v["timing"]["total_s"].as_f64().unwrap()
-        + v["timing_earlier"]["total_s"].as_f64().unwrap();
+    let parts =
+        v["timing"]["total_s"].as_f64().unwrap() + v["timing_earlier"]["total_s"].as_f64().unwrap();
     assert!((total - parts).abs() < 1e-9);
 }
 
@@ -234,14 +248,42 @@ fn absurd_sizes_are_refused_up_front() {
         &["demand", "--duration", "1e8"][..],
         &["simulate", "--duration", "1e9"][..],
         &["evaluate", "--duration", "1e9", "--out", "/tmp/never"][..],
-        &["partition", "--range", "500", "--scheme", "lane", "--cells", "5"][..],
-        &["train", "--state", "lane", "--cells", "5", "--out", "/tmp/never"][..],
-        &["train", "--flow", "1000", "--stochastic", "--out", "/tmp/never"][..],
+        &["evaluate", "--flows", "1e12", "--out", "/tmp/never"][..],
+        &["train", "--flow", "1e12", "--out", "/tmp/never"][..],
+        &[
+            "partition",
+            "--range",
+            "500",
+            "--scheme",
+            "lane",
+            "--cells",
+            "5",
+        ][..],
+        &[
+            "train",
+            "--state",
+            "lane",
+            "--cells",
+            "5",
+            "--out",
+            "/tmp/never",
+        ][..],
+        &[
+            "train",
+            "--flow",
+            "1000",
+            "--stochastic",
+            "--out",
+            "/tmp/never",
+        ][..],
     ] {
         let out = vclight(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", err(&out));
         let e = err(&out);
-        assert!(e.len() < 400 && !e.contains("0000000000000000"), "{args:?}: {e}");
+        assert!(
+            e.len() < 400 && !e.contains("0000000000000000"),
+            "{args:?}: {e}"
+        );
     }
     assert!(t0.elapsed().as_secs() < 20, "refusals must be immediate");
 }
@@ -254,7 +296,13 @@ fn help_simulate_warnings_and_experiment_folders() {
     let h = String::from_utf8_lossy(&vclight(&["bench", "--help"]).stdout).into_owned();
     assert!(h.contains("`rl`") && h.contains("`deploy`"), "{h}");
     let h = String::from_utf8_lossy(&vclight(&["train", "--help"]).stdout).into_owned();
-    for d in ["3000]", "[default: 0]", "[default: 2]", "[default: 3600]", "[default: native]"] {
+    for d in [
+        "3000]",
+        "[default: 0]",
+        "[default: 2]",
+        "[default: 3600]",
+        "[default: native]",
+    ] {
         assert!(h.contains(d), "{d}: {h}");
     }
     for c in ["fixed", "webster", "actuated", "max-pressure", "sotl"] {
@@ -279,7 +327,14 @@ fn help_simulate_warnings_and_experiment_folders() {
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_vclight"))
             .current_dir(tmp.path())
-            .args(["experiment", name, "--stage", "evaluate", "--models", "none"])
+            .args([
+                "experiment",
+                name,
+                "--stage",
+                "evaluate",
+                "--models",
+                "none",
+            ])
             .output()
             .unwrap();
         assert!(!out.status.success());
