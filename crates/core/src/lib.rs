@@ -29,7 +29,7 @@ pub mod reward;
 pub mod state;
 pub mod testbed;
 
-/// A number as a person reads it: the shortest exact decimal within `[1e-4, 1e15)`
+/// A number as a person reads it: the shortest exact decimal within `[1e-4, 1e9)`
 /// (so `500`, `0.25`), scientific notation outside it (`1e12`, `4e9`, not 309 digits).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Num(pub f64);
@@ -38,7 +38,7 @@ impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let x = self.0;
         let a = x.abs();
-        if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&a) {
+        if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&a) {
             write!(f, "{x}")
         } else {
             write!(f, "{x:e}")
@@ -98,7 +98,8 @@ mod tests {
         assert_eq!(Num(500.0).to_string(), "500");
         assert_eq!(Num(0.25).to_string(), "0.25");
         assert_eq!(Num(1e308).to_string(), "1e308");
-        assert_eq!(Num(-4e9).to_string(), "-4000000000");
+        assert_eq!(Num(-4e9).to_string(), "-4e9");
+        assert_eq!(Num(604800.0).to_string(), "604800");
         assert_eq!(Num(1e-300).to_string(), "1e-300");
         assert_eq!(Num(f64::NAN).to_string(), "NaN");
     }
