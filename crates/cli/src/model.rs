@@ -60,7 +60,7 @@ impl ModelController {
                 String::new()
             };
             crate::InputError(format!(
-                "model {} ({:?} partition, {} cells, first cell {} m) cannot run at range \
+                "model {} ({} partition, {} cells, first cell {} m) cannot run at range \
                  {} m: {e}{need}",
                 self.name,
                 spec.scheme,
