@@ -88,8 +88,23 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             .into());
         }
     }
-    if a.flows.is_empty() || a.flows.iter().any(|f| !(f.is_finite() && *f >= 0.0)) {
-        return Err(InputError("--flows must be non-negative numbers".into()).into());
+    let max_flow = vclight_core::demand::MAX_FLOW_VEH_H;
+    if a.flows.is_empty()
+        || a.flows
+            .iter()
+            .any(|f| !(f.is_finite() && (0.0..=max_flow).contains(f)))
+    {
+        return Err(InputError(format!(
+            "--flows must be numbers within [0, {max_flow}] veh/h"
+        ))
+        .into());
+    }
+    if !(0.0..=1.0).contains(&a.heavy_share) {
+        return Err(InputError(format!(
+            "--heavy-share must be within [0, 1], got {}",
+            vclight_core::Num(a.heavy_share)
+        ))
+        .into());
     }
     if a.runs == 0 {
         return Err(InputError("--runs must be at least 1".into()).into());
@@ -114,8 +129,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     };
     for m in &a.model {
         // Load once here so a bad model is refused before any run starts.
-        crate::model::ModelController::load("check", m)
-            .map_err(|e| InputError(format!("{e:#}")))?;
+        crate::model::ModelController::load(&m.display().to_string(), m)
+            .map_err(|e| InputError(format!("{e:#}")))?
+            .check_range(env.range_m)?;
         controllers.push(format!("model:{}", m.display()));
     }
     if controllers.is_empty() {
@@ -129,6 +145,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         backend: a.backend.clone(),
         heavy_share: a.heavy_share,
         env,
+        models: Default::default(),
     };
     let workers = a
         .jobs
