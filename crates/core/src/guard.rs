@@ -15,7 +15,15 @@
 //! - requesting the running phase again extends it with no yellow.
 //!
 //! An optional all-red clearance (`all_red_s`, default 0: the paper is silent) follows
-//! the yellow.
+//! the yellow, and an optional maximum red (`max_red_s`) serves a link red for that long
+//! next, whatever was asked.
+//!
+//! The logic lives once, on per-link state vectors of any length ([`links`]:
+//! [`PhaseGuard::plan_links`]); [`PhaseGuard::plan`] is that logic on the testbed's 12
+//! movements and 8 phases.
+
+mod links;
+pub use links::{loses_green, ActionSet, Forced, LinkInterval, LinkPlan, LinkRunning};
 
 use crate::junction::{MovementSignals, Phase, SignalState, N_MOVEMENTS};
 use serde::{Deserialize, Serialize};
@@ -33,6 +41,12 @@ pub enum GuardError {
         expect: &'static str,
         /// What it is.
         value: f64,
+    },
+    /// An action set or a requested action that cannot be.
+    #[error("phase guard: {message}")]
+    BadActions {
+        /// What is wrong.
+        message: String,
     },
     /// A requested green or elapsed time is not a finite non-negative number.
     #[error("phase guard: {what} must be finite and {expect}, got {value}")]
@@ -58,6 +72,10 @@ pub struct GuardConfig {
     pub min_green_s: f64,
     /// Maximum green of any phase (s); `None` (training, as the paper) disables it.
     pub max_green_s: Option<f64>,
+    /// Maximum red of any link (s): a link red this long is served next. `None` (the
+    /// paper) disables it; applied where the caller tracks red times
+    /// ([`LinkRunning::red_s`]).
+    pub max_red_s: Option<f64>,
 }
 
 impl Default for GuardConfig {
@@ -67,6 +85,7 @@ impl Default for GuardConfig {
             all_red_s: 0.0,
             min_green_s: 5.0,
             max_green_s: None,
+            max_red_s: None,
         }
     }
 }
@@ -101,6 +120,15 @@ impl GuardConfig {
         if let Some(m) = self.max_green_s {
             if !(m.is_finite() && m > 0.0 && m >= self.min_green_s) {
                 return bad("max_green_s", "finite and at least min_green_s", m);
+            }
+        }
+        if let Some(m) = self.max_red_s {
+            if !(m.is_finite() && m > self.yellow_s + self.all_red_s) {
+                return bad(
+                    "max_red_s",
+                    "finite and longer than yellow_s + all_red_s",
+                    m,
+                );
             }
         }
         Ok(())
@@ -185,93 +213,46 @@ impl PhaseGuard {
     }
 
     /// The timed signal sequence serving `requested` for `green_s` seconds, given the
-    /// running phase (`None` at start-up, when every controlled movement is red).
+    /// running phase (`None` at start-up, when every controlled movement is red): the
+    /// per-link guard ([`PhaseGuard::plan_links`]) on the 12 movements' signals.
     pub fn plan(
         &self,
         running: Option<Running>,
         requested: Phase,
         green_s: f64,
     ) -> Result<SignalPlan, GuardError> {
-        if !(green_s.is_finite() && green_s > 0.0) {
-            return Err(GuardError::BadRequest {
-                what: "green duration",
-                expect: "positive",
-                value: green_s,
-            });
-        }
-        let c = &self.cfg;
-        let green_interval = |phase: Phase, d: f64| SignalInterval {
-            kind: IntervalKind::Green,
-            duration_s: d,
-            signals: phase.signals(),
-        };
-        let Some(run) = running else {
-            let g = self.clamp_green(green_s);
-            return Ok(SignalPlan {
-                phase: requested,
-                intervals: vec![green_interval(requested, g)],
-                switched: false,
-                forced: false,
-            });
-        };
-        let elapsed = run.green_elapsed_s;
-        if !(elapsed.is_finite() && elapsed >= 0.0) {
-            return Err(GuardError::BadRequest {
-                what: "green elapsed",
-                expect: "non-negative",
-                value: elapsed,
-            });
-        }
-        let mut target = requested;
-        let mut forced = false;
-        if requested == run.phase {
-            let ext = match c.max_green_s {
-                Some(max) => green_s.min(max - elapsed),
-                None => green_s,
-            };
-            if ext > 1e-9 {
-                return Ok(SignalPlan {
-                    phase: run.phase,
-                    intervals: vec![green_interval(run.phase, ext)],
-                    switched: false,
-                    forced: false,
-                });
-            }
-            target = Phase::new((run.phase.index() + 1) % crate::junction::N_PHASES)
-                .expect("successor phase is in range");
-            forced = true;
-        }
-        let mut intervals = Vec::with_capacity(4);
-        let old = run.phase.signals();
-        let new = target.signals();
-        let hold = (c.min_green_s - elapsed).max(0.0);
-        if hold > 1e-9 {
-            intervals.push(SignalInterval {
-                kind: IntervalKind::Hold,
-                duration_s: hold,
-                signals: old,
-            });
-        }
-        let yellow: MovementSignals = std::array::from_fn(|i| clearing(old[i], new[i], true));
-        intervals.push(SignalInterval {
-            kind: IntervalKind::Yellow,
-            duration_s: c.yellow_s,
-            signals: yellow,
+        let actions = testbed_actions();
+        let run = running.map(|r| LinkRunning {
+            action: r.phase.index(),
+            green_elapsed_s: r.green_elapsed_s,
+            red_s: Vec::new(),
         });
-        if c.all_red_s > 0.0 {
-            let red: MovementSignals = std::array::from_fn(|i| clearing(old[i], new[i], false));
-            intervals.push(SignalInterval {
-                kind: IntervalKind::AllRed,
-                duration_s: c.all_red_s,
-                signals: red,
-            });
-        }
-        intervals.push(green_interval(target, self.clamp_green(green_s)));
+        let p = self.plan_links(actions, run.as_ref(), requested.index(), green_s)?;
+        let signals = |state: &str| -> MovementSignals {
+            let mut m = [SignalState::Red; N_MOVEMENTS];
+            for (k, c) in state.chars().enumerate() {
+                m[k] = match c {
+                    'G' => SignalState::Green,
+                    'g' => SignalState::GreenYield,
+                    'y' => SignalState::Yellow,
+                    _ => SignalState::Red,
+                };
+            }
+            m
+        };
         Ok(SignalPlan {
-            phase: target,
-            intervals,
-            switched: true,
-            forced,
+            phase: Phase::new(p.action).expect("one of the 8 phases"),
+            intervals: p
+                .intervals
+                .iter()
+                .map(|i| SignalInterval {
+                    kind: i.kind,
+                    duration_s: i.duration_s,
+                    signals: signals(&i.state),
+                })
+                .collect(),
+            switched: p.switched,
+            forced: p.forced.is_some(),
         })
     }
 
@@ -284,15 +265,16 @@ impl PhaseGuard {
     }
 }
 
-/// A movement's signal while clearing from `old` to `new`: movements green in both keep
-/// their green; movements losing green show yellow (or red during all-red); the rest
-/// stay red until the new green starts.
-fn clearing(old: SignalState, new: SignalState, yellow: bool) -> SignalState {
-    match (old.is_green(), new.is_green()) {
-        (true, true) => old,
-        (true, false) if yellow => SignalState::Yellow,
-        _ => SignalState::Red,
-    }
+/// The 8 phases as 12-movement link states (movement order), built once.
+fn testbed_actions() -> &'static ActionSet {
+    static SET: std::sync::OnceLock<ActionSet> = std::sync::OnceLock::new();
+    SET.get_or_init(|| {
+        let states: Vec<String> = Phase::ALL
+            .iter()
+            .map(|p| p.signals().iter().map(|s| s.sumo_char()).collect())
+            .collect();
+        ActionSet::new(&states).expect("the 8 phases are distinct 12-link states")
+    })
 }
 
 /// Checks a signal sequence against the guard's safety rules: no green→red without

@@ -258,6 +258,7 @@ fn configs() -> Vec<DeployConfig> {
                 all_red_s: 2.0,
                 min_green_s: 10.0,
                 max_green_s: Some(30.0),
+                ..Default::default()
             },
             watchdog_s: 20.0,
             clock_tolerance_s: 0.5,
