@@ -17,7 +17,9 @@
 //! - **Detection**: per row, the lanes a sensor of range `range_m` covers: the row's own
 //!   lane (`lane`), or also, where it is shorter than the range, every lane feeding it,
 //!   through the internal lanes of any junction, each reached once at its shortest
-//!   distance (`upstream`).
+//!   distance (`upstream`). An internal lane adds its length to the distance but is not
+//!   itself a detection lane (a vehicle crossing a junction is counted again once it is
+//!   on the next lane); [`JunctionLayout::coverage`] gives, per cell, the road covered.
 //! - **Scoring lanes**: every incoming lane with a link of this traffic light, full
 //!   length.
 
@@ -354,6 +356,21 @@ impl JunctionLayout {
             scoring_lanes,
             tls,
         })
+    }
+
+    /// Per cell of `p`, the metres of road row `row`'s sensor covers: the overlap of
+    /// the cell with every detection lane's covered stretch, summed (what occupancy
+    /// divides by, [`crate::state::encode_row_covered`]).
+    pub fn coverage(&self, row: usize, p: &crate::partition::Partition) -> Vec<f64> {
+        (0..p.n_cells())
+            .map(|k| {
+                let (s, e) = p.cell_bounds(k);
+                self.detection[row]
+                    .iter()
+                    .map(|d| (e.min(d.offset_m + d.covered_m) - s.max(d.offset_m)).max(0.0))
+                    .sum()
+            })
+            .collect()
     }
 
     /// The layouts of every traffic light of `net`, phase sets applied.

@@ -7,6 +7,7 @@
 //! - [`layout`]: any traffic light of a SUMO network as an agent sees it;
 //! - [`guard`]: the phase guard, the one place signal safety is decided;
 //! - [`reward`]: the paper's weighted reward;
+//! - [`rewards`]: the rewards of NETWORKS §4 (paper, diff-waiting, queue, pressure, delay, sums) on any junction;
 //! - [`testbed`]: the paper's 13-node network as data;
 //! - [`demand`]: random-walk trips and demand sampling;
 //! - [`backend`]: the contract every simulator implements;
@@ -30,6 +31,7 @@ pub mod metrics;
 pub mod netinfo;
 pub mod partition;
 pub mod reward;
+pub mod rewards;
 pub mod state;
 pub mod testbed;
 

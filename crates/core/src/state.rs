@@ -127,6 +127,31 @@ impl StateTensor {
 /// Vehicles with non-finite or out-of-range fronts are ignored; use
 /// [`Detection::validate`] first where bad input must be an error.
 pub fn encode_lane(out: &mut StateTensor, lane: usize, vehicles: &[Detection], p: &Partition) {
+    encode_row(out, lane, vehicles, p, None);
+}
+
+/// Encodes one row whose sensor covers, per cell, `cover[k]` metres of road in all
+/// (the row's lane and, with upstream detection, the lanes feeding it, each counted
+/// once — see `layout::JunctionLayout::coverage`): occupancy divides by that instead
+/// of the cell length; a cell covering no road stays empty.
+pub fn encode_row_covered(
+    out: &mut StateTensor,
+    lane: usize,
+    vehicles: &[Detection],
+    p: &Partition,
+    cover: &[f64],
+) {
+    assert_eq!(cover.len(), p.n_cells(), "one coverage per cell");
+    encode_row(out, lane, vehicles, p, Some(cover));
+}
+
+fn encode_row(
+    out: &mut StateTensor,
+    lane: usize,
+    vehicles: &[Detection],
+    p: &Partition,
+    cover: Option<&[f64]>,
+) {
     debug_assert_eq!(out.cells, p.n_cells());
     let range = p.range_m();
     let cells = out.cells;
@@ -137,6 +162,9 @@ pub fn encode_lane(out: &mut StateTensor, lane: usize, vehicles: &[Detection], p
         let Some(k) = p.cell_of(v.distance_m) else {
             continue;
         };
+        if cover.is_some_and(|c| c[k] <= 0.0) {
+            continue;
+        }
         out.data[base_count + k] += 1.0;
         out.data[base_speed + k] += v.speed_mps as f32;
         // Spread the body [front, front + length) ∩ [0, range) over the cells.
@@ -148,8 +176,9 @@ pub fn encode_lane(out: &mut StateTensor, lane: usize, vehicles: &[Detection], p
                 break;
             }
             let part = rear.min(e) - v.distance_m.max(s);
-            if part > 0.0 {
-                out.data[base_occ + j] += (part / (e - s)) as f32;
+            let road = cover.map_or(e - s, |c| c[j]);
+            if part > 0.0 && road > 0.0 {
+                out.data[base_occ + j] += (part / road) as f32;
             }
             j += 1;
         }

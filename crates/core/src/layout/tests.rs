@@ -271,3 +271,80 @@ fn phase_set_errors_name_file_line_and_light() {
         .to_string()
         .contains("expected"));
 }
+
+/// A 50-m lane fed by two 100-m lanes (a merge), upstream detection at 150 m, 4 fixed
+/// cells of 37.5 m. The feeders end 50 + 2 m (the internal lane) behind the stop line.
+/// Coverage by hand: cell 0 [0, 37.5) 37.5 m of the own lane; cell 1 [37.5, 75) 12.5 m
+/// own + 2 × (75 − 52) m of the feeders = 58.5 m; cells 2, 3 2 × 37.5 = 75 m each. A
+/// 5-m vehicle at 60 m lies in cell 1: occupancy 5 / 58.5.
+#[test]
+fn upstream_coverage_divides_occupancy_by_the_road_covered() {
+    let lane = |id: &str, len: f64| {
+        format!(r#"<lane id="{id}_0" index="0" speed="10" length="{len}" shape="0,{len} 0,0"/>"#)
+    };
+    let text = format!(
+        r#"<net>
+  <edge id=":M_0" function="internal">{}</edge>
+  <edge id=":M_1" function="internal">{}</edge>
+  <edge id="a" from="A" to="M">{}</edge>
+  <edge id="b" from="B" to="M">{}</edge>
+  <edge id="c" from="M" to="T">{}</edge>
+  <edge id="d" from="T" to="Z">{}</edge>
+  <tlLogic id="T" type="static" programID="0" offset="0"><phase duration="30" state="G"/><phase duration="3" state="y"/><phase duration="30" state="r"/></tlLogic>
+  <junction id="A" type="dead_end" x="0" y="0" incLanes="" intLanes=""/>
+  <junction id="B" type="dead_end" x="0" y="0" incLanes="" intLanes=""/>
+  <junction id="M" type="priority" x="0" y="0" incLanes="a_0 b_0" intLanes=":M_0_0 :M_1_0"/>
+  <junction id="T" type="traffic_light" x="0" y="0" incLanes="c_0" intLanes=""/>
+  <junction id="Z" type="dead_end" x="0" y="0" incLanes="d_0" intLanes=""/>
+  <connection from="a" to="c" fromLane="0" toLane="0" via=":M_0_0"/>
+  <connection from="b" to="c" fromLane="0" toLane="0" via=":M_1_0"/>
+  <connection from=":M_0" to="c" fromLane="0" toLane="0"/>
+  <connection from=":M_1" to="c" fromLane="0" toLane="0"/>
+  <connection from="c" to="d" fromLane="0" toLane="0" tl="T" linkIndex="0"/>
+</net>"#,
+        lane(":M_0", 2.0),
+        lane(":M_1", 2.0),
+        lane("a", 100.0),
+        lane("b", 100.0),
+        lane("c", 50.0),
+        lane("d", 100.0),
+    );
+    let net = netxml::parse(Path::new("merge.net.xml"), &text).unwrap();
+    let cfg = LayoutConfig {
+        detection: Detection::Upstream,
+        range_m: 150.0,
+    };
+    let l = JunctionLayout::derive(&net, net.tl("T").unwrap(), &cfg, None).unwrap();
+    assert_eq!(l.rows.len(), 1);
+    let det: Vec<(&str, f64, f64)> = l.detection[0]
+        .iter()
+        .map(|d| (d.lane.as_str(), d.offset_m, d.covered_m))
+        .collect();
+    assert_eq!(
+        det,
+        [("c_0", 0.0, 50.0), ("a_0", 52.0, 98.0), ("b_0", 52.0, 98.0)]
+    );
+    let p = crate::partition::Partition::fcl(150.0, 4).unwrap();
+    let cover = l.coverage(0, &p);
+    assert_eq!(cover, [37.5, 58.5, 75.0, 75.0]);
+    let mut t = crate::state::StateTensor::zeros(1, 4);
+    let v = crate::state::Detection {
+        distance_m: 60.0,
+        speed_mps: 3.0,
+        length_m: 5.0,
+    };
+    crate::state::encode_row_covered(&mut t, 0, &[v], &p, &cover);
+    assert_eq!(t.data[t.idx(0, 0, 1)], 1.0);
+    assert!((t.data[t.idx(2, 0, 1)] - (5.0 / 58.5) as f32).abs() < 1e-7);
+    // A full single-lane coverage is the plain encoder, bit for bit.
+    let full: Vec<f64> = (0..4)
+        .map(|k| p.cell_bounds(k).1 - p.cell_bounds(k).0)
+        .collect();
+    let (mut x, mut y) = (
+        crate::state::StateTensor::zeros(1, 4),
+        crate::state::StateTensor::zeros(1, 4),
+    );
+    crate::state::encode_row_covered(&mut x, 0, &[v], &p, &full);
+    crate::state::encode_lane(&mut y, 0, &[v], &p);
+    assert_eq!(x.data, y.data);
+}
