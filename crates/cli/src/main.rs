@@ -104,7 +104,22 @@ fn quiet_candle_pool() {
     }
 }
 
+/// `vclight … | head` should end quietly when `head` has read enough, as Unix tools
+/// do, instead of panicking on the closed pipe: restore SIGPIPE's default action
+/// (Rust ignores it so that writes fail with EPIPE).
+#[cfg(unix)]
+fn default_sigpipe() {
+    // SAFETY: installs the default disposition before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn default_sigpipe() {}
+
 fn main() -> ExitCode {
+    default_sigpipe();
     quiet_candle_pool();
     tune_allocator();
     tracing_subscriber::fmt()
