@@ -248,6 +248,21 @@ impl JunctionLayout {
         cfg: &LayoutConfig,
         actions: Option<&[String]>,
     ) -> Result<Self, LayoutError> {
+        let feeders = match cfg.detection {
+            Detection::Upstream => Feeders::of(net),
+            Detection::Lane => Feeders::default(),
+        };
+        Self::derive_with(net, tls, cfg, actions, &feeders)
+    }
+
+    /// [`JunctionLayout::derive`] with the network's [`Feeders`] built once by the caller.
+    pub fn derive_with(
+        net: &Network,
+        tls: TlsIdx,
+        cfg: &LayoutConfig,
+        actions: Option<&[String]>,
+        feeders: &Feeders,
+    ) -> Result<Self, LayoutError> {
         let prog = &net.tls[tls.ix()];
         let links = prog.links();
         let by_link = net.tl_links(tls);
@@ -344,7 +359,10 @@ impl JunctionLayout {
             }
             None => stages.clone(),
         };
-        let detection = rows.iter().map(|r| detect(net, r.lane_idx, cfg)).collect();
+        let detection = rows
+            .iter()
+            .map(|r| detect(net, r.lane_idx, cfg, feeders))
+            .collect();
         Ok(Self {
             id: prog.id.clone(),
             controllable: stages.len() >= 2 && actions.len() >= 2,
@@ -379,11 +397,15 @@ impl JunctionLayout {
         cfg: &LayoutConfig,
         phase_sets: &PhaseSets,
     ) -> Result<Vec<Self>, LayoutError> {
+        let feeders = match cfg.detection {
+            Detection::Upstream => Feeders::of(net),
+            Detection::Lane => Feeders::default(),
+        };
         (0..net.tls.len())
             .map(|i| {
                 let t = TlsIdx(i as u32);
                 let set = phase_sets.get(&net.tls[i].id).map(Vec::as_slice);
-                Self::derive(net, t, cfg, set)
+                Self::derive_with(net, t, cfg, set, &feeders)
             })
             .collect()
     }
@@ -416,8 +438,53 @@ impl JunctionLayout {
     }
 }
 
+/// Per lane, the lanes feeding it and the length of the junction crossing between
+/// (the via lane and any internal lane it chains into): the graph upstream detection
+/// searches, built once per network.
+#[derive(Debug, Clone, Default)]
+pub struct Feeders(HashMap<LaneIdx, Vec<(LaneIdx, f64)>>);
+
+impl Feeders {
+    /// The feeders of every lane of `net`.
+    pub fn of(net: &Network) -> Self {
+        let mut internal_to: HashMap<LaneIdx, Vec<(LaneIdx, Option<LaneIdx>)>> = HashMap::new();
+        for c in &net.connections {
+            if c.is_internal(net) {
+                internal_to.entry(c.from).or_default().push((c.to, c.via));
+            }
+        }
+        let mut preds: HashMap<LaneIdx, Vec<(LaneIdx, f64)>> = HashMap::new();
+        for c in &net.connections {
+            if c.is_internal(net) {
+                continue;
+            }
+            let mut cross = 0.0;
+            let mut at = c.via;
+            let mut hops = 0;
+            while let Some(v) = at {
+                cross += net.lanes[v.ix()].length;
+                at = internal_to
+                    .get(&v)
+                    .and_then(|outs| outs.iter().find(|(to, _)| *to == c.to))
+                    .and_then(|(_, via)| *via);
+                hops += 1;
+                if hops > 8 {
+                    break;
+                }
+            }
+            preds.entry(c.to).or_default().push((c.from, cross));
+        }
+        Self(preds)
+    }
+}
+
 /// The lanes row lane `lane`'s sensor covers (see the module doc).
-fn detect(net: &Network, lane: LaneIdx, cfg: &LayoutConfig) -> Vec<DetectionLane> {
+fn detect(
+    net: &Network,
+    lane: LaneIdx,
+    cfg: &LayoutConfig,
+    feeders: &Feeders,
+) -> Vec<DetectionLane> {
     let range = cfg.range_m;
     let mk = |l: LaneIdx, offset: f64| DetectionLane {
         lane: net.lanes[l.ix()].id.clone(),
@@ -428,38 +495,7 @@ fn detect(net: &Network, lane: LaneIdx, cfg: &LayoutConfig) -> Vec<DetectionLane
     if cfg.detection == Detection::Lane {
         return vec![mk(lane, 0.0)];
     }
-    // Predecessors of each lane: (from lane, length of the junction crossing between).
-    let mut preds: HashMap<LaneIdx, Vec<(LaneIdx, f64)>> = HashMap::new();
-    let internal_to: HashMap<LaneIdx, Vec<(LaneIdx, Option<LaneIdx>)>> = {
-        let mut m: HashMap<LaneIdx, Vec<(LaneIdx, Option<LaneIdx>)>> = HashMap::new();
-        for c in &net.connections {
-            if c.is_internal(net) {
-                m.entry(c.from).or_default().push((c.to, c.via));
-            }
-        }
-        m
-    };
-    for c in &net.connections {
-        if c.is_internal(net) {
-            continue;
-        }
-        // The crossing: the via lane, and any internal lane it chains into.
-        let mut cross = 0.0;
-        let mut at = c.via;
-        let mut guard = 0;
-        while let Some(v) = at {
-            cross += net.lanes[v.ix()].length;
-            at = internal_to
-                .get(&v)
-                .and_then(|outs| outs.iter().find(|(to, _)| *to == c.to))
-                .and_then(|(_, via)| *via);
-            guard += 1;
-            if guard > 8 {
-                break;
-            }
-        }
-        preds.entry(c.to).or_default().push((c.from, cross));
-    }
+    let preds = &feeders.0;
     let mut best: BTreeMap<LaneIdx, f64> = BTreeMap::new();
     let mut heap = BinaryHeap::new();
     heap.push(Near(0.0, lane.0));
