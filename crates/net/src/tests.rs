@@ -178,6 +178,14 @@ fn bad_input_names_file_line_and_element() {
     );
     let e = Scenario::load(&p).unwrap_err().to_string();
     assert!(e.contains("r.rou.xml:1") && e.contains("\"XX\""), "{e}");
+    // A truncated route file.
+    let (_d, p) = tmp_scenario(
+        &net,
+        "<routes>\n    <route id=\"r\" edges=\"WC CE\"/>\n",
+        None,
+    );
+    let e = Scenario::load(&p).unwrap_err().to_string();
+    assert!(e.contains("r.rou.xml") && e.contains("truncated"), "{e}");
     // Refused: a stop, a trip between districts.
     let (_d, p) = tmp_scenario(
         &net,

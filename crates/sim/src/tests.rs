@@ -288,3 +288,37 @@ fn u_turn_routes_are_refused_up_front() {
     };
     assert!(err.contains("trip 1") && err.contains("U-turn"), "{err}");
 }
+
+/// The native testbed is the checked-in `.net.xml`'s layout (NETWORKS §2): every row of
+/// the layout derived from that file is the native lane its link index names, on the
+/// same edge, of the same length (the export writes lengths to the centimetre), and the
+/// native link from it is driven by that signal index.
+#[test]
+fn native_testbed_matches_the_layout_of_the_checked_in_net() {
+    use crate::network::{Control, Network};
+    use vclight_core::layout::{Detection, JunctionLayout, LayoutConfig};
+    let (net, sets) = vclight_core::netinfo::testbed();
+    let cfg = LayoutConfig {
+        detection: Detection::Lane,
+        range_m: 500.0,
+    };
+    let layout = JunctionLayout::all(&net, &cfg, &sets).unwrap().remove(0);
+    let tb = Testbed::paper();
+    let native = Network::build(&tb);
+    for r in &layout.rows {
+        let k = r.links[0];
+        let lane = &native.lanes[native.node9_incoming[k] as usize];
+        assert_eq!(tb.edge(lane.edge).name, r.edge, "link {k}");
+        assert_eq!(format!("{}_{}", r.edge, lane.index), r.lane, "link {k}");
+        let file_len = net.lanes[r.lane_idx.ix()].length;
+        assert!(
+            (lane.length - file_len).abs() < 0.006,
+            "{}: {} vs {file_len}",
+            r.lane,
+            lane.length
+        );
+        for &l in &native.lane_links[native.node9_incoming[k] as usize] {
+            assert_eq!(native.links[l as usize].control, Control::Signal(k as u8));
+        }
+    }
+}

@@ -348,3 +348,30 @@ fn upstream_coverage_divides_occupancy_by_the_road_covered() {
     crate::state::encode_lane(&mut y, 0, &[v], &p);
     assert_eq!(x.data, y.data);
 }
+
+/// The spider net's signalised centre has five legs: five approaches, ordered by
+/// bearing from the one nearest 180° clockwise, every incoming lane a row.
+#[test]
+fn five_leg_junction() {
+    let s = Scenario::load(&scenarios().join("spider/spider.sumocfg")).unwrap();
+    let t = s.net.tl("A1").unwrap();
+    let l = JunctionLayout::derive(&s.net, t, &LayoutConfig::default(), None).unwrap();
+    let mut edges: Vec<&str> = l.rows.iter().map(|r| r.edge.as_str()).collect();
+    edges.dedup();
+    assert_eq!(edges.len(), 5, "{edges:?}");
+    let bearings: Vec<f64> = l.rows.iter().map(|r| r.bearing_deg).collect();
+    let start = bearings[0];
+    // Nearest 180° first; then clockwise, i.e. (b − start) mod 360 ascending.
+    assert!(bearings.iter().all(|b| {
+        let d = |x: f64| (x - 180.0).abs().min(360.0 - (x - 180.0).abs());
+        d(start) <= d(*b) + 1e-9
+    }));
+    let keys: Vec<f64> = bearings
+        .iter()
+        .map(|b| (b - start + 360.0) % 360.0)
+        .collect();
+    assert!(keys.windows(2).all(|w| w[0] <= w[1]), "{bearings:?}");
+    assert_eq!(l.links, 20);
+    assert_eq!(l.stages.len(), 3);
+    assert!(l.controllable);
+}
