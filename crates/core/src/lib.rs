@@ -15,7 +15,8 @@
 //! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
 //! - [`control`]: the fixed-time plan and running signal plans on a backend;
 //! - [`metrics`]: node-9 metrics over a measurement window;
-//! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`).
+//! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`);
+//! - [`netmetrics`]: the network metrics of NETWORKS §4 (delay, trip time, waiting).
 //!
 //! Plain Rust types only: tensors live in `vclight-rl`.
 
@@ -29,6 +30,7 @@ pub mod junction;
 pub mod layout;
 pub mod metrics;
 pub mod netinfo;
+pub mod netmetrics;
 pub mod partition;
 pub mod reward;
 pub mod rewards;

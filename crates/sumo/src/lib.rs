@@ -4,6 +4,7 @@
 //!   plus routes and a `.sumocfg` a user can open in `sumo-gui`;
 //! - [`locate`]: finding the SUMO binaries (`SUMO_HOME`, `PATH`, the pip package);
 //! - [`output`]: reading SUMO's tripinfo and edge-data outputs;
+//! - [`scenario`]: any SUMO scenario with vclight's routed demand, run by SUMO, and its network metrics;
 //! - [`traci`]: the TraCI client;
 //! - [`backend`]: [`SumoBackend`], SUMO behind the core `Backend` trait.
 
@@ -13,6 +14,7 @@ pub mod backend;
 pub mod export;
 pub mod locate;
 pub mod output;
+pub mod scenario;
 pub mod traci;
 
 use thiserror::Error;

@@ -220,3 +220,54 @@ fn checked_in_testbed_net_is_netconverts_build_of_the_export() {
         "the testbed's net changed: rebuild it with UPDATE_GOLDEN=1 and review the diff"
     );
 }
+
+/// A generated scenario (the T junction, its own program) run with vclight's routed
+/// demand gives the network metrics plain `sumo -c` gives on the original files, the
+/// mean delay computed the same way (NETWORKS §4). On the T junction every trip has one
+/// path, so both runs hold the same vehicles on the same routes.
+#[test]
+fn routed_scenario_matches_plain_sumo_on_its_own_files() {
+    let Some(tools) = tools() else { return };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/tjunction");
+    let s = vclight_net::Scenario::load(&root.join("tjunction.sumocfg")).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let (m, recs) =
+        vclight_sumo::scenario::run_programs(&tools, &s, &tmp.path().join("ours"), 0.0, 900.0, 0.0)
+            .unwrap();
+    assert!(m.scheduled > 250.0 && m.arrived > 200.0, "{m:?}");
+    assert!(m.mean_delay_s > 1.0 && m.mean_delay_s.is_finite(), "{m:?}");
+    // Plain SUMO on the scenario's own files (it routes the trips itself).
+    let plain = tmp.path().join("plain");
+    std::fs::create_dir_all(&plain).unwrap();
+    let st = std::process::Command::new(tools.tool("sumo"))
+        .arg("-c")
+        .arg(root.join("tjunction.sumocfg"))
+        .args([
+            "--end",
+            "900",
+            "--no-step-log",
+            "true",
+            "--tripinfo-output.write-unfinished",
+            "true",
+        ])
+        .arg("--tripinfo-output")
+        .arg(plain.join("tripinfo.xml"))
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let (theirs, _) = vclight_sumo::scenario::records(&s, &plain.join("tripinfo.xml")).unwrap();
+    let t = vclight_core::netmetrics::NetworkMetrics::of(&theirs, 0.0, 900.0, m.teleports as u64);
+    eprintln!("tjunction, 900 s, own program: vclight-routed {m:?}\nplain sumo {t:?}");
+    assert_eq!(recs.len(), theirs.len());
+    assert_eq!(m.arrived, t.arrived);
+    assert!(
+        (m.mean_delay_s - t.mean_delay_s).abs() <= 0.01 * t.mean_delay_s,
+        "{} vs {}",
+        m.mean_delay_s,
+        t.mean_delay_s
+    );
+}
