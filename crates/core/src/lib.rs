@@ -15,6 +15,7 @@
 //! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
 //! - [`control`]: the fixed-time plan and running signal plans on a backend;
 //! - [`metrics`]: node-9 metrics over a measurement window;
+//! - [`program`]: a traffic light's own program replayed exactly (offsets included);
 //! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`);
 //! - [`netmetrics`]: the network metrics of NETWORKS §4 (delay, trip time, waiting).
 //!
@@ -32,6 +33,7 @@ pub mod metrics;
 pub mod netinfo;
 pub mod netmetrics;
 pub mod partition;
+pub mod program;
 pub mod reward;
 pub mod rewards;
 pub mod state;

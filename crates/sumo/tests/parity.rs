@@ -271,3 +271,67 @@ fn routed_scenario_matches_plain_sumo_on_its_own_files() {
         t.mean_delay_s
     );
 }
+
+/// `program_at` replays a program as SUMO runs it: a program with offset 17 s given in
+/// an additional file, a run beginning at 100 s; SUMO's SaveTLSStates output equals the
+/// replayed state at every second.
+#[test]
+fn program_replay_matches_sumo_with_offset_and_begin() {
+    let Some(tools) = tools() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    let net = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/tjunction/tjunction.net.xml");
+    std::fs::write(
+        d.join("p.add.xml"),
+        r#"<additional>
+  <tlLogic id="C" type="static" programID="x" offset="17">
+    <phase duration="30" state="GGgrrGGG"/>
+    <phase duration="3" state="yyyrrGyy"/>
+    <phase duration="20" state="rrrGGGrr"/>
+    <phase duration="4" state="rrryyGrr"/>
+  </tlLogic>
+  <timedEvent type="SaveTLSStates" source="C" dest="tls.xml"/>
+</additional>"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("s.sumocfg"),
+        format!(
+            r#"<configuration><input><net-file value="{}"/><additional-files value="p.add.xml"/></input><time><begin value="100"/><end value="400"/></time></configuration>"#,
+            net.display()
+        ),
+    )
+    .unwrap();
+    let s = vclight_net::Scenario::load(&d.join("s.sumocfg")).unwrap();
+    let prog = &s.net.tls[0];
+    assert_eq!((prog.program_id.as_str(), prog.offset), ("x", 17.0));
+    let st = std::process::Command::new(tools.tool("sumo"))
+        .arg("-c")
+        .arg(d.join("s.sumocfg"))
+        .args(["--no-step-log", "true"])
+        .current_dir(d)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let text = std::fs::read_to_string(d.join("tls.xml")).unwrap();
+    let mut n = 0;
+    vclight_net::xml::walk(&d.join("tls.xml"), &text, |e| {
+        if e.name == "tlsState" && e.get("programID") == Some("x") {
+            let t = e.num("time")?;
+            assert_eq!(
+                vclight_core::program::program_at(prog, t).state,
+                e.req("state")?,
+                "t = {t}"
+            );
+            n += 1;
+        }
+        Ok(())
+    })
+    .unwrap();
+    assert!(n >= 290, "{n} states");
+}
