@@ -14,11 +14,10 @@
 
 use crate::export::{export_scenario, RunOptions, TLS_ID};
 use crate::locate::SumoTools;
+use crate::process::Running;
 use crate::traci::{cmd, var, Client, SubscriptionResult, Value};
 use std::collections::HashMap;
-use std::net::{Ipv4Addr, SocketAddr, TcpListener};
 use std::path::PathBuf;
-use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 use vclight_core::backend::{
     Arrival, Backend, BackendError, Crossing, Observation, Scenario, VehicleObs, HALTING_SPEED_MPS,
@@ -85,19 +84,6 @@ impl Default for SumoConfig {
             connect_timeout: Duration::from_secs(30),
             tripinfo: false,
         }
-    }
-}
-
-struct Running {
-    child: Child,
-    client: Client,
-    log: PathBuf,
-}
-
-impl Drop for Running {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
     }
 }
 
@@ -274,70 +260,54 @@ impl SumoBackend {
         };
         let ex = export_scenario(&self.tools, &scenario.testbed, &scenario.trips, &opts, &dir)
             .map_err(|e| failed(format!("export: {e}")))?;
-        let port = TcpListener::bind((Ipv4Addr::LOCALHOST, 0))
-            .and_then(|l| l.local_addr())
-            .map_err(|e| failed(format!("no free port: {e}")))?
-            .port();
-        let log = dir.join("sumo.log");
-        let log_file =
-            std::fs::File::create(&log).map_err(|e| failed(format!("{}: {e}", log.display())))?;
-        let prog = self
-            .tools
-            .tool(if self.cfg.gui { "sumo-gui" } else { "sumo" });
-        let mut c = Command::new(&prog);
-        c.arg("-c")
-            .arg(&ex.config)
-            .args(["--remote-port", &port.to_string()])
-            .args([
-                "--seed",
-                &crate::export::sumo_seed(scenario.seed).to_string(),
-            ])
-            .args([
+        let mut args: Vec<String> = [
+            "--seed".to_string(),
+            crate::export::sumo_seed(scenario.seed).to_string(),
+        ]
+        .into_iter()
+        .chain(
+            [
                 "--step-length",
                 "1",
                 "--time-to-teleport",
                 "300",
                 "--no-step-log",
                 "true",
-            ])
-            .current_dir(&dir)
-            .stdin(Stdio::null())
-            .stdout(log_file.try_clone().map_err(|e| failed(e.to_string()))?)
-            .stderr(log_file);
+            ]
+            .map(String::from),
+        )
+        .collect();
         if self.cfg.gui {
+            std::fs::create_dir_all(&dir).map_err(|e| failed(format!("{}: {e}", dir.display())))?;
             let settings = dir.join("gui.settings.xml");
             std::fs::write(
                 &settings,
                 gui_settings(&scenario.testbed, self.cfg.gui_delay_ms),
             )
             .map_err(|e| failed(format!("{}: {e}", settings.display())))?;
-            c.args(["--start", "--quit-on-end", "--window-size", "1280,960"])
-                .arg("--gui-settings-file")
-                .arg(&settings);
+            args.extend(
+                [
+                    "--start",
+                    "--quit-on-end",
+                    "--window-size",
+                    "1280,960",
+                    "--gui-settings-file",
+                ]
+                .map(String::from),
+            );
+            args.push(settings.display().to_string());
         }
-        let child = c
-            .spawn()
-            .map_err(|e| failed(format!("cannot start {}: {e}", prog.display())))?;
-        let addr = SocketAddr::from((Ipv4Addr::LOCALHOST, port));
-        let mut child = child;
-        let started = std::time::Instant::now();
-        let client = loop {
-            match Client::connect(addr, Duration::from_millis(200), self.cfg.io_timeout) {
-                Ok(c) => break c,
-                Err(e) => {
-                    let exited = child.try_wait().ok().flatten();
-                    if exited.is_some() || started.elapsed() > self.cfg.connect_timeout {
-                        let _ = child.kill();
-                        let status = child.wait().map(|s| s.to_string()).unwrap_or_default();
-                        let tail = std::fs::read_to_string(&log)
-                            .map(|s| crate::export::tail(&s))
-                            .unwrap_or_default();
-                        return Err(failed(format!("SUMO did not accept a TraCI connection ({status}): {e}; SUMO log: {tail}")));
-                    }
-                }
-            }
-        };
-        self.run = Some(Running { child, client, log });
+        let running = crate::process::launch(
+            &self.tools,
+            self.cfg.gui,
+            &ex.config,
+            &dir,
+            &args,
+            self.cfg.io_timeout,
+            self.cfg.connect_timeout,
+        )
+        .map_err(failed)?;
+        self.run = Some(running);
         self.run_dir = Some(dir);
         Ok(())
     }

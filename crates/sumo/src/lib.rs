@@ -5,15 +5,18 @@
 //! - [`locate`]: finding the SUMO binaries (`SUMO_HOME`, `PATH`, the pip package);
 //! - [`output`]: reading SUMO's tripinfo and edge-data outputs;
 //! - [`scenario`]: any SUMO scenario with vclight's routed demand, run by SUMO, and its network metrics;
+//! - [`driven`]: any scenario driven over TraCI, every traffic light set by vclight;
 //! - [`traci`]: the TraCI client;
 //! - [`backend`]: [`SumoBackend`], SUMO behind the core `Backend` trait.
 
 pub use backend::{SumoBackend, SumoConfig};
 
 pub mod backend;
+pub mod driven;
 pub mod export;
 pub mod locate;
 pub mod output;
+mod process;
 pub mod scenario;
 pub mod traci;
 

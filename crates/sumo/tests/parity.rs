@@ -335,3 +335,82 @@ fn program_replay_matches_sumo_with_offset_and_begin() {
     .unwrap();
     assert!(n >= 290, "{n} states");
 }
+
+/// Every traffic light driven over TraCI with its own program replayed by vclight
+/// (`program_at`, offsets included) gives exactly the run SUMO gives under its own
+/// programs: the T junction, and the 4×4 grid's 16 lights from 100 s on.
+#[test]
+fn driven_program_replay_equals_sumos_own_programs() {
+    let Some(tools) = tools() else { return };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    for (name, begin, end) in [("tjunction", 0.0, 600.0), ("grid4", 100.0, 700.0)] {
+        let s =
+            vclight_net::Scenario::load(&root.join(name).join(format!("{name}.sumocfg"))).unwrap();
+        let layouts = vclight_core::layout::JunctionLayout::all(
+            &s.net,
+            &vclight_core::layout::LayoutConfig::default(),
+            &Default::default(),
+        )
+        .unwrap();
+        let tmp = tempfile::tempdir().unwrap();
+        let (own, _) = vclight_sumo::scenario::run_programs(
+            &tools,
+            &s,
+            &tmp.path().join("own"),
+            begin,
+            end,
+            0.0,
+        )
+        .unwrap();
+        let mut run = vclight_sumo::driven::DrivenRun::start(
+            &tools,
+            &s,
+            &layouts,
+            &tmp.path().join("driven"),
+            begin,
+            end,
+            0.0,
+        )
+        .unwrap();
+        let mut seen = 0usize;
+        while run.time_s() < end {
+            for (k, l) in layouts.iter().enumerate() {
+                let p = vclight_core::program::program_at(&s.net.tls[l.tls.ix()], run.time_s());
+                run.set_state(k, p.state);
+            }
+            let st = run.step().unwrap();
+            assert_eq!(st.tls.len(), layouts.len());
+            seen += st
+                .tls
+                .iter()
+                .map(|t| t.rows.iter().map(Vec::len).sum::<usize>())
+                .sum::<usize>();
+        }
+        let (driven, queue, _) = run.finish().unwrap();
+        eprintln!("{name}: own programs {own:?}\ndriven replay {driven:?}, mean queue {queue:.2}");
+        assert!(seen > 100, "{name}: vehicles were seen on the rows");
+        assert_eq!(driven, own, "{name}");
+        // The states set are what SUMO shows: all red holds every vehicle back.
+        let mut red = vclight_sumo::driven::DrivenRun::start(
+            &tools,
+            &s,
+            &layouts,
+            &tmp.path().join("red"),
+            begin,
+            end,
+            0.0,
+        )
+        .unwrap();
+        while red.time_s() < end {
+            for (k, l) in layouts.iter().enumerate() {
+                red.set_state(k, &"r".repeat(l.links));
+            }
+            red.step().unwrap();
+        }
+        let (r, _, _) = red.finish().unwrap();
+        assert!(
+            r.arrived < own.arrived / 2.0 && r.mean_delay_s > 2.0 * own.mean_delay_s,
+            "{name}: {r:?}"
+        );
+    }
+}
