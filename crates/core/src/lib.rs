@@ -16,6 +16,8 @@
 //! - [`control`]: the fixed-time plan and running signal plans on a backend;
 //! - [`metrics`]: node-9 metrics over a measurement window;
 //! - [`program`]: a traffic light's own program replayed exactly (offsets included);
+//! - [`netbackend`]: the contract of a simulation over any network;
+//! - [`netcontrol`]: the classical controllers on any junction and the loop running them;
 //! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`);
 //! - [`netmetrics`]: the network metrics of NETWORKS §4 (delay, trip time, waiting).
 //!
@@ -30,6 +32,8 @@ pub mod guard;
 pub mod junction;
 pub mod layout;
 pub mod metrics;
+pub mod netbackend;
+pub mod netcontrol;
 pub mod netinfo;
 pub mod netmetrics;
 pub mod partition;

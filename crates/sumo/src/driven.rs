@@ -17,6 +17,7 @@ use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 use vclight_core::layout::JunctionLayout;
+use vclight_core::netbackend::{NetStep, NetworkBackend, TlsView};
 use vclight_core::netmetrics::{NetworkMetrics, TripRecord};
 use vclight_core::rewards::{ScoredVehicle, HALTING_MPS};
 use vclight_core::state::Detection;
@@ -35,34 +36,6 @@ struct Seen {
     waiting: f64,
 }
 
-/// What one traffic light sees after a step.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct TlsView {
-    /// Per row, the detections on its detection lanes, nearest first.
-    pub rows: Vec<Vec<Detection>>,
-    /// Per row, halting vehicles on the row's own lane.
-    pub row_halting: Vec<u32>,
-    /// Vehicles on its scoring lanes.
-    pub scored: Vec<ScoredVehicle>,
-    /// Vehicles on its outgoing lanes.
-    pub outgoing: usize,
-}
-
-/// What a step reports.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct DrivenStep {
-    /// Simulation time after the step (s).
-    pub time_s: f64,
-    /// Per layout, in the order given to [`DrivenRun::start`].
-    pub tls: Vec<TlsView>,
-    /// Vehicles inserted during the step.
-    pub departed: usize,
-    /// Vehicles arrived during the step.
-    pub arrived: usize,
-    /// Teleports started during the step.
-    pub teleports: usize,
-}
-
 /// A SUMO run of a scenario, driven step by step.
 pub struct DrivenRun<'a> {
     scenario: &'a Scenario,
@@ -75,6 +48,8 @@ pub struct DrivenRun<'a> {
     pending: Vec<(u8, Vec<u8>)>,
     lanes: HashMap<String, (f64, f64)>,
     outgoing: Vec<Vec<String>>,
+    /// Per layout, per link: the lane it leaves and the lane it enters.
+    links: Vec<Vec<(String, String)>>,
     waiting: HashMap<String, (String, f64)>,
     results: Vec<SubscriptionResult>,
     teleports: u64,
@@ -118,7 +93,22 @@ impl<'a> DrivenRun<'a> {
         let net = &scenario.net;
         let mut wanted: BTreeSet<String> = BTreeSet::new();
         let mut outgoing = Vec::new();
+        let mut links = Vec::new();
         for l in layouts {
+            links.push(
+                net.tl_links(l.tls)
+                    .iter()
+                    .map(|cs| {
+                        cs.first().map_or((String::new(), String::new()), |c| {
+                            let c = &net.connections[c.ix()];
+                            (
+                                net.lanes[c.from.ix()].id.clone(),
+                                net.lanes[c.to.ix()].id.clone(),
+                            )
+                        })
+                    })
+                    .collect::<Vec<_>>(),
+            );
             for d in l.detection.iter().flatten() {
                 wanted.insert(d.lane.clone());
             }
@@ -152,6 +142,7 @@ impl<'a> DrivenRun<'a> {
             pending: Vec::new(),
             lanes,
             outgoing,
+            links,
             waiting: HashMap::new(),
             results: Vec::new(),
             teleports: 0,
@@ -227,7 +218,7 @@ impl<'a> DrivenRun<'a> {
     }
 
     /// Advances one second.
-    pub fn step(&mut self) -> Result<DrivenStep, SumoError> {
+    pub fn step(&mut self) -> Result<NetStep, SumoError> {
         if self.time >= self.end {
             return Err(failed(format!("the run ended at {} s", self.end)));
         }
@@ -236,7 +227,7 @@ impl<'a> DrivenRun<'a> {
         let r = self.client()?.step_with(&extra, &mut results);
         r.map_err(|e| self.traci_failed(e))?;
         self.time += 1.0;
-        let mut out = DrivenStep {
+        let mut out = NetStep {
             time_s: self.time,
             ..Default::default()
         };
@@ -345,6 +336,12 @@ impl<'a> DrivenRun<'a> {
                     });
                 }
             }
+            for (from, to) in &self.links[k] {
+                let lane = |id: &str| on.get(id).unwrap_or(&empty);
+                view.link_in_halting
+                    .push(lane(from).iter().filter(|v| v.speed < HALTING_MPS).count() as u32);
+                view.link_out_vehicles.push(lane(to).len() as u32);
+            }
             view.outgoing = self.outgoing[k]
                 .iter()
                 .map(|o| on.get(o.as_str()).map_or(0, Vec::len))
@@ -375,5 +372,18 @@ impl<'a> DrivenRun<'a> {
             0.0
         };
         Ok((m, q, recs))
+    }
+}
+
+impl NetworkBackend for DrivenRun<'_> {
+    type Error = SumoError;
+    fn time_s(&self) -> f64 {
+        DrivenRun::time_s(self)
+    }
+    fn set_state(&mut self, k: usize, state: &str) {
+        DrivenRun::set_state(self, k, state)
+    }
+    fn step(&mut self) -> Result<NetStep, SumoError> {
+        DrivenRun::step(self)
     }
 }

@@ -414,3 +414,118 @@ fn driven_program_replay_equals_sumos_own_programs() {
         );
     }
 }
+
+/// A backend wrapper that records every state set, per traffic light, by time.
+struct Recording<'a> {
+    inner: vclight_sumo::driven::DrivenRun<'a>,
+    states: Vec<Vec<(f64, String)>>,
+}
+
+impl vclight_core::netbackend::NetworkBackend for Recording<'_> {
+    type Error = vclight_sumo::SumoError;
+    fn time_s(&self) -> f64 {
+        self.inner.time_s()
+    }
+    fn set_state(&mut self, k: usize, state: &str) {
+        self.states[k].push((self.inner.time_s(), state.to_string()));
+        self.inner.set_state(k, state)
+    }
+    fn step(&mut self) -> Result<vclight_core::netbackend::NetStep, Self::Error> {
+        self.inner.step()
+    }
+}
+
+/// Webster, actuated and max-pressure at every light of the T junction and the 4×4
+/// grid, through the one guard: every light's shown states never go green → red without
+/// a 3 s yellow, never yellow → green, and no green is cut before 5 s; every run moves
+/// traffic (delay far below all-red's).
+#[test]
+fn classical_controllers_on_any_junction_are_safe_in_sumo() {
+    let Some(tools) = tools() else { return };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let guard =
+        vclight_core::guard::PhaseGuard::new(vclight_core::guard::GuardConfig::default()).unwrap();
+    for name in ["tjunction", "grid4"] {
+        let s =
+            vclight_net::Scenario::load(&root.join(name).join(format!("{name}.sumocfg"))).unwrap();
+        let layouts = vclight_core::layout::JunctionLayout::all(
+            &s.net,
+            &vclight_core::layout::LayoutConfig::default(),
+            &Default::default(),
+        )
+        .unwrap();
+        let end = 900.0;
+        let tmp = tempfile::tempdir().unwrap();
+        for ctl in ["fixed", "webster", "actuated", "max-pressure"] {
+            let controls = layouts
+                .iter()
+                .map(|l| {
+                    vclight_core::netcontrol::controller(ctl, &s, l, &guard, 0.0, end).unwrap()
+                })
+                .collect();
+            let inner = vclight_sumo::driven::DrivenRun::start(
+                &tools,
+                &s,
+                &layouts,
+                &tmp.path().join(ctl),
+                0.0,
+                end,
+                0.0,
+            )
+            .unwrap();
+            let mut rec = Recording {
+                inner,
+                states: vec![Vec::new(); layouts.len()],
+            };
+            vclight_core::netcontrol::run(&mut rec, &s, &layouts, controls, &guard, end, |_| {})
+                .unwrap();
+            for (k, seq) in rec.states.iter().enumerate() {
+                let n = layouts[k].links;
+                let mut since = vec![0.0f64; n];
+                let mut prev: Vec<char> = vec!['r'; n];
+                for (t, st) in seq {
+                    for (i, c) in st.chars().enumerate() {
+                        let p = prev[i];
+                        let g = |x: char| matches!(x, 'G' | 'g');
+                        if g(p) && c == 'r' {
+                            panic!(
+                                "{name} {ctl} {}: link {i} green -> red at {t}",
+                                layouts[k].id
+                            );
+                        }
+                        if p == 'y' && g(c) {
+                            panic!(
+                                "{name} {ctl} {}: link {i} yellow -> green at {t}",
+                                layouts[k].id
+                            );
+                        }
+                        if p == 'y' && c != 'y' && ctl != "fixed" {
+                            assert!(
+                                (t - since[i] - 3.0).abs() < 1e-9,
+                                "{name} {ctl}: yellow {} s",
+                                t - since[i]
+                            );
+                        }
+                        if g(p) && c == 'y' && ctl != "fixed" && since[i] > 0.0 {
+                            assert!(
+                                t - since[i] >= 5.0 - 1e-9,
+                                "{name} {ctl}: green cut at {}",
+                                t - since[i]
+                            );
+                        }
+                        if g(p) != g(c) || (p == 'y') != (c == 'y') {
+                            since[i] = *t;
+                        }
+                    }
+                    prev = st.chars().collect();
+                }
+            }
+            let (m, q, _) = rec.inner.finish().unwrap();
+            eprintln!("{name} {ctl}: delay {:.1} s, trip {:.1} s, waiting {:.1} s, queue {q:.2}, arrived {}", m.mean_delay_s, m.mean_trip_time_s, m.mean_waiting_time_s, m.arrived);
+            assert!(
+                m.arrived > 0.6 * m.scheduled && m.mean_delay_s < 150.0,
+                "{name} {ctl}: {m:?}"
+            );
+        }
+    }
+}

@@ -1,0 +1,474 @@
+//! The classical controllers on any junction (NETWORKS.md §5), each deciding through the
+//! one guard ([`crate::guard::PhaseGuard::plan_links`]), and the loop that runs a
+//! controller at every traffic light of a network ([`run`]).
+//!
+//! - `fixed`: the program replayed exactly ([`crate::program::program_at`], offsets,
+//!   yellows and all-reds included); no guard decision.
+//! - `webster`: SPEC §8's formula over the stages, from the routed demand's flow per
+//!   link (every vehicle whose route takes a link's movement, shared by the links of
+//!   that movement); lost time per stage = yellow + all-red; the cycle capped at
+//!   `max_cycle_s` (default 120 s, also used when Y ≥ 0.9).
+//! - `actuated`: green = start-up lost time + headway × the largest halting count on
+//!   the stage's rows, bounded.
+//! - `max-pressure`: every `interval_s`, the action maximising Σ over its green links of
+//!   (halting on the incoming lane − vehicles on the outgoing lane).
+//!
+//! Stages drive `fixed`, `webster` and `actuated`; the actions drive `max-pressure`.
+
+use crate::guard::{ActionSet, GuardError, LinkPlan, LinkRunning, PhaseGuard};
+use crate::layout::JunctionLayout;
+use crate::netbackend::{NetStep, NetworkBackend, TlsView};
+use crate::program::program_at;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+use vclight_net::{EdgeIdx, Network, Scenario};
+
+/// What a controller sees when it decides.
+#[derive(Debug, Clone, Copy)]
+pub struct LinkView<'a> {
+    /// Simulation time (s).
+    pub time_s: f64,
+    /// The junction.
+    pub layout: &'a JunctionLayout,
+    /// The latest observation.
+    pub view: &'a TlsView,
+    /// The running action, if any.
+    pub running: Option<&'a LinkRunning>,
+}
+
+/// A controller on any junction: an action index of its set and a green.
+pub trait LinkController: Send {
+    /// Its name.
+    fn name(&self) -> &str;
+    /// The choice set it decides over (stages or actions).
+    fn actions(&self) -> &ActionSet;
+    /// The next action and its green (s).
+    fn decide(&mut self, v: &LinkView<'_>) -> (usize, f64);
+}
+
+/// Webster's settings on any junction.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NetWebsterConfig {
+    /// Saturation flow per lane (veh/h).
+    pub saturation_veh_h: f64,
+    /// Longest cycle (s), also used when Y ≥ 0.9.
+    pub max_cycle_s: f64,
+    /// Shortest cycle (s).
+    pub min_cycle_s: f64,
+}
+
+impl Default for NetWebsterConfig {
+    fn default() -> Self {
+        Self {
+            saturation_veh_h: 1800.0,
+            max_cycle_s: 120.0,
+            min_cycle_s: 30.0,
+        }
+    }
+}
+
+/// Flow per link (veh/h) of junction `layout` from the routed vehicles departing in
+/// `[from, to)`.
+pub fn link_flows(s: &Scenario, layout: &JunctionLayout, from: f64, to: f64) -> Vec<f64> {
+    let net: &Network = &s.net;
+    let links = net.tl_links(layout.tls);
+    // Movement (from edge, to edge) → its links.
+    let mut by_move: std::collections::HashMap<(EdgeIdx, EdgeIdx), Vec<usize>> = Default::default();
+    for (k, cs) in links.iter().enumerate() {
+        for c in cs {
+            let c = &net.connections[c.ix()];
+            let m = (net.lanes[c.from.ix()].edge, net.lanes[c.to.ix()].edge);
+            let v = by_move.entry(m).or_default();
+            if !v.contains(&k) {
+                v.push(k);
+            }
+        }
+    }
+    let mut f = vec![0.0; links.len()];
+    for v in s
+        .vehicles
+        .iter()
+        .filter(|v| v.depart >= from && v.depart < to)
+    {
+        for w in v.route.windows(2) {
+            if let Some(ks) = by_move.get(&(w[0], w[1])) {
+                for &k in ks {
+                    f[k] += 1.0 / ks.len() as f64;
+                }
+            }
+        }
+    }
+    let scale = 3600.0 / (to - from).max(1.0);
+    f.iter().map(|x| x * scale).collect()
+}
+
+/// Webster's cycle and greens over `stages` for link flows `flows` (SPEC §8 with
+/// NETWORKS §5's lost time): y of a stage = largest flow / saturation of its green
+/// links; L = stages × (yellow + all-red); C0 = (1.5L + 5) / (1 − Y).
+pub fn webster_greens(
+    stages: &ActionSet,
+    flows: &[f64],
+    guard: &PhaseGuard,
+    cfg: &NetWebsterConfig,
+) -> (f64, Vec<f64>) {
+    let n = stages.len();
+    let y: Vec<f64> = (0..n)
+        .map(|k| {
+            stages
+                .state(k)
+                .iter()
+                .zip(flows)
+                .filter(|(c, _)| matches!(c, 'G' | 'g'))
+                .map(|(_, f)| f / cfg.saturation_veh_h)
+                .fold(0.0, f64::max)
+        })
+        .collect();
+    let total: f64 = y.iter().sum();
+    let g = guard.config();
+    let lost = n as f64 * (g.yellow_s + g.all_red_s);
+    let cycle = if total >= 0.9 {
+        cfg.max_cycle_s
+    } else {
+        ((1.5 * lost + 5.0) / (1.0 - total)).clamp(cfg.min_cycle_s, cfg.max_cycle_s)
+    };
+    let greens = if total > 0.0 {
+        y.iter()
+            .map(|yk| ((cycle - lost) * yk / total).max(g.min_green_s))
+            .collect()
+    } else {
+        vec![((cycle - lost) / n as f64).max(g.min_green_s); n]
+    };
+    (cycle, greens)
+}
+
+/// Stages in cycle order with given greens (Webster, or any fixed split).
+#[derive(Debug, Clone)]
+pub struct StageCycle {
+    name: String,
+    stages: ActionSet,
+    greens: Vec<f64>,
+    next: usize,
+}
+
+impl StageCycle {
+    /// The stages of `layout` with `greens`.
+    pub fn new(name: &str, layout: &JunctionLayout, greens: Vec<f64>) -> Result<Self, GuardError> {
+        Ok(Self {
+            name: name.into(),
+            stages: ActionSet::new(&layout.stages)?,
+            greens,
+            next: 0,
+        })
+    }
+}
+
+impl LinkController for StageCycle {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn actions(&self) -> &ActionSet {
+        &self.stages
+    }
+    fn decide(&mut self, _v: &LinkView<'_>) -> (usize, f64) {
+        let k = self.next;
+        self.next = (k + 1) % self.stages.len();
+        (k, self.greens[k])
+    }
+}
+
+/// Queue-proportional greens over the stages.
+#[derive(Debug, Clone)]
+pub struct NetActuated {
+    stages: ActionSet,
+    /// Start-up lost time (s).
+    pub startup_s: f64,
+    /// Headway per queued vehicle (s).
+    pub headway_s: f64,
+    /// Bounds of the green (s).
+    pub min_green_s: f64,
+    /// Upper bound (s).
+    pub max_green_s: f64,
+    next: usize,
+}
+
+impl NetActuated {
+    /// SPEC §8's defaults over `layout`'s stages.
+    pub fn new(layout: &JunctionLayout) -> Result<Self, GuardError> {
+        Ok(Self {
+            stages: ActionSet::new(&layout.stages)?,
+            startup_s: 2.0,
+            headway_s: 2.0,
+            min_green_s: 10.0,
+            max_green_s: 60.0,
+            next: 0,
+        })
+    }
+}
+
+impl LinkController for NetActuated {
+    fn name(&self) -> &str {
+        "actuated"
+    }
+    fn actions(&self) -> &ActionSet {
+        &self.stages
+    }
+    fn decide(&mut self, v: &LinkView<'_>) -> (usize, f64) {
+        let k = self.next;
+        self.next = (k + 1) % self.stages.len();
+        let state = self.stages.state(k);
+        let queue = v
+            .layout
+            .rows
+            .iter()
+            .zip(&v.view.row_halting)
+            .filter(|(r, _)| r.links.iter().any(|&l| matches!(state[l], 'G' | 'g')))
+            .map(|(_, &h)| h)
+            .max()
+            .unwrap_or(0);
+        let g = (self.startup_s + self.headway_s * queue as f64)
+            .clamp(self.min_green_s, self.max_green_s);
+        (k, g)
+    }
+}
+
+/// Max-pressure over the actions.
+#[derive(Debug, Clone)]
+pub struct NetMaxPressure {
+    actions: ActionSet,
+    /// Decision interval (s).
+    pub interval_s: f64,
+}
+
+impl NetMaxPressure {
+    /// Over `layout`'s actions, every 15 s.
+    pub fn new(layout: &JunctionLayout) -> Result<Self, GuardError> {
+        Ok(Self {
+            actions: ActionSet::new(&layout.actions)?,
+            interval_s: 15.0,
+        })
+    }
+
+    /// Σ over the green links of action `a` of (halting in − vehicles out).
+    pub fn pressure(&self, a: usize, view: &TlsView) -> f64 {
+        self.actions
+            .state(a)
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| matches!(c, 'G' | 'g'))
+            .map(|(k, _)| {
+                view.link_in_halting.get(k).copied().unwrap_or(0) as f64
+                    - view.link_out_vehicles.get(k).copied().unwrap_or(0) as f64
+            })
+            .sum()
+    }
+}
+
+impl LinkController for NetMaxPressure {
+    fn name(&self) -> &str {
+        "max-pressure"
+    }
+    fn actions(&self) -> &ActionSet {
+        &self.actions
+    }
+    fn decide(&mut self, v: &LinkView<'_>) -> (usize, f64) {
+        let mut best = v.running.map_or(0, |r| r.action);
+        let mut best_p = self.pressure(best, v.view);
+        for a in 0..self.actions.len() {
+            let p = self.pressure(a, v.view);
+            if p > best_p + 1e-9 {
+                best = a;
+                best_p = p;
+            }
+        }
+        (best, self.interval_s)
+    }
+}
+
+/// How one traffic light is run.
+pub enum Control {
+    /// Its own program, replayed.
+    Program,
+    /// A controller through the guard.
+    Guarded(Box<dyn LinkController>),
+}
+
+/// A failed run.
+#[derive(Debug, Error)]
+pub enum RunError<E: std::error::Error + 'static> {
+    /// The backend failed.
+    #[error(transparent)]
+    Backend(E),
+    /// The guard refused a plan (a broken controller).
+    #[error("traffic light {tls}: {source}")]
+    Guard {
+        /// Which.
+        tls: String,
+        /// Why.
+        source: GuardError,
+    },
+}
+
+struct Light {
+    control: Control,
+    plan: Option<(LinkPlan, f64)>,
+    running: Option<LinkRunning>,
+    green_start: f64,
+    shown: String,
+}
+
+/// Runs every traffic light of `layouts` with its `controls` until `end` (s); calls
+/// `observe` after every step.
+pub fn run<B: NetworkBackend>(
+    backend: &mut B,
+    s: &Scenario,
+    layouts: &[JunctionLayout],
+    controls: Vec<Control>,
+    guard: &PhaseGuard,
+    end: f64,
+    mut observe: impl FnMut(&NetStep),
+) -> Result<(), RunError<B::Error>> {
+    let mut lights: Vec<Light> = controls
+        .into_iter()
+        .map(|control| Light {
+            control,
+            plan: None,
+            running: None,
+            green_start: 0.0,
+            shown: String::new(),
+        })
+        .collect();
+    let mut last = NetStep {
+        tls: vec![TlsView::default(); layouts.len()],
+        ..Default::default()
+    };
+    while backend.time_s() < end {
+        let t = backend.time_s();
+        for (k, (light, layout)) in lights.iter_mut().zip(layouts).enumerate() {
+            let state: String = match &mut light.control {
+                Control::Program => program_at(&s.net.tls[layout.tls.ix()], t).state.to_string(),
+                Control::Guarded(c) => {
+                    let due = light
+                        .plan
+                        .as_ref()
+                        .is_none_or(|(p, start)| t >= start + p.duration_s() - 1e-9);
+                    if due {
+                        if let Some(r) = light.running.as_mut() {
+                            r.green_elapsed_s = (t - light.green_start).max(0.0);
+                        }
+                        let v = LinkView {
+                            time_s: t,
+                            layout,
+                            view: &last.tls[k],
+                            running: light.running.as_ref(),
+                        };
+                        let (a, g) = c.decide(&v);
+                        let plan = guard
+                            .plan_links(c.actions(), light.running.as_ref(), a, g)
+                            .map_err(|source| RunError::Guard {
+                                tls: layout.id.clone(),
+                                source,
+                            })?;
+                        if plan.switched || light.running.is_none() {
+                            light.green_start = t + plan.duration_s() - plan.green_s();
+                        }
+                        let red = light
+                            .running
+                            .as_ref()
+                            .map(|r| r.red_s.clone())
+                            .unwrap_or_default();
+                        light.running = Some(LinkRunning {
+                            action: plan.action,
+                            green_elapsed_s: 0.0,
+                            red_s: red,
+                        });
+                        light.plan = Some((plan, t));
+                    }
+                    let (plan, start) = light.plan.as_ref().expect("planned");
+                    let mut at = t - start;
+                    let mut st = &plan.intervals.last().expect("a plan has a green").state;
+                    for iv in &plan.intervals {
+                        if at < iv.duration_s - 1e-9 {
+                            st = &iv.state;
+                            break;
+                        }
+                        at -= iv.duration_s;
+                    }
+                    st.clone()
+                }
+            };
+            if let Some(r) = light.running.as_mut() {
+                let chars: Vec<char> = state.chars().collect();
+                r.advance_red(&chars, 1.0);
+            }
+            if state != light.shown {
+                backend.set_state(k, &state);
+                light.shown = state;
+            }
+        }
+        last = backend.step().map_err(RunError::Backend)?;
+        observe(&last);
+    }
+    Ok(())
+}
+
+/// The controller called `name` at `layout` (`webster` timed from the scenario's
+/// demand in `[from, to)`), or `None` for `fixed` (the program replayed).
+pub fn controller(
+    name: &str,
+    s: &Scenario,
+    layout: &JunctionLayout,
+    guard: &PhaseGuard,
+    from: f64,
+    to: f64,
+) -> Result<Control, String> {
+    let g = |e: GuardError| format!("traffic light {}: {e}", layout.id);
+    Ok(match name {
+        "fixed" => Control::Program,
+        _ if !layout.controllable => Control::Program,
+        "webster" => {
+            let stages = ActionSet::new(&layout.stages).map_err(g)?;
+            let flows = link_flows(s, layout, from, to);
+            let (_, greens) = webster_greens(&stages, &flows, guard, &NetWebsterConfig::default());
+            Control::Guarded(Box::new(
+                StageCycle::new("webster", layout, greens).map_err(g)?,
+            ))
+        }
+        "actuated" => Control::Guarded(Box::new(NetActuated::new(layout).map_err(g)?)),
+        "max-pressure" => Control::Guarded(Box::new(NetMaxPressure::new(layout).map_err(g)?)),
+        other => {
+            return Err(format!(
+                "controller {other:?} on a scenario: fixed, webster, actuated or max-pressure"
+            ))
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::guard::GuardConfig;
+
+    /// The T junction's two stages (8 links), flows by hand: stage 0 serves links
+    /// 0,1,2,5,6,7 (max 540 veh/h → y = 0.3), stage 1 links 3,4,5 (max 360 → 0.2).
+    /// Y = 0.5; L = 2 × (3 + 0) = 6 s; C0 = (1.5·6 + 5)/(1 − 0.5) = 28 → min 30 s;
+    /// greens (30 − 6)·0.3/0.5 = 14.4 and 9.6 s.
+    #[test]
+    fn webster_by_hand() {
+        let stages = ActionSet::new(&["GGgrrGGG", "rrrGGGrr"]).unwrap();
+        let flows = [540.0, 100.0, 50.0, 360.0, 200.0, 300.0, 400.0, 10.0];
+        let guard = PhaseGuard::new(GuardConfig::default()).unwrap();
+        let (c, g) = webster_greens(&stages, &flows, &guard, &NetWebsterConfig::default());
+        assert_eq!(c, 30.0);
+        assert!(
+            (g[0] - 14.4).abs() < 1e-9 && (g[1] - 9.6).abs() < 1e-9,
+            "{g:?}"
+        );
+        // Oversaturated (Y ≥ 0.9): the 120 s cap.
+        let heavy = flows.map(|f| f * 3.0);
+        assert_eq!(
+            webster_greens(&stages, &heavy, &guard, &NetWebsterConfig::default()).0,
+            120.0
+        );
+    }
+}
