@@ -699,3 +699,80 @@ fn serve_names_the_bad_setting_and_the_busy_address() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains(&addr), "{err}");
 }
+
+fn scenario_file(name: &str) -> String {
+    format!(
+        "{}/../../scenarios/{name}/{name}.sumocfg",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+/// `simulate --scenario` on the T junction in SUMO: NETWORKS §8's fields, the guard
+/// stated, one junction; the native backend, an unknown `--tls` and `--begin` ≥ `--end`
+/// are clear errors (exit 2).
+#[test]
+fn simulate_a_scenario_in_sumo() {
+    let t = scenario_file("tjunction");
+    let out = vclight(&[
+        "simulate",
+        "--scenario",
+        &t,
+        "--backend",
+        "sumo",
+        "--controller",
+        "webster",
+        "--end",
+        "600",
+        "--warmup",
+        "100",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for k in [
+        "mean_delay_s",
+        "mean_trip_time_s",
+        "mean_waiting_time_s",
+        "mean_time_loss_s",
+        "mean_delay_arrived_s",
+        "arrived",
+        "teleports",
+        "mean_queue",
+        "departed",
+        "vehicle_steps",
+        "wall_s",
+    ] {
+        assert!(v[k].is_number(), "{k}: {v}");
+    }
+    assert!(v["arrived"].as_f64().unwrap() > 100.0, "{v}");
+    assert_eq!(v["guard"]["max_red_s"], 120.0);
+    assert!(
+        v["junctions"]["C"]["throughput"].as_f64().unwrap() > 100.0,
+        "{v}"
+    );
+    for (args, want) in [
+        (
+            vec!["--backend", "native"],
+            "native backend runs only the testbed",
+        ),
+        (
+            vec!["--backend", "sumo", "--tls", "Q"],
+            "--tls Q: no such traffic light",
+        ),
+        (
+            vec!["--backend", "sumo", "--begin", "700", "--end", "600"],
+            "before --end",
+        ),
+    ] {
+        let mut a = vec!["simulate", "--scenario", &t];
+        a.extend(args);
+        let out = vclight(&a);
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(want), "{err}");
+    }
+}

@@ -22,6 +22,9 @@ pub struct TlsView {
     pub scored: Vec<ScoredVehicle>,
     /// Vehicles on its outgoing lanes.
     pub outgoing: usize,
+    /// Waiting times (on the approach) of the vehicles that left its scoring lanes into
+    /// the junction during the step.
+    pub crossed_waiting: Vec<f64>,
 }
 
 /// What a step reports.

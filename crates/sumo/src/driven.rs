@@ -29,6 +29,7 @@ const PETROL_MG_PER_ML: f64 = 742.0;
 /// One vehicle on a subscribed lane.
 #[derive(Debug, Clone, PartialEq)]
 struct Seen {
+    id: String,
     pos: f64,
     speed: f64,
     length: f64,
@@ -51,6 +52,8 @@ pub struct DrivenRun<'a> {
     /// Per layout, per link: the lane it leaves and the lane it enters.
     links: Vec<Vec<(String, String)>>,
     waiting: HashMap<String, (String, f64)>,
+    /// Per layout, the vehicles on its scoring lanes last step and their waiting.
+    on_scoring: Vec<HashMap<String, f64>>,
     results: Vec<SubscriptionResult>,
     teleports: u64,
     queue_sum: f64,
@@ -144,6 +147,7 @@ impl<'a> DrivenRun<'a> {
             outgoing,
             links,
             waiting: HashMap::new(),
+            on_scoring: vec![HashMap::new(); layouts.len()],
             results: Vec::new(),
             teleports: 0,
             queue_sum: 0.0,
@@ -284,6 +288,7 @@ impl<'a> DrivenRun<'a> {
                         }
                         seen_now.push(vid.clone());
                         on.entry(lane_key.as_str()).or_default().push(Seen {
+                            id: vid.clone(),
                             pos,
                             speed,
                             length,
@@ -294,13 +299,24 @@ impl<'a> DrivenRun<'a> {
                 }
             }
         }
-        self.results = results;
         self.teleports += out.teleports as u64;
         // Forget vehicles out of sight (their count restarts on a new edge anyway).
         let now: BTreeSet<&String> = seen_now.iter().collect();
         self.waiting.retain(|k, _| now.contains(k));
         let empty: Vec<Seen> = Vec::new();
         let mut halting_sum = 0.0;
+        let teleported: BTreeSet<String> = results
+            .iter()
+            .filter_map(|r| match r {
+                SubscriptionResult::Variable { values, .. } => Some(values),
+                _ => None,
+            })
+            .flatten()
+            .filter(|(v, _)| *v == var::TELEPORT_STARTING_IDS)
+            .filter_map(|(_, val)| val.as_str_list().ok())
+            .flatten()
+            .cloned()
+            .collect();
         for (k, l) in self.layouts.iter().enumerate() {
             let mut view = TlsView::default();
             for (r, row) in l.rows.iter().enumerate() {
@@ -325,9 +341,11 @@ impl<'a> DrivenRun<'a> {
                 view.rows.push(dets);
                 view.row_halting.push(halting);
             }
+            let mut now_on: HashMap<String, f64> = HashMap::new();
             for s in &l.scoring_lanes {
                 let (_, limit) = self.lanes[s];
                 for v in on.get(s.as_str()).unwrap_or(&empty) {
+                    now_on.insert(v.id.clone(), v.waiting);
                     view.scored.push(ScoredVehicle {
                         speed_mps: v.speed,
                         waiting_s: v.waiting,
@@ -342,6 +360,15 @@ impl<'a> DrivenRun<'a> {
                     .push(lane(from).iter().filter(|v| v.speed < HALTING_MPS).count() as u32);
                 view.link_out_vehicles.push(lane(to).len() as u32);
             }
+            // Seen on a scoring lane before and on none now (not teleporting): crossed.
+            let mut crossed: Vec<(&String, f64)> = self.on_scoring[k]
+                .iter()
+                .filter(|(id, _)| !now_on.contains_key(*id) && !teleported.contains(*id))
+                .map(|(id, w)| (id, *w))
+                .collect();
+            crossed.sort_by(|a, b| a.0.cmp(b.0));
+            view.crossed_waiting = crossed.into_iter().map(|(_, w)| w).collect();
+            self.on_scoring[k] = now_on;
             view.outgoing = self.outgoing[k]
                 .iter()
                 .map(|o| on.get(o.as_str()).map_or(0, Vec::len))
@@ -349,6 +376,7 @@ impl<'a> DrivenRun<'a> {
             halting_sum += view.row_halting.iter().sum::<u32>() as f64;
             out.tls.push(view);
         }
+        self.results = results;
         if self.time > self.warmup_end && !self.layouts.is_empty() {
             self.queue_sum += halting_sum / self.layouts.len() as f64;
             self.queue_steps += 1;

@@ -6,6 +6,7 @@
 //! - [`output`]: reading SUMO's tripinfo and edge-data outputs;
 //! - [`scenario`]: any SUMO scenario with vclight's routed demand, run by SUMO, and its network metrics;
 //! - [`driven`]: any scenario driven over TraCI, every traffic light set by vclight;
+//! - [`simulate`]: one run of any scenario under a classical controller, with its metrics;
 //! - [`traci`]: the TraCI client;
 //! - [`backend`]: [`SumoBackend`], SUMO behind the core `Backend` trait.
 
@@ -18,6 +19,7 @@ pub mod locate;
 pub mod output;
 mod process;
 pub mod scenario;
+pub mod simulate;
 pub mod traci;
 
 use thiserror::Error;

@@ -5,6 +5,7 @@ pub mod demand;
 pub mod evaluate;
 pub mod experiment;
 pub mod export;
+pub mod netsim;
 pub mod partition;
 pub mod scenario;
 pub mod serve;

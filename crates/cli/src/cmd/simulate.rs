@@ -30,6 +30,8 @@ pub struct Args {
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    pub scenario: crate::cmd::netsim::ScenarioArgs,
 }
 
 /// What one simulation run reports.
@@ -233,6 +235,9 @@ pub fn run_controller_on<B: Backend>(
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    if a.scenario.scenario != "testbed" {
+        return crate::cmd::netsim::run(&a.scenario, &a.backend, &a.controller, a.json);
+    }
     if a.backend != "native" && a.backend != "sumo" {
         return Err(InputError(format!("unknown backend {:?} (native or sumo)", a.backend)).into());
     }
