@@ -18,6 +18,7 @@
 //! - [`program`]: a traffic light's own program replayed exactly (offsets included);
 //! - [`netbackend`]: the contract of a simulation over any network;
 //! - [`netcontrol`]: the classical controllers on any junction and the loop running them;
+//! - [`netenv`]: the environment over many junctions, an agent per traffic light;
 //! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`);
 //! - [`netmetrics`]: the network metrics of NETWORKS §4 (delay, trip time, waiting).
 //!
@@ -34,6 +35,7 @@ pub mod layout;
 pub mod metrics;
 pub mod netbackend;
 pub mod netcontrol;
+pub mod netenv;
 pub mod netinfo;
 pub mod netmetrics;
 pub mod partition;

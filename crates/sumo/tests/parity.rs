@@ -529,3 +529,62 @@ fn classical_controllers_on_any_junction_are_safe_in_sumo() {
         }
     }
 }
+
+/// The multi-junction environment in SUMO on the 4×4 grid: 16 agents, each deciding
+/// at its own times; a policy that always asks for action 0 starves the other
+/// movements, and the guard's maximum red (120 s) serves them anyway — more vehicles
+/// arrive than without it. States have each agent's row count.
+#[test]
+fn network_env_with_sixteen_agents_and_the_maximum_red() {
+    let Some(tools) = tools() else { return };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/grid4");
+    let s = vclight_net::Scenario::load(&root.join("grid4.sumocfg")).unwrap();
+    let layouts = vclight_core::layout::JunctionLayout::all(
+        &s.net,
+        &vclight_core::layout::LayoutConfig::default(),
+        &Default::default(),
+    )
+    .unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let end = 900.0;
+    let mut arrived = Vec::new();
+    for max_red in [None, Some(120.0)] {
+        let cfg = vclight_core::netenv::NetEnvConfig {
+            guard: vclight_core::guard::GuardConfig {
+                max_red_s: max_red,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let run = vclight_sumo::driven::DrivenRun::start(
+            &tools,
+            &s,
+            &layouts,
+            &tmp.path().join(format!("{max_red:?}")),
+            0.0,
+            end,
+            0.0,
+        )
+        .unwrap();
+        let mut env = vclight_core::netenv::NetEnv::new(run, &s, &layouts, cfg, end).unwrap();
+        assert_eq!(env.agents().len(), 16);
+        let mut decisions = 0usize;
+        let mut due = env.due();
+        while !env.done() {
+            for &k in &due {
+                let st = env.state(k);
+                assert_eq!(st.lanes, env.layout(k).rows.len());
+                assert!(st.data.iter().all(|x| x.is_finite()));
+            }
+            let acts: Vec<(usize, usize)> = due.iter().map(|&k| (k, 0)).collect();
+            decisions += acts.len();
+            let out = env.step(&acts).unwrap();
+            assert!(out.iter().all(|o| o.reward.is_finite()));
+            due = out.iter().filter(|o| !o.done).map(|o| o.agent).collect();
+        }
+        let (m, _, _) = env.into_backend().finish().unwrap();
+        eprintln!("grid4, always action 0, max red {max_red:?}: {decisions} decisions, arrived {}, delay {:.1} s", m.arrived, m.mean_delay_s);
+        arrived.push(m.arrived);
+    }
+    assert!(arrived[1] > arrived[0] * 1.2, "{arrived:?}");
+}

@@ -1,0 +1,426 @@
+//! The signal-control environment over many junctions (NETWORKS.md §4): every
+//! controllable traffic light an agent with its own next decision time.
+//!
+//! A decision picks one of the agent's actions; the guard turns it into a plan (a
+//! switch: minimum-green hold, yellow, all-red, then `green_s`; re-choosing the running
+//! action extends it by `green_s`, no yellow), which the agent's light then shows
+//! second by second. [`NetEnv::step`] takes the actions of the agents due, runs the
+//! network to the next second at which at least one agent is due, and returns for each
+//! agent due then its reward since its last decision (NETWORKS §4's rewards over its
+//! scoring lanes); [`NetEnv::state`] is an agent's VCL tensor (its rows, its
+//! partition, occupancy over the road its sensors cover). Lights that are not agents
+//! replay their programs.
+
+use crate::guard::{ActionSet, GuardConfig, GuardError, LinkPlan, LinkRunning, PhaseGuard};
+use crate::layout::JunctionLayout;
+use crate::netbackend::{NetStep, NetworkBackend, TlsView};
+use crate::partition::{Partition, PartitionError, PartitionSpec};
+use crate::program::program_at;
+use crate::reward::RewardConfig;
+use crate::rewards::{score, JunctionSample, RewardMemory, RewardSpec};
+use crate::state::{encode_row_covered, StateTensor};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+use vclight_net::Scenario;
+
+/// Settings of the environment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NetEnvConfig {
+    /// Green of a decision (s).
+    pub green_s: f64,
+    /// The guard.
+    pub guard: GuardConfig,
+    /// The reward.
+    pub reward: RewardSpec,
+    /// The paper reward's constants.
+    pub reward_constants: RewardConfig,
+    /// The partition along each row (its range is the layout's detection range).
+    pub partition: PartitionSpec,
+    /// The sensors' range (m).
+    pub range_m: f64,
+}
+
+impl Default for NetEnvConfig {
+    fn default() -> Self {
+        Self {
+            green_s: 15.0,
+            guard: GuardConfig::default(),
+            reward: RewardSpec::paper(),
+            reward_constants: RewardConfig::default(),
+            partition: PartitionSpec::default(),
+            range_m: 500.0,
+        }
+    }
+}
+
+/// A failed environment operation.
+#[derive(Debug, Error)]
+pub enum NetEnvError<E: std::error::Error + 'static> {
+    /// The backend failed.
+    #[error(transparent)]
+    Backend(E),
+    /// A bad setting, partition or action set.
+    #[error("{0}")]
+    Guard(#[from] GuardError),
+    /// The partition does not fit the range.
+    #[error("{0}")]
+    Partition(#[from] PartitionError),
+    /// An action for an agent that is not due, or out of range.
+    #[error("agent {agent}: {message}")]
+    BadAction {
+        /// The agent.
+        agent: usize,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// One agent's outcome at its decision time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AgentStep {
+    /// The agent (index into [`NetEnv::agents`]).
+    pub agent: usize,
+    /// Reward since its last decision.
+    pub reward: f64,
+    /// Whether the run has ended.
+    pub done: bool,
+}
+
+struct Agent {
+    layout: usize,
+    actions: ActionSet,
+    running: Option<LinkRunning>,
+    plan: Option<(LinkPlan, f64)>,
+    green_start: f64,
+    next_s: f64,
+    memory: RewardMemory,
+    coverage: Vec<Vec<f64>>,
+}
+
+/// The environment.
+pub struct NetEnv<'a, B: NetworkBackend> {
+    backend: B,
+    scenario: &'a Scenario,
+    layouts: Vec<JunctionLayout>,
+    agents: Vec<Agent>,
+    guard: PhaseGuard,
+    cfg: NetEnvConfig,
+    partition: Partition,
+    last: NetStep,
+    shown: Vec<String>,
+    end_s: f64,
+}
+
+impl<'a, B: NetworkBackend> NetEnv<'a, B> {
+    /// An environment over a started `backend` running `scenario` with `layouts` (in
+    /// the backend's order) until `end_s`.
+    pub fn new(
+        backend: B,
+        scenario: &'a Scenario,
+        layouts: &[JunctionLayout],
+        cfg: NetEnvConfig,
+        end_s: f64,
+    ) -> Result<Self, NetEnvError<B::Error>> {
+        let guard = PhaseGuard::new(cfg.guard)?;
+        let partition = cfg.partition.build(cfg.range_m)?;
+        let now = backend.time_s();
+        let mut agents = Vec::new();
+        for (i, l) in layouts.iter().enumerate() {
+            if !l.controllable {
+                continue;
+            }
+            agents.push(Agent {
+                layout: i,
+                actions: ActionSet::new(&l.actions)?,
+                running: None,
+                plan: None,
+                green_start: now,
+                next_s: now,
+                memory: RewardMemory::default(),
+                coverage: (0..l.rows.len())
+                    .map(|r| l.coverage(r, &partition))
+                    .collect(),
+            });
+        }
+        Ok(Self {
+            backend,
+            scenario,
+            layouts: layouts.to_vec(),
+            agents,
+            guard,
+            cfg,
+            partition,
+            last: NetStep {
+                tls: vec![TlsView::default(); layouts.len()],
+                ..Default::default()
+            },
+            shown: vec![String::new(); layouts.len()],
+            end_s,
+        })
+    }
+
+    /// The agents' traffic-light ids, in agent order.
+    pub fn agents(&self) -> Vec<&str> {
+        self.agents
+            .iter()
+            .map(|a| self.layouts[a.layout].id.as_str())
+            .collect()
+    }
+
+    /// Agent `k`'s number of actions.
+    pub fn n_actions(&self, k: usize) -> usize {
+        self.agents[k].actions.len()
+    }
+
+    /// Agent `k`'s layout.
+    pub fn layout(&self, k: usize) -> &JunctionLayout {
+        &self.layouts[self.agents[k].layout]
+    }
+
+    /// The agents due for a decision now.
+    pub fn due(&self) -> Vec<usize> {
+        let t = self.backend.time_s();
+        (0..self.agents.len())
+            .filter(|&k| self.agents[k].next_s <= t + 1e-9)
+            .collect()
+    }
+
+    /// Simulation time (s).
+    pub fn time_s(&self) -> f64 {
+        self.backend.time_s()
+    }
+
+    /// Whether the run has reached its end.
+    pub fn done(&self) -> bool {
+        self.backend.time_s() >= self.end_s - 1e-9
+    }
+
+    /// Agent `k`'s state: `[3, rows, cells]`, raw (not normalised).
+    pub fn state(&self, k: usize) -> StateTensor {
+        let a = &self.agents[k];
+        let l = &self.layouts[a.layout];
+        let view = &self.last.tls[a.layout];
+        let mut t = StateTensor::zeros(l.rows.len(), self.partition.n_cells());
+        for r in 0..l.rows.len() {
+            let dets = view.rows.get(r).map(Vec::as_slice).unwrap_or(&[]);
+            encode_row_covered(&mut t, r, dets, &self.partition, &a.coverage[r]);
+        }
+        t
+    }
+
+    /// The latest observation.
+    pub fn last(&self) -> &NetStep {
+        &self.last
+    }
+
+    /// The backend (for its metrics at the end).
+    pub fn into_backend(self) -> B {
+        self.backend
+    }
+
+    /// Applies the actions `(agent, action)` of the agents due, runs to the next time
+    /// an agent is due (or the end), and returns the outcome of every agent due then.
+    pub fn step(
+        &mut self,
+        actions: &[(usize, usize)],
+    ) -> Result<Vec<AgentStep>, NetEnvError<B::Error>> {
+        let t = self.backend.time_s();
+        for &(k, a) in actions {
+            let ag = self
+                .agents
+                .get_mut(k)
+                .ok_or_else(|| NetEnvError::BadAction {
+                    agent: k,
+                    message: "no such agent".into(),
+                })?;
+            if ag.next_s > t + 1e-9 {
+                return Err(NetEnvError::BadAction {
+                    agent: k,
+                    message: format!("not due until {} s (now {t} s)", ag.next_s),
+                });
+            }
+            if a >= ag.actions.len() {
+                return Err(NetEnvError::BadAction {
+                    agent: k,
+                    message: format!("action {a} of {}", ag.actions.len()),
+                });
+            }
+            if let Some(r) = ag.running.as_mut() {
+                r.green_elapsed_s = (t - ag.green_start).max(0.0);
+            }
+            let plan =
+                self.guard
+                    .plan_links(&ag.actions, ag.running.as_ref(), a, self.cfg.green_s)?;
+            if plan.switched || ag.running.is_none() {
+                ag.green_start = t + plan.duration_s() - plan.green_s();
+            }
+            let red = ag
+                .running
+                .as_ref()
+                .map(|r| r.red_s.clone())
+                .unwrap_or_default();
+            ag.running = Some(LinkRunning {
+                action: plan.action,
+                green_elapsed_s: 0.0,
+                red_s: red,
+            });
+            ag.next_s = t + plan.duration_s();
+            ag.plan = Some((plan, t));
+        }
+        if let Some(k) = self.due().first() {
+            return Err(NetEnvError::BadAction {
+                agent: *k,
+                message: "is due but got no action".into(),
+            });
+        }
+        loop {
+            self.one_second()?;
+            let due = self.due();
+            if !due.is_empty() || self.done() {
+                let done = self.done();
+                let who: Vec<usize> = if done {
+                    (0..self.agents.len()).collect()
+                } else {
+                    due
+                };
+                return Ok(who
+                    .into_iter()
+                    .map(|k| {
+                        let a = &mut self.agents[k];
+                        let view = &self.last.tls[a.layout];
+                        let sample = JunctionSample {
+                            incoming: &view.scored,
+                            outgoing: view.outgoing,
+                        };
+                        AgentStep {
+                            agent: k,
+                            reward: score(
+                                &self.cfg.reward,
+                                &self.cfg.reward_constants,
+                                &sample,
+                                &mut a.memory,
+                            ),
+                            done,
+                        }
+                    })
+                    .collect());
+            }
+        }
+    }
+
+    /// Shows every light's state for one second.
+    fn one_second(&mut self) -> Result<(), NetEnvError<B::Error>> {
+        let t = self.backend.time_s();
+        let mut agent_of = vec![None; self.layouts.len()];
+        for (k, a) in self.agents.iter().enumerate() {
+            agent_of[a.layout] = Some(k);
+        }
+        for (i, l) in self.layouts.iter().enumerate() {
+            let state = match agent_of[i] {
+                None => program_at(&self.scenario.net.tls[l.tls.ix()], t)
+                    .state
+                    .to_string(),
+                Some(k) => {
+                    let a = &mut self.agents[k];
+                    let (plan, start) = a.plan.as_ref().expect("an agent acts before it runs");
+                    let mut at = t - start;
+                    let mut st = &plan.intervals.last().expect("a plan ends green").state;
+                    for iv in &plan.intervals {
+                        if at < iv.duration_s - 1e-9 {
+                            st = &iv.state;
+                            break;
+                        }
+                        at -= iv.duration_s;
+                    }
+                    let st = st.clone();
+                    if let Some(r) = a.running.as_mut() {
+                        let chars: Vec<char> = st.chars().collect();
+                        r.advance_red(&chars, 1.0);
+                    }
+                    st
+                }
+            };
+            if state != self.shown[i] {
+                self.backend.set_state(i, &state);
+                self.shown[i] = state;
+            }
+        }
+        self.last = self.backend.step().map_err(NetEnvError::Backend)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::layout::LayoutConfig;
+    use std::path::Path;
+
+    /// A backend that shows nothing and records what it was told.
+    struct Fake {
+        t: f64,
+        lights: usize,
+        told: Vec<(f64, usize, String)>,
+    }
+
+    impl NetworkBackend for Fake {
+        type Error = std::io::Error;
+        fn time_s(&self) -> f64 {
+            self.t
+        }
+        fn set_state(&mut self, k: usize, state: &str) {
+            self.told.push((self.t, k, state.to_string()));
+        }
+        fn step(&mut self) -> Result<NetStep, std::io::Error> {
+            self.t += 1.0;
+            Ok(NetStep {
+                time_s: self.t,
+                tls: vec![TlsView::default(); self.lights],
+                ..Default::default()
+            })
+        }
+    }
+
+    /// The T junction, green 15 s, guard defaults (min green 5, yellow 3): decide 0 at
+    /// t = 0 (green 15 → due at 15); 0 again (extension, due at 30); 1 (yellow 3 + 15,
+    /// due at 48). States by hand: GGgrrGGG from 0, yyyrrGyy at 30, rrrGGGrr at 33.
+    #[test]
+    fn decision_times_and_states_by_hand() {
+        let s = Scenario::load(
+            &Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../scenarios/tjunction/tjunction.sumocfg"),
+        )
+        .unwrap();
+        let layouts =
+            JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default()).unwrap();
+        let fake = Fake {
+            t: 0.0,
+            lights: 1,
+            told: Vec::new(),
+        };
+        let mut env = NetEnv::new(fake, &s, &layouts, NetEnvConfig::default(), 100.0).unwrap();
+        assert_eq!(env.agents(), ["C"]);
+        assert_eq!(env.due(), [0]);
+        assert_eq!(env.state(0).lanes, 5);
+        let out = env.step(&[(0, 0)]).unwrap();
+        assert_eq!((env.time_s(), out.len(), out[0].done), (15.0, 1, false));
+        // The paper reward of an empty junction: +0.2.
+        assert!((out[0].reward - 0.2).abs() < 1e-12);
+        env.step(&[(0, 0)]).unwrap();
+        assert_eq!(env.time_s(), 30.0);
+        env.step(&[(0, 1)]).unwrap();
+        assert_eq!(env.time_s(), 48.0);
+        // Not due: refused.
+        assert!(env.step(&[]).is_err());
+        let told = env.into_backend().told;
+        assert_eq!(
+            told,
+            [
+                (0.0, 0, "GGgrrGGG".to_string()),
+                (30.0, 0, "yyyrrGyy".to_string()),
+                (33.0, 0, "rrrGGGrr".to_string()),
+            ]
+        );
+    }
+}
