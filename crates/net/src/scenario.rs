@@ -320,4 +320,36 @@ impl Scenario {
         }
         Ok(())
     }
+
+    /// The demand scaled by `factor` (as SUMO's `--scale`): each vehicle is kept
+    /// `floor(factor)` times plus once more with probability `factor − floor(factor)`,
+    /// drawn from `seed`; copies after the first get ids `id.1`, `id.2`, … Both backends
+    /// then run the same scaled demand.
+    pub fn scaled(&self, factor: f64, seed: u64) -> Result<Self, NetError> {
+        if !(factor.is_finite() && factor > 0.0 && factor <= 20.0) {
+            return Err(NetError::Parse {
+                file: self.path.display().to_string(),
+                line: 0,
+                message: format!("demand scale {factor}: from 0 (exclusive) to 20"),
+            });
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5ca1e);
+        let whole = factor.floor() as usize;
+        let frac = factor - whole as f64;
+        let mut vehicles = Vec::with_capacity((self.vehicles.len() as f64 * factor) as usize + 1);
+        for v in &self.vehicles {
+            let n = whole + usize::from(rng.random::<f64>() < frac);
+            for c in 0..n {
+                let mut v = v.clone();
+                if c > 0 {
+                    v.id = format!("{}.{c}", v.id);
+                }
+                vehicles.push(v);
+            }
+        }
+        Ok(Self {
+            vehicles,
+            ..self.clone()
+        })
+    }
 }

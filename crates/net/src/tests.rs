@@ -294,3 +294,21 @@ fn flows_distributions_and_additional_programs() {
     // The truck may not use the native backend? It may: truck is supported.
     s.check_native().unwrap();
 }
+
+/// Scaling: 0.5 keeps about half (drawn), 2 doubles with ids `id.1`; bad factors refused.
+#[test]
+fn demand_scale() {
+    let s = Scenario::load(&scenario("tjunction")).unwrap();
+    let n = s.vehicles.len();
+    let half = s.scaled(0.5, 1).unwrap();
+    assert!(
+        half.vehicles.len().abs_diff(n / 2) < n / 10,
+        "{}",
+        half.vehicles.len()
+    );
+    let double = s.scaled(2.0, 1).unwrap();
+    assert_eq!(double.vehicles.len(), 2 * n);
+    assert_eq!(double.vehicles[1].id, format!("{}.1", s.vehicles[0].id));
+    assert_eq!(s.scaled(0.5, 1).unwrap().vehicles, half.vehicles);
+    assert!(s.scaled(0.0, 1).is_err() && s.scaled(f64::NAN, 1).is_err());
+}

@@ -26,6 +26,12 @@ pub struct ScenarioArgs {
     /// Warm-up before the measurement window (s; default 0 on a scenario).
     #[arg(long, default_value_t = 0.0)]
     pub warmup: f64,
+    /// Scale the scenario's demand (as SUMO's `--scale`: 0.5 half, 2 double).
+    #[arg(long, default_value_t = 1.0)]
+    pub scale: f64,
+    /// SUMO's seed (default: the file's).
+    #[arg(long = "sumo-seed")]
+    pub sumo_seed: Option<u64>,
 }
 
 /// The guard a scenario run uses: minimum green 5 s, yellow 3 s, no all-red, maximum
