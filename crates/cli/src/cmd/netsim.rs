@@ -48,8 +48,16 @@ pub fn comparison_guard() -> GuardConfig {
 
 /// Loads the scenario and the layouts of the lights asked for.
 pub fn layouts(a: &ScenarioArgs) -> anyhow::Result<(Scenario, Vec<JunctionLayout>, f64, f64)> {
-    let s =
+    let mut s =
         Scenario::load(std::path::Path::new(&a.scenario)).map_err(|e| InputError(e.to_string()))?;
+    if let Some(seed) = a.sumo_seed {
+        s.seed = seed;
+    }
+    if a.scale != 1.0 {
+        s = s
+            .scaled(a.scale, s.seed)
+            .map_err(|e| InputError(format!("--scale: {e}")))?;
+    }
     let begin = a.begin.unwrap_or(s.begin);
     let end = match a.end.or(s.end) {
         Some(e) => e,
