@@ -12,6 +12,10 @@
 //!   the stage's rows, bounded.
 //! - `max-pressure`: every `interval_s`, the action maximising Σ over its green links of
 //!   (halting on the incoming lane − vehicles on the outgoing lane).
+//! - `sotl`: SPEC §8's self-organising lights over the stages, deciding every second:
+//!   κ (veh·s) integrates the vehicles on the rows the stage leaves red; after the
+//!   minimum green, κ ≥ θ switches to the next stage unless a platoon of fewer than μ
+//!   vehicles is within ω of a green row's stop line.
 //!
 //! Stages drive `fixed`, `webster` and `actuated`; the actions drive `max-pressure`.
 
@@ -285,6 +289,74 @@ impl LinkController for NetMaxPressure {
     }
 }
 
+/// Self-organising lights over the stages.
+#[derive(Debug, Clone)]
+pub struct NetSotl {
+    stages: ActionSet,
+    /// Demand threshold on red (veh·s).
+    pub theta: f64,
+    /// Platoon size that holds the green.
+    pub mu: usize,
+    /// Distance within which approaching vehicles count (m).
+    pub omega_m: f64,
+    /// Minimum green (s).
+    pub min_green_s: f64,
+    kappa: f64,
+    last_s: Option<f64>,
+    stage: usize,
+}
+
+impl NetSotl {
+    /// SPEC §8's defaults (θ = 50 veh·s, μ = 3, ω = 25 m, minimum green 10 s).
+    pub fn new(layout: &JunctionLayout) -> Result<Self, GuardError> {
+        Ok(Self {
+            stages: ActionSet::new(&layout.stages)?,
+            theta: 50.0,
+            mu: 3,
+            omega_m: 25.0,
+            min_green_s: 10.0,
+            kappa: 0.0,
+            last_s: None,
+            stage: 0,
+        })
+    }
+}
+
+impl LinkController for NetSotl {
+    fn name(&self) -> &str {
+        "sotl"
+    }
+    fn actions(&self) -> &ActionSet {
+        &self.stages
+    }
+    fn decide(&mut self, v: &LinkView<'_>) -> (usize, f64) {
+        let Some(last) = self.last_s else {
+            self.last_s = Some(v.time_s);
+            return (0, self.min_green_s);
+        };
+        let state = self.stages.state(self.stage);
+        let (mut on_red, mut near_green) = (0usize, 0usize);
+        for (r, row) in v.layout.rows.iter().enumerate() {
+            let dets = v.view.rows.get(r).map(Vec::as_slice).unwrap_or(&[]);
+            if row.links.iter().any(|&l| matches!(state[l], 'G' | 'g')) {
+                near_green += dets.iter().filter(|d| d.distance_m <= self.omega_m).count();
+            } else {
+                on_red += dets.len();
+            }
+        }
+        self.kappa += on_red as f64 * (v.time_s - last).max(0.0);
+        self.last_s = Some(v.time_s);
+        let elapsed = v.running.map_or(0.0, |r| r.green_elapsed_s);
+        let platoon = near_green > 0 && near_green < self.mu;
+        if elapsed >= self.min_green_s && self.kappa >= self.theta && !platoon {
+            self.stage = (self.stage + 1) % self.stages.len();
+            self.kappa = 0.0;
+            return (self.stage, self.min_green_s);
+        }
+        (self.stage, 1.0)
+    }
+}
+
 /// How one traffic light is run.
 pub enum Control {
     /// Its own program, replayed.
@@ -436,9 +508,10 @@ pub fn controller(
         }
         "actuated" => Control::Guarded(Box::new(NetActuated::new(layout).map_err(g)?)),
         "max-pressure" => Control::Guarded(Box::new(NetMaxPressure::new(layout).map_err(g)?)),
+        "sotl" => Control::Guarded(Box::new(NetSotl::new(layout).map_err(g)?)),
         other => {
             return Err(format!(
-                "controller {other:?} on a scenario: fixed, webster, actuated or max-pressure"
+                "controller {other:?} on a scenario: fixed, webster, actuated, max-pressure or sotl"
             ))
         }
     })

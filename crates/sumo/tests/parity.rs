@@ -435,7 +435,7 @@ impl vclight_core::netbackend::NetworkBackend for Recording<'_> {
     }
 }
 
-/// Webster, actuated and max-pressure at every light of the T junction and the 4×4
+/// Webster, actuated, max-pressure and SOTL at every light of the T junction and the 4×4
 /// grid, through the one guard: every light's shown states never go green → red without
 /// a 3 s yellow, never yellow → green, and no green is cut before 5 s; every run moves
 /// traffic (delay far below all-red's).
@@ -456,7 +456,7 @@ fn classical_controllers_on_any_junction_are_safe_in_sumo() {
         .unwrap();
         let end = 900.0;
         let tmp = tempfile::tempdir().unwrap();
-        for ctl in ["fixed", "webster", "actuated", "max-pressure"] {
+        for ctl in ["fixed", "webster", "actuated", "max-pressure", "sotl"] {
             let controls = layouts
                 .iter()
                 .map(|l| {
