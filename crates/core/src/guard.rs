@@ -23,7 +23,9 @@
 //! movements and 8 phases.
 
 mod links;
-pub use links::{loses_green, ActionSet, Forced, LinkInterval, LinkPlan, LinkRunning};
+pub use links::{
+    loses_green, ActionSet, Forced, LinkInterval, LinkPlan, LinkRunning, LinkSchedule,
+};
 
 use crate::junction::{MovementSignals, Phase, SignalState, N_MOVEMENTS};
 use serde::{Deserialize, Serialize};

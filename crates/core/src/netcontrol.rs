@@ -19,7 +19,7 @@
 //!
 //! Stages drive `fixed`, `webster` and `actuated`; the actions drive `max-pressure`.
 
-use crate::guard::{ActionSet, GuardError, LinkPlan, LinkRunning, PhaseGuard};
+use crate::guard::{ActionSet, GuardError, LinkRunning, LinkSchedule, PhaseGuard};
 use crate::layout::JunctionLayout;
 use crate::netbackend::{NetStep, NetworkBackend, TlsView};
 use crate::program::program_at;
@@ -383,9 +383,7 @@ pub enum RunError<E: std::error::Error + 'static> {
 
 struct Light {
     control: Control,
-    plan: Option<(LinkPlan, f64)>,
-    running: Option<LinkRunning>,
-    green_start: f64,
+    schedule: LinkSchedule,
     shown: String,
 }
 
@@ -404,9 +402,7 @@ pub fn run<B: NetworkBackend>(
         .into_iter()
         .map(|control| Light {
             control,
-            plan: None,
-            running: None,
-            green_start: 0.0,
+            schedule: LinkSchedule::default(),
             shown: String::new(),
         })
         .collect();
@@ -420,59 +416,25 @@ pub fn run<B: NetworkBackend>(
             let state: String = match &mut light.control {
                 Control::Program => program_at(&s.net.tls[layout.tls.ix()], t).state.to_string(),
                 Control::Guarded(c) => {
-                    let due = light
-                        .plan
-                        .as_ref()
-                        .is_none_or(|(p, start)| t >= start + p.duration_s() - 1e-9);
-                    if due {
-                        if let Some(r) = light.running.as_mut() {
-                            r.green_elapsed_s = (t - light.green_start).max(0.0);
-                        }
+                    if light.schedule.due(t) {
                         let v = LinkView {
                             time_s: t,
                             layout,
                             view: &last.tls[k],
-                            running: light.running.as_ref(),
+                            running: light.schedule.running_at(t),
                         };
                         let (a, g) = c.decide(&v);
-                        let plan = guard
-                            .plan_links(c.actions(), light.running.as_ref(), a, g)
+                        light
+                            .schedule
+                            .decide(guard, c.actions(), t, a, g)
                             .map_err(|source| RunError::Guard {
                                 tls: layout.id.clone(),
                                 source,
                             })?;
-                        if plan.switched || light.running.is_none() {
-                            light.green_start = t + plan.duration_s() - plan.green_s();
-                        }
-                        let red = light
-                            .running
-                            .as_ref()
-                            .map(|r| r.red_s.clone())
-                            .unwrap_or_default();
-                        light.running = Some(LinkRunning {
-                            action: plan.action,
-                            green_elapsed_s: 0.0,
-                            red_s: red,
-                        });
-                        light.plan = Some((plan, t));
                     }
-                    let (plan, start) = light.plan.as_ref().expect("planned");
-                    let mut at = t - start;
-                    let mut st = &plan.intervals.last().expect("a plan has a green").state;
-                    for iv in &plan.intervals {
-                        if at < iv.duration_s - 1e-9 {
-                            st = &iv.state;
-                            break;
-                        }
-                        at -= iv.duration_s;
-                    }
-                    st.clone()
+                    light.schedule.show(t)
                 }
             };
-            if let Some(r) = light.running.as_mut() {
-                let chars: Vec<char> = state.chars().collect();
-                r.advance_red(&chars, 1.0);
-            }
             if state != light.shown {
                 backend.set_state(k, &state);
                 light.shown = state;
@@ -542,6 +504,75 @@ mod tests {
         assert_eq!(
             webster_greens(&stages, &heavy, &guard, &NetWebsterConfig::default()).0,
             120.0
+        );
+    }
+
+    /// A backend with 5 vehicles standing on every row, seen by the controllers.
+    struct Queued {
+        t: f64,
+        rows: usize,
+        links: usize,
+        told: Vec<(f64, String)>,
+    }
+
+    impl NetworkBackend for Queued {
+        type Error = std::io::Error;
+        fn time_s(&self) -> f64 {
+            self.t
+        }
+        fn set_state(&mut self, _k: usize, state: &str) {
+            self.told.push((self.t, state.to_string()));
+        }
+        fn step(&mut self) -> Result<NetStep, std::io::Error> {
+            self.t += 1.0;
+            let det = crate::state::Detection {
+                distance_m: 40.0,
+                speed_mps: 0.0,
+                length_m: 5.0,
+            };
+            Ok(NetStep {
+                time_s: self.t,
+                tls: vec![TlsView {
+                    rows: vec![vec![det; 5]; self.rows],
+                    row_halting: vec![5; self.rows],
+                    link_in_halting: vec![5; self.links],
+                    link_out_vehicles: vec![0; self.links],
+                    ..Default::default()
+                }],
+                ..Default::default()
+            })
+        }
+    }
+
+    /// SOTL with 5 vehicles on every red row: κ grows by ≥ 5 veh·s a second, so it
+    /// reaches θ = 50 within the 10 s minimum green; the first switch's yellow starts at
+    /// 10 s (the controller sees its green's elapsed time grow). By hand for the T
+    /// junction: stage 0 green from 0, yellow at 10, stage 1 green at 13.
+    #[test]
+    fn sotl_switches_after_its_minimum_green() {
+        let s = Scenario::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../scenarios/tjunction/tjunction.sumocfg"),
+        )
+        .unwrap();
+        let layouts =
+            JunctionLayout::all(&s.net, &Default::default(), &Default::default()).unwrap();
+        let guard = PhaseGuard::new(GuardConfig::default()).unwrap();
+        let mut b = Queued {
+            t: 0.0,
+            rows: layouts[0].rows.len(),
+            links: layouts[0].links,
+            told: Vec::new(),
+        };
+        let ctl = controller("sotl", &s, &layouts[0], &guard, 0.0, 60.0).unwrap();
+        run(&mut b, &s, &layouts, vec![ctl], &guard, 30.0, |_| {}).unwrap();
+        assert_eq!(
+            &b.told[..3],
+            [
+                (0.0, "GGgrrGGG".to_string()),
+                (10.0, "yyyrrGyy".to_string()),
+                (13.0, "rrrGGGrr".to_string()),
+            ]
         );
     }
 }

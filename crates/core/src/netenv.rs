@@ -11,7 +11,7 @@
 //! partition, occupancy over the road its sensors cover). Lights that are not agents
 //! replay their programs.
 
-use crate::guard::{ActionSet, GuardConfig, GuardError, LinkPlan, LinkRunning, PhaseGuard};
+use crate::guard::{ActionSet, GuardConfig, GuardError, LinkSchedule, PhaseGuard};
 use crate::layout::JunctionLayout;
 use crate::netbackend::{NetStep, NetworkBackend, TlsView};
 use crate::partition::{Partition, PartitionError, PartitionSpec};
@@ -90,9 +90,7 @@ pub struct AgentStep {
 struct Agent {
     layout: usize,
     actions: ActionSet,
-    running: Option<LinkRunning>,
-    plan: Option<(LinkPlan, f64)>,
-    green_start: f64,
+    schedule: LinkSchedule,
     next_s: f64,
     memory: RewardMemory,
     coverage: Vec<Vec<f64>>,
@@ -133,9 +131,7 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
             agents.push(Agent {
                 layout: i,
                 actions: ActionSet::new(&l.actions)?,
-                running: None,
-                plan: None,
-                green_start: now,
+                schedule: LinkSchedule::default(),
                 next_s: now,
                 memory: RewardMemory::default(),
                 coverage: (0..l.rows.len())
@@ -246,27 +242,10 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
                     message: format!("action {a} of {}", ag.actions.len()),
                 });
             }
-            if let Some(r) = ag.running.as_mut() {
-                r.green_elapsed_s = (t - ag.green_start).max(0.0);
-            }
-            let plan =
-                self.guard
-                    .plan_links(&ag.actions, ag.running.as_ref(), a, self.cfg.green_s)?;
-            if plan.switched || ag.running.is_none() {
-                ag.green_start = t + plan.duration_s() - plan.green_s();
-            }
-            let red = ag
-                .running
-                .as_ref()
-                .map(|r| r.red_s.clone())
-                .unwrap_or_default();
-            ag.running = Some(LinkRunning {
-                action: plan.action,
-                green_elapsed_s: 0.0,
-                red_s: red,
-            });
+            let plan = ag
+                .schedule
+                .decide(&self.guard, &ag.actions, t, a, self.cfg.green_s)?;
             ag.next_s = t + plan.duration_s();
-            ag.plan = Some((plan, t));
         }
         if let Some(k) = self.due().first() {
             return Err(NetEnvError::BadAction {
@@ -321,25 +300,7 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
                 None => program_at(&self.scenario.net.tls[l.tls.ix()], t)
                     .state
                     .to_string(),
-                Some(k) => {
-                    let a = &mut self.agents[k];
-                    let (plan, start) = a.plan.as_ref().expect("an agent acts before it runs");
-                    let mut at = t - start;
-                    let mut st = &plan.intervals.last().expect("a plan ends green").state;
-                    for iv in &plan.intervals {
-                        if at < iv.duration_s - 1e-9 {
-                            st = &iv.state;
-                            break;
-                        }
-                        at -= iv.duration_s;
-                    }
-                    let st = st.clone();
-                    if let Some(r) = a.running.as_mut() {
-                        let chars: Vec<char> = st.chars().collect();
-                        r.advance_red(&chars, 1.0);
-                    }
-                    st
-                }
+                Some(k) => self.agents[k].schedule.show(t),
             };
             if state != self.shown[i] {
                 self.backend.set_state(i, &state);

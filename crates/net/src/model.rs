@@ -257,6 +257,20 @@ pub struct TlLogic {
 }
 
 impl TlLogic {
+    /// An error at the element that defined it (its `source`).
+    pub fn error(&self, message: impl Into<String>) -> crate::NetError {
+        let (file, line) = self
+            .source
+            .rsplit_once(':')
+            .map(|(f, l)| (f.to_string(), l.parse().unwrap_or(0)))
+            .unwrap_or_default();
+        crate::NetError::Parse {
+            file,
+            line,
+            message: format!("<tlLogic> {}: {}", self.id, message.into()),
+        }
+    }
+
     /// Number of links its states cover.
     pub fn links(&self) -> usize {
         self.phases.first().map_or(0, |p| p.state.chars().count())

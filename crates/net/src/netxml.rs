@@ -303,16 +303,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Network, NetError> {
     }
     for t in tls {
         if t.phases.is_empty() {
-            return Err(NetError::Parse {
-                file: path.display().to_string(),
-                line: t
-                    .source
-                    .rsplit(':')
-                    .next()
-                    .and_then(|l| l.parse().ok())
-                    .unwrap_or(0),
-                message: format!("<tlLogic> {}: no phases", t.id),
-            });
+            return Err(t.error("no phases"));
         }
         net.put_tl(t);
     }
@@ -380,19 +371,10 @@ pub fn check_programs(net: &Network) -> Result<(), NetError> {
         for (k, p) in t.phases.iter().enumerate() {
             let n = p.state.chars().count();
             if n != want {
-                let (file, line) = t
-                    .source
-                    .rsplit_once(':')
-                    .map(|(f, l)| (f.to_string(), l.parse().unwrap_or(0)))
-                    .unwrap_or_default();
-                return Err(NetError::Parse {
-                    file,
-                    line,
-                    message: format!(
-                        "<tlLogic> {} (program {}): phase {k}'s state {:?} has {n} links, the network's connections give it {want}",
-                        t.id, t.program_id, p.state
-                    ),
-                });
+                return Err(t.error(format!(
+                    "(program {}): phase {k}'s state {:?} has {n} links, the network's connections give it {want}",
+                    t.program_id, p.state
+                )));
             }
         }
     }

@@ -145,19 +145,7 @@ impl Scenario {
             })?;
             for t in tls {
                 if net.tl(&t.id).is_none() {
-                    return Err(NetError::Parse {
-                        file: a.display().to_string(),
-                        line: t
-                            .source
-                            .rsplit(':')
-                            .next()
-                            .and_then(|l| l.parse().ok())
-                            .unwrap_or(0),
-                        message: format!(
-                            "<tlLogic> {}: no such traffic light in the network",
-                            t.id
-                        ),
-                    });
+                    return Err(t.error("no such traffic light in the network"));
                 }
                 net.put_tl(t);
             }

@@ -323,30 +323,9 @@ impl SumoBackend {
         // One context subscription per observed lane (node 9's 16 incoming and 8 exit
         // lanes) with a 1 m range: only the vehicles on those lanes (lanes lie 3.5 m
         // apart), each with the variables below, come with every step reply.
-        let veh_vars = [
-            var::LANE_ID,
-            var::LANE_POSITION,
-            var::SPEED,
-            var::LENGTH,
-            var::FUEL,
-        ];
-        let sim_vars = [
-            var::DEPARTED_IDS,
-            var::ARRIVED_IDS,
-            var::TELEPORT_STARTING_IDS,
-        ];
         let mut lanes: Vec<&String> = self.lane_index.keys().collect();
         lanes.sort();
-        let mut commands: Vec<(u8, Vec<u8>)> = lanes
-            .into_iter()
-            .map(|l| {
-                (
-                    cmd::SUB_LANE_CONTEXT,
-                    Client::context_payload(l, cmd::GET_VEHICLE, 1.0, &veh_vars),
-                )
-            })
-            .collect();
-        commands.push((cmd::SUB_SIM, Client::subscribe_payload("", &sim_vars)));
+        let commands = Client::lane_vehicle_subscriptions(lanes.into_iter().map(String::as_str));
         let r = self.client()?.batch(&commands);
         r.map(|_| ()).map_err(|e| self.traci_failed(e))
     }

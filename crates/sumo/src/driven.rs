@@ -154,33 +154,7 @@ impl<'a> DrivenRun<'a> {
             queue_steps: 0,
             warmup_end: begin + warmup,
         };
-        let veh_vars = [
-            var::LANE_ID,
-            var::LANE_POSITION,
-            var::SPEED,
-            var::LENGTH,
-            var::FUEL,
-        ];
-        let mut commands: Vec<(u8, Vec<u8>)> = wanted
-            .iter()
-            .map(|l| {
-                (
-                    cmd::SUB_LANE_CONTEXT,
-                    Client::context_payload(l, cmd::GET_VEHICLE, 1.0, &veh_vars),
-                )
-            })
-            .collect();
-        commands.push((
-            cmd::SUB_SIM,
-            Client::subscribe_payload(
-                "",
-                &[
-                    var::DEPARTED_IDS,
-                    var::ARRIVED_IDS,
-                    var::TELEPORT_STARTING_IDS,
-                ],
-            ),
-        ));
+        let commands = Client::lane_vehicle_subscriptions(wanted.iter().map(String::as_str));
         let r = me.client()?.batch(&commands);
         r.map_err(|e| me.traci_failed(e))?;
         Ok(me)

@@ -292,6 +292,38 @@ impl Client {
         p.0
     }
 
+    /// The subscriptions both SUMO backends make: every vehicle on each of `lanes`
+    /// (a lane-context subscription with a 1 m range, so neighbours 3 m away stay out)
+    /// with its lane, position, speed, length and fuel; and the simulation's departed,
+    /// arrived and teleporting ids.
+    pub fn lane_vehicle_subscriptions<'a>(
+        lanes: impl IntoIterator<Item = &'a str>,
+    ) -> Vec<(u8, Vec<u8>)> {
+        let veh_vars = [
+            var::LANE_ID,
+            var::LANE_POSITION,
+            var::SPEED,
+            var::LENGTH,
+            var::FUEL,
+        ];
+        let sim_vars = [
+            var::DEPARTED_IDS,
+            var::ARRIVED_IDS,
+            var::TELEPORT_STARTING_IDS,
+        ];
+        let mut commands: Vec<(u8, Vec<u8>)> = lanes
+            .into_iter()
+            .map(|l| {
+                (
+                    cmd::SUB_LANE_CONTEXT,
+                    Self::context_payload(l, cmd::GET_VEHICLE, 1.0, &veh_vars),
+                )
+            })
+            .collect();
+        commands.push((cmd::SUB_SIM, Self::subscribe_payload("", &sim_vars)));
+        commands
+    }
+
     /// Sends `extra` commands (e.g. a signal change) followed by `simulationStep` in one
     /// message; returns the subscription results of the step.
     pub fn step_with(

@@ -153,6 +153,84 @@ impl LinkPlan {
     }
 }
 
+/// One light's running plan: where a decision becomes the states shown, second by
+/// second — the one implementation the classical-control loop and the environment run.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LinkSchedule {
+    /// What the guard knows of the running action (red times included).
+    pub running: Option<LinkRunning>,
+    plan: Option<(LinkPlan, f64)>,
+    green_start: f64,
+}
+
+impl LinkSchedule {
+    /// Whether a decision is due at `t`: nothing planned yet, or the plan has run out.
+    pub fn due(&self, t: f64) -> bool {
+        self.plan
+            .as_ref()
+            .is_none_or(|(p, start)| t >= start + p.duration_s() - 1e-9)
+    }
+
+    /// When the running plan ends (s); `None` before the first decision.
+    pub fn end_s(&self) -> Option<f64> {
+        self.plan.as_ref().map(|(p, start)| start + p.duration_s())
+    }
+
+    /// The running action as of `t` (its green counted up to `t`): what a controller
+    /// deciding at `t` sees.
+    pub fn running_at(&mut self, t: f64) -> Option<&LinkRunning> {
+        if let Some(r) = self.running.as_mut() {
+            r.green_elapsed_s = (t - self.green_start).max(0.0);
+        }
+        self.running.as_ref()
+    }
+
+    /// Plans `action` of `actions` for `green_s` at `t` through `guard`.
+    pub fn decide(
+        &mut self,
+        guard: &PhaseGuard,
+        actions: &ActionSet,
+        t: f64,
+        action: usize,
+        green_s: f64,
+    ) -> Result<&LinkPlan, GuardError> {
+        self.running_at(t);
+        let plan = guard.plan_links(actions, self.running.as_ref(), action, green_s)?;
+        if plan.switched || self.running.is_none() {
+            self.green_start = t + plan.duration_s() - plan.green_s();
+        }
+        let red = self.running.take().map(|r| r.red_s).unwrap_or_default();
+        self.running = Some(LinkRunning {
+            action: plan.action,
+            green_elapsed_s: 0.0,
+            red_s: red,
+        });
+        self.plan = Some((plan, t));
+        Ok(&self.plan.as_ref().expect("just planned").0)
+    }
+
+    /// The state shown during the second from `t` (the plan's last green after its
+    /// end), counting that second into the red times.
+    pub fn show(&mut self, t: f64) -> String {
+        let (plan, start) = self.plan.as_ref().expect("a decision comes first");
+        let mut at = t - start;
+        let mut state = &plan.intervals.last().expect("a plan ends green").state;
+        for iv in &plan.intervals {
+            if at < iv.duration_s - 1e-9 {
+                state = &iv.state;
+                break;
+            }
+            at -= iv.duration_s;
+        }
+        let state = state.clone();
+        if let Some(r) = self.running.as_mut() {
+            let chars: Vec<char> = state.chars().collect();
+            r.advance_red(&chars, 1.0);
+        }
+        state
+    }
+}
+
 /// The clearance states from `a` to `b`: the links losing green show `lost` (`y`, or
 /// `r` in the all-red); links green in both keep `a`'s; the rest are red unless off.
 fn clearing(a: &[char], b: &[char], lost: char) -> String {
