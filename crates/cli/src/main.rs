@@ -1,14 +1,14 @@
 //! `vclight`: adaptive traffic-signal control with deep reinforcement learning.
 //!
-//! Each subcommand lives in its own module under [`cmd`]. Errors travel as `anyhow`
-//! errors to `main`, which prints them on one line; errors a user caused by their input
-//! (an infeasible partition, a malformed config) exit with code 2, everything else 1.
+//! A thin binary over the library crates: training is `vclight-train`'s, evaluation
+//! and the experiments' configurations `vclight-eval`'s; this crate parses arguments,
+//! draws progress bars and plots, and words the reports. Each subcommand lives in its
+//! own module under [`cmd`]. Errors travel as `anyhow` errors to `main`, which prints
+//! them on one line; errors a user caused by their input (an infeasible partition, a
+//! malformed config) exit with code 2, everything else 1.
 
 mod cmd;
-mod eval;
-mod model;
 mod plot;
-mod train;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -135,7 +135,11 @@ fn main() -> ExitCode {
         Err(e) => {
             let msg: Vec<String> = e.chain().map(|c| c.to_string()).collect();
             eprintln!("error: {}", msg.join(": "));
-            if e.downcast_ref::<InputError>().is_some() {
+            let lib_input = matches!(
+                e.downcast_ref::<vclight_train::Error>(),
+                Some(vclight_train::Error::Input(_))
+            );
+            if e.downcast_ref::<InputError>().is_some() || lib_input {
                 ExitCode::from(2)
             } else {
                 ExitCode::from(1)

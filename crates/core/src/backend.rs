@@ -213,3 +213,29 @@ pub trait Backend {
         self.observation().time_s
     }
 }
+
+/// A boxed backend is a backend, so code generic over [`Backend`] also runs a backend
+/// chosen at run time by name (`Box<dyn Backend + Send>`).
+impl<B: Backend + ?Sized> Backend for Box<B> {
+    fn name(&self) -> &'static str {
+        (**self).name()
+    }
+    fn load(&mut self, scenario: &Scenario) -> Result<(), BackendError> {
+        (**self).load(scenario)
+    }
+    fn set_signals(
+        &mut self,
+        signals: &[SignalState; N_INCOMING_LANES],
+    ) -> Result<(), BackendError> {
+        (**self).set_signals(signals)
+    }
+    fn step(&mut self) -> Result<&Observation, BackendError> {
+        (**self).step()
+    }
+    fn observation(&self) -> &Observation {
+        (**self).observation()
+    }
+    fn time_s(&self) -> f64 {
+        (**self).time_s()
+    }
+}

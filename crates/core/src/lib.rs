@@ -11,6 +11,7 @@
 //! - [`demand`]: random-walk trips and demand sampling;
 //! - [`backend`]: the contract every simulator implements;
 //! - [`env`]: the signal-control environment over any backend;
+//! - [`fsio`]: the atomic file write;
 //! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
 //! - [`control`]: the fixed-time plan and running signal plans on a backend;
 //! - [`metrics`]: node-9 metrics over a measurement window;
@@ -23,6 +24,7 @@ pub mod control;
 pub mod controllers;
 pub mod demand;
 pub mod env;
+pub mod fsio;
 pub mod guard;
 pub mod junction;
 pub mod layout;

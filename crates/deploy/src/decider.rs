@@ -237,11 +237,7 @@ impl Decider {
     /// checking that it is a 12-row, 8-action model whose weights are finite.
     pub fn load(dir: &Path, cfg: DeployConfig) -> Result<Self, DeployError> {
         cfg.validate()?;
-        let ck = if dir.join("checkpoint").join("checkpoint.json").is_file() {
-            dir.join("checkpoint")
-        } else {
-            dir.to_path_buf()
-        };
+        let ck = checkpoint::checkpoint_dir(dir);
         let (agent, meta) = checkpoint::load(&ck).map_err(|e| DeployError::Model(e.to_string()))?;
         if meta.lanes != N_CONTROLLED_LANES {
             return Err(DeployError::Model(format!(

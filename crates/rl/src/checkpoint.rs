@@ -26,6 +26,19 @@ use thiserror::Error;
 use vclight_core::partition::PartitionSpec;
 use vclight_core::state::Normaliser;
 
+/// The checkpoint folder of a model path: a training output folder (which holds
+/// `checkpoint/`, or the `checkpoint.old/` of an interrupted save) or the checkpoint
+/// folder itself. The one resolver that training, evaluation and deployment share.
+pub fn checkpoint_dir(model: &Path) -> std::path::PathBuf {
+    if model.join("checkpoint").join("checkpoint.json").is_file()
+        || model.join("checkpoint.old").is_dir()
+    {
+        model.join("checkpoint")
+    } else {
+        model.to_path_buf()
+    }
+}
+
 /// Checkpoint format version.
 pub const FORMAT: u32 = 1;
 

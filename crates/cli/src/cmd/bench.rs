@@ -282,7 +282,7 @@ fn bench_deploy(a: &Args) -> anyhow::Result<()> {
         Some(d) => d.clone(),
         None => {
             tmp = std::env::temp_dir().join(format!("vclight-bench-model-{}", std::process::id()));
-            let cfg = crate::train::TrainConfig {
+            let cfg = vclight_train::TrainConfig {
                 episodes: 1,
                 envs: 1,
                 env: vclight_core::env::EnvConfig {
@@ -291,12 +291,9 @@ fn bench_deploy(a: &Args) -> anyhow::Result<()> {
                 },
                 ..Default::default()
             };
-            crate::train::train(
-                &cfg,
-                &tmp,
-                false,
+            vclight_train::Trainer::new(&cfg, &tmp).run(
                 &|_| Ok(vclight_sim::NativeBackend::default()),
-                true,
+                &mut crate::cmd::train::Bar::new(true),
             )?;
             tmp.clone()
         }
@@ -326,7 +323,7 @@ fn bench_deploy(a: &Args) -> anyhow::Result<()> {
                 break;
             }
         }
-        crate::eval::write_atomic(path, text.as_bytes())?;
+        vclight_core::fsio::write_atomic(path, text.as_bytes())?;
     }
     let mut lat = Vec::with_capacity(frames.len() * 4);
     for pass in 0..4 {

@@ -1,10 +1,10 @@
 //! `vclight evaluate` and `vclight merge`: the paper's evaluation protocol.
 
-use crate::eval::{self, BackendBox, EvalConfig, Job, Shard};
 use crate::InputError;
 use std::path::PathBuf;
 use vclight_core::env::EnvConfig;
 use vclight_core::partition::PartitionSpec;
+use vclight_eval::{EvalConfig, GridObserver, Job, Shard};
 
 /// Arguments of `vclight evaluate`.
 #[derive(clap::Args, Debug)]
@@ -129,8 +129,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     };
     for m in &a.model {
         // Load once here so a bad model is refused before any run starts.
-        crate::model::ModelController::load(&m.display().to_string(), m)
-            .map_err(|e| InputError(format!("{e:#}")))?
+        vclight_eval::ModelController::load(&m.display().to_string(), m)
+            .map_err(|e| InputError(e.to_string()))?
             .check_range(env.range_m)?;
         controllers.push(format!("model:{}", m.display()));
     }
@@ -150,12 +150,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let workers = a
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let sumo_dir = a.out.join("sumo-runs");
-    let backend = move |_: &Job| -> anyhow::Result<Box<dyn BackendBox>> {
-        make_backend(&a.backend, &sumo_dir)
-    };
     let t = std::time::Instant::now();
-    eval::evaluate(&cfg, &a.out, a.shard, workers, &factory, &backend)?;
+    evaluate(&cfg, &a.out, a.shard, workers)?;
     eprintln!(
         "evaluated {} runs in {:.1} s; outputs in {}",
         cfg.jobs().len(),
@@ -165,38 +161,71 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Classical controllers by name, trained models as `model:DIR`.
-pub fn factory(
-    name: &str,
-    sc: &vclight_core::backend::Scenario,
-) -> anyhow::Result<Box<dyn vclight_core::controllers::Controller>> {
-    match name.strip_prefix("model:") {
-        Some(m) => Ok(Box::new(crate::model::ModelController::load(
-            &eval::display_name(name),
-            std::path::Path::new(m.split_once('=').map_or(m, |(_, d)| d)),
-        )?)),
-        None => eval::classical_factory(name, sc),
-    }
+/// Runs the grid of `cfg` into `out` on its backend (SUMO's files under
+/// `out/sumo-runs`), with a progress bar, then draws the evaluation plots.
+pub fn evaluate(
+    cfg: &EvalConfig,
+    out: &std::path::Path,
+    shard: Option<Shard>,
+    workers: usize,
+) -> anyhow::Result<vclight_eval::Summary> {
+    let settings = vclight_train::BackendSettings {
+        sumo_work_dir: Some(out.join("sumo-runs")),
+    };
+    let backend = |_: &Job| vclight_train::make_backend(&cfg.backend, &settings);
+    let summary = vclight_eval::evaluate(
+        cfg,
+        out,
+        shard,
+        workers,
+        &vclight_eval::factory,
+        &backend,
+        &GridBar::default(),
+    )?;
+    crate::plot::summary_plots(out, &summary)?;
+    Ok(summary)
 }
 
-/// A fresh backend of the given name.
-pub fn make_backend(name: &str, sumo_dir: &std::path::Path) -> anyhow::Result<Box<dyn BackendBox>> {
-    match name {
-        "native" => Ok(Box::new(vclight_sim::NativeBackend::default())),
-        "sumo" => Ok(Box::new(vclight_sumo::SumoBackend::new(
-            vclight_sumo::SumoConfig {
-                work_dir: Some(sumo_dir.to_path_buf()),
-                ..Default::default()
-            },
-        )?)),
-        other => Err(InputError(format!("unknown backend {other:?} (native or sumo)")).into()),
+/// The progress bar of an evaluation, and the pedestrian warning for its models.
+#[derive(Default)]
+pub struct GridBar {
+    bar: std::sync::OnceLock<indicatif::ProgressBar>,
+}
+
+impl GridObserver for GridBar {
+    fn begin(&self, cfg: &EvalConfig) {
+        if !cfg.models.is_empty() {
+            crate::warn_pedestrian(cfg.env.green_s);
+        }
+    }
+    fn start(&self, runs: usize) {
+        let bar = indicatif::ProgressBar::new(runs as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left) {msg}",
+            )
+            .expect("progress template")
+            .progress_chars("=> "),
+        );
+        let _ = self.bar.set(bar);
+    }
+    fn run_done(&self) {
+        if let Some(b) = self.bar.get() {
+            b.inc(1);
+        }
+    }
+    fn finish(&self) {
+        if let Some(b) = self.bar.get() {
+            b.finish_and_clear();
+        }
     }
 }
 
 /// Runs `vclight merge`.
 pub fn merge(a: MergeArgs) -> anyhow::Result<()> {
     let out = a.out.clone().unwrap_or_else(|| a.dirs[0].clone());
-    eval::merge(&a.dirs, &out)?;
+    let summary = vclight_eval::merge(&a.dirs, &out)?;
+    crate::plot::summary_plots(&out, &summary)?;
     eprintln!("merged {} folders into {}", a.dirs.len(), out.display());
     Ok(())
 }

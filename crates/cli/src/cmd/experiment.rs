@@ -6,138 +6,14 @@
 //! checkpoint has all its episodes is not retrained, a half-trained one resumes, and
 //! finished evaluation runs are not redone. `--shard i/N` splits the evaluation stage.
 
-use crate::cmd::evaluate::{factory, make_backend};
-use crate::eval::{self, BackendBox, EvalConfig, Job, Shard};
-use crate::train::{train, TrainConfig};
 use crate::InputError;
 use anyhow::{Context, Result};
-use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use vclight_core::env::EnvConfig;
 use vclight_core::metrics::Metrics;
-use vclight_core::partition::{PartitionSpec, Scheme};
+use vclight_eval::experiments::{slug, CompareConfig};
+use vclight_eval::{self as eval, EvalConfig, Shard};
 use vclight_rl::checkpoint::Algo;
-
-/// One learned method of the comparison.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Method {
-    /// Label in tables and plots.
-    pub name: String,
-    /// Algorithm.
-    pub algo: Algo,
-    /// State partition.
-    pub partition: PartitionSpec,
-    /// Training episodes of this method, when not `train.episodes` (e.g. a smaller
-    /// budget for the DQN, whose 100 minibatches per episode make it the slowest).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub episodes: Option<usize>,
-}
-
-impl Method {
-    /// The training configuration of this method.
-    pub fn train_config(&self, shared: &TrainConfig) -> TrainConfig {
-        let mut tc = shared.clone();
-        tc.algo = self.algo;
-        tc.env.partition = self.partition;
-        if let Some(e) = self.episodes {
-            tc.episodes = e;
-        }
-        tc
-    }
-}
-
-/// The experiment (saved as `experiment.toml`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CompareConfig {
-    /// Learned methods.
-    pub methods: Vec<Method>,
-    /// Classical controllers.
-    pub classical: Vec<String>,
-    /// Training settings shared by the methods (algorithm and partition per method).
-    pub train: TrainConfig,
-    /// Evaluation grid.
-    pub flows: Vec<f64>,
-    /// Runs per flow.
-    pub runs: usize,
-    /// Simulated seconds per evaluation run.
-    pub duration_s: f64,
-    /// Warm-up (s).
-    pub warmup_s: f64,
-    /// Evaluation base seed.
-    pub seed: u64,
-    /// Backend of the evaluation.
-    pub backend: String,
-}
-
-impl CompareConfig {
-    /// The paper's protocol (3000 training episodes; 6 flows × 10 runs × 2 h).
-    pub fn paper() -> Self {
-        let vcl = PartitionSpec::default();
-        Self {
-            methods: vec![
-                Method {
-                    name: "VCL-PPO".into(),
-                    algo: Algo::Ppo,
-                    partition: vcl,
-                    episodes: None,
-                },
-                Method {
-                    name: "VCL-DQN".into(),
-                    algo: Algo::Dqn,
-                    partition: vcl,
-                    episodes: None,
-                },
-                Method {
-                    name: "FCL-PPO".into(),
-                    algo: Algo::Ppo,
-                    partition: PartitionSpec {
-                        scheme: Scheme::Fcl,
-                        ..vcl
-                    },
-                    episodes: None,
-                },
-                Method {
-                    name: "PPO (no cells)".into(),
-                    algo: Algo::Ppo,
-                    partition: PartitionSpec {
-                        scheme: Scheme::Lane,
-                        ..vcl
-                    },
-                    episodes: None,
-                },
-            ],
-            classical: vec![
-                "fixed".into(),
-                "webster".into(),
-                "actuated".into(),
-                "max-pressure".into(),
-            ],
-            train: TrainConfig::default(),
-            flows: vec![500.0, 1000.0, 1500.0, 2000.0, 2500.0, 3000.0],
-            runs: 10,
-            duration_s: 7200.0,
-            warmup_s: 1800.0,
-            seed: 0,
-            backend: "native".into(),
-        }
-    }
-
-    /// A few minutes' budget: VCL-PPO only, 150 one-hour episodes, 2 flows × 2 runs of
-    /// one hour.
-    pub fn quick() -> Self {
-        let mut c = Self::paper();
-        c.methods.truncate(1);
-        c.train.episodes = 150;
-        c.train.checkpoint_every = 25;
-        c.flows = vec![1000.0, 2000.0];
-        c.runs = 2;
-        c.duration_s = 3600.0;
-        c.warmup_s = 900.0;
-        c
-    }
-}
 
 /// Arguments of `vclight experiment`.
 #[derive(clap::Args, Debug)]
@@ -166,18 +42,6 @@ pub struct Args {
     /// Parallel evaluation workers.
     #[arg(long)]
     jobs: Option<usize>,
-}
-
-fn slug(name: &str) -> String {
-    name.chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '-'
-            }
-        })
-        .collect()
 }
 
 /// Runs the command.
@@ -227,7 +91,7 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
         cfg.backend = "sumo".into();
     }
     std::fs::create_dir_all(out)?;
-    eval::write_atomic(
+    vclight_core::fsio::write_atomic(
         &out.join("experiment.toml"),
         toml::to_string_pretty(&cfg)?.as_bytes(),
     )?;
@@ -262,14 +126,13 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
                     String::new()
                 }
             );
-            train(
-                &tc,
-                &dir,
-                done > 0,
-                &|_| Ok(vclight_sim::NativeBackend::default()),
-                false,
-            )
-            .with_context(|| format!("training {}", m.name))?;
+            vclight_train::Trainer::new(&tc, &dir)
+                .resume(done > 0)
+                .run(
+                    &|_| Ok(vclight_sim::NativeBackend::default()),
+                    &mut crate::cmd::train::Bar::new(false),
+                )
+                .with_context(|| format!("training {}", m.name))?;
         }
     }
     if a.stage == "train" {
@@ -301,11 +164,7 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
     let workers = a
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let sumo_dir = out.join("sumo-runs");
-    let backend_name = cfg.backend.clone();
-    let backend =
-        move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend(&backend_name, &sumo_dir) };
-    eval::evaluate(&ec, &eval_dir, a.shard, workers, &factory, &backend)?;
+    crate::cmd::evaluate::evaluate(&ec, &eval_dir, a.shard, workers)?;
     if a.shard.is_none() {
         report(
             out,
@@ -408,7 +267,7 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
         "All metrics: `eval/summary.csv`, every run: `eval/runs.csv` (columns {}).\n",
         Metrics::NAMES.join(", ")
     ));
-    eval::write_atomic(&out.join(file), md.as_bytes())?;
+    vclight_core::fsio::write_atomic(&out.join(file), md.as_bytes())?;
     let plots = out.join(if file == "report.md" {
         "plots".to_string()
     } else {
@@ -448,30 +307,4 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
         crate::plot::metric_vs_flow(&plots.join(format!("{file}.png")), metric, &series)?;
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The configurations of the README's full runs stay readable and stay the paper's
-    /// protocol apart from the lines they are documented to change.
-    #[test]
-    fn shipped_configs_are_the_papers_but_for_their_budgets() {
-        let c: CompareConfig =
-            toml::from_str(include_str!("../../../../configs/compare-full.toml")).unwrap();
-        let mut want = CompareConfig::paper();
-        want.methods[1].episodes = Some(1000);
-        want.train.checkpoint_every = 100;
-        assert_eq!(c, want);
-        let s: CompareConfig =
-            toml::from_str(include_str!("../../../../configs/sumo-check.toml")).unwrap();
-        assert_eq!(s, CompareConfig { runs: 2, ..want });
-        let t: crate::cmd::transfer::TransferConfig =
-            toml::from_str(include_str!("../../../../configs/transfer-full.toml")).unwrap();
-        let mut want = crate::cmd::transfer::TransferConfig::paper();
-        want.train.episodes = 1000;
-        want.train.checkpoint_every = 100;
-        assert_eq!(t, want);
-    }
 }

@@ -200,7 +200,7 @@ pub fn run_controller_on<B: Backend>(
         horizon_s: duration,
         ..Default::default()
     };
-    let mut ctl = crate::eval::classical_factory(controller, scenario)?;
+    let mut ctl = vclight_eval::classical_factory(controller, scenario)?;
     let mut env = vclight_core::env::Env::new(counting, cfg)?;
     env.reset(scenario)?;
     vclight_core::controllers::run_controller(&mut env, ctl.as_mut())?;

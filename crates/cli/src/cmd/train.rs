@@ -1,10 +1,12 @@
-//! `vclight train`: train a DQN or PPO signal controller.
+//! `vclight train`: train a DQN or PPO signal controller (the loop is
+//! `vclight_train`'s); and [`Bar`], the observer that draws a training run's progress
+//! bar and learning-curve plot for every command that trains.
 
-use crate::train::{has_checkpoint, train, DemandSchedule, TrainConfig};
 use crate::InputError;
 use std::path::PathBuf;
 use vclight_core::partition::Scheme;
 use vclight_rl::checkpoint::Algo;
+use vclight_train::{has_checkpoint, DemandSchedule, Observer, Progress, Saving, TrainConfig};
 
 /// Arguments of `vclight train`. Settings left out come from `--config` (or, with
 /// `--resume`, from the run's saved config.toml), else from the defaults shown.
@@ -154,7 +156,7 @@ pub fn config_from(a: &Args) -> anyhow::Result<TrainConfig> {
             episodes: saved.episodes,
             ..cfg.clone()
         };
-        let diff = crate::eval::differing_fields(&saved, &asked)?;
+        let diff = vclight_eval::differing_fields(&saved, &asked)?;
         if !diff.is_empty() {
             return Err(InputError(format!(
                 "--resume: the settings given differ from the run saved in {} ({}); drop them \
@@ -196,33 +198,23 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         }
     }
     let t = std::time::Instant::now();
-    let curve = match cfg.backend.as_str() {
-        "native" => train(
-            &cfg,
-            &a.out,
-            a.resume,
-            &|_| Ok(vclight_sim::NativeBackend::default()),
-            a.quiet,
-        )?,
-        "sumo" => {
-            let dir = a.out.join("sumo-runs");
-            train(
-                &cfg,
-                &a.out,
-                a.resume,
-                &|_| {
-                    Ok(vclight_sumo::SumoBackend::new(vclight_sumo::SumoConfig {
-                        work_dir: Some(dir.clone()),
-                        ..Default::default()
-                    })?)
-                },
-                a.quiet,
-            )?
-        }
-        other => {
-            return Err(InputError(format!("unknown backend {other:?} (native or sumo)")).into())
-        }
+    let settings = vclight_train::BackendSettings {
+        sumo_work_dir: Some(a.out.join("sumo-runs")),
     };
+    // An unknown backend is refused before anything is written.
+    if !vclight_train::backend::NAMES.contains(&cfg.backend.as_str()) {
+        return Err(InputError(format!(
+            "unknown backend {:?} (native or sumo)",
+            cfg.backend
+        ))
+        .into());
+    }
+    let curve = vclight_train::Trainer::new(&cfg, &a.out)
+        .resume(a.resume)
+        .run(
+            &|_| vclight_train::make_backend(&cfg.backend, &settings),
+            &mut Bar::new(a.quiet),
+        )?;
     let last = &curve[curve.len().saturating_sub(25)..];
     let mean = last.iter().map(|r| r.reward_mean).sum::<f64>() / last.len().max(1) as f64;
     eprintln!(
@@ -234,4 +226,88 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         a.out.display()
     );
     Ok(())
+}
+
+/// The command line's view of a training run: a progress bar (hidden when quiet), the
+/// pedestrian warning, notices on stderr, and `learning_curve.png` at each checkpoint.
+pub struct Bar {
+    bar: indicatif::ProgressBar,
+}
+
+impl Bar {
+    /// A progress bar, or none when `quiet`.
+    pub fn new(quiet: bool) -> Self {
+        let bar = if quiet {
+            indicatif::ProgressBar::hidden()
+        } else {
+            indicatif::ProgressBar::new(0)
+        };
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:30}] ep {pos}/{len} {msg}",
+            )
+            .expect("template")
+            .progress_chars("=> "),
+        );
+        Self { bar }
+    }
+}
+
+impl Observer for Bar {
+    fn begin(&mut self, cfg: &TrainConfig) {
+        crate::warn_pedestrian(cfg.env.green_s);
+        self.bar.set_length(cfg.episodes as u64);
+    }
+    fn notice(&mut self, message: &str) {
+        eprintln!("{message}");
+    }
+    fn start(&mut self, first: usize) {
+        self.bar.set_position(first as u64);
+    }
+    fn progress(&mut self, p: &Progress<'_>) {
+        self.bar.set_position(p.episodes_done as u64);
+        self.bar.set_message(format!(
+            "mean reward (25 ep) {:.3}  {:.2} ep/s",
+            p.mean_reward_recent, p.episodes_per_s
+        ));
+    }
+    fn saving(&mut self, s: &Saving<'_>) -> vclight_train::Result<()> {
+        plot_curve(s).map_err(|e| vclight_train::Error::Other(format!("{e:#}")))
+    }
+    fn finish(&mut self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+/// `learning_curve.png`: the mean reward per decision of each episode and its
+/// 25-episode moving average.
+fn plot_curve(s: &Saving<'_>) -> anyhow::Result<()> {
+    let curve = s.curve;
+    let pts: Vec<(f64, f64, f64)> = curve
+        .iter()
+        .map(|r| (r.episode as f64, r.reward_mean, 0.0))
+        .collect();
+    let w = 25usize;
+    let ma: Vec<(f64, f64, f64)> = (0..curve.len())
+        .map(|i| {
+            let lo = i.saturating_sub(w - 1);
+            let s = &curve[lo..=i];
+            (
+                i as f64,
+                s.iter().map(|r| r.reward_mean).sum::<f64>() / s.len() as f64,
+                0.0,
+            )
+        })
+        .collect();
+    crate::plot::lines(
+        &s.out.join("learning_curve.png"),
+        &format!("{} learning curve", s.cfg.algo),
+        "episode",
+        "mean reward per decision",
+        &[
+            ("per episode".to_string(), pts),
+            (format!("moving average ({w})"), ma),
+        ],
+        false,
+    )
 }

@@ -7,62 +7,13 @@
 //! 400·U{2..7}). Outputs: the learning curves (Figs. 7, 8, 10), the comparison table and
 //! plot (Fig. 9), `report.md`.
 
-use crate::cmd::evaluate::{factory, make_backend};
-use crate::eval::{self, BackendBox, EvalConfig, Job, Shard};
-use crate::train::{read_curve, train, DemandSchedule, TrainConfig};
 use crate::{plot, InputError};
 use anyhow::{Context, Result};
-use serde::{Deserialize, Serialize};
 use std::path::Path;
 use vclight_core::env::EnvConfig;
-
-/// The transfer experiment (saved as `transfer.toml`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TransferConfig {
-    /// Training settings (range and demand set per model).
-    pub train: TrainConfig,
-    /// Training flow of the two range models (veh/h).
-    pub flow: f64,
-    /// The ranges trained at (m); the last is also the deployment range.
-    pub ranges: Vec<f64>,
-    /// Also train the stochastic-demand model.
-    pub stochastic: bool,
-    /// Evaluation runs.
-    pub runs: usize,
-    /// Evaluation length (s).
-    pub duration_s: f64,
-    /// Evaluation base seed.
-    pub seed: u64,
-}
-
-impl TransferConfig {
-    /// The paper's settings.
-    pub fn paper() -> Self {
-        Self {
-            train: TrainConfig::default(),
-            flow: 1600.0,
-            ranges: vec![300.0, 500.0],
-            stochastic: true,
-            runs: 10,
-            duration_s: 1800.0,
-            seed: 0,
-        }
-    }
-
-    /// A few minutes' budget.
-    pub fn quick() -> Self {
-        let mut c = Self::paper();
-        c.train.episodes = 100;
-        c.train.checkpoint_every = 25;
-        c.runs = 3;
-        c
-    }
-}
-
-fn model_name(range: f64) -> String {
-    format!("PPO-{range:.0}m")
-}
+use vclight_eval::experiments::{model_name, TransferConfig};
+use vclight_eval::{self as eval, EvalConfig, Shard};
+use vclight_train::{read_curve, DemandSchedule, TrainConfig};
 
 /// Runs the experiment; `shard` runs only that slice of the evaluation (no report),
 /// `jobs` sets the evaluation workers (default: the cores).
@@ -88,7 +39,7 @@ pub fn run(
         InputError("ranges must not be empty".into())
     );
     std::fs::create_dir_all(out)?;
-    eval::write_atomic(
+    vclight_core::fsio::write_atomic(
         &out.join("transfer.toml"),
         toml::to_string_pretty(&cfg)?.as_bytes(),
     )?;
@@ -118,14 +69,13 @@ pub fn run(
                 continue;
             }
             eprintln!("training {name} ({} episodes)", tc.episodes);
-            train(
-                tc,
-                &dir,
-                done > 0,
-                &|_| Ok(vclight_sim::NativeBackend::default()),
-                false,
-            )
-            .with_context(|| format!("training {name}"))?;
+            vclight_train::Trainer::new(tc, &dir)
+                .resume(done > 0)
+                .run(
+                    &|_| Ok(vclight_sim::NativeBackend::default()),
+                    &mut crate::cmd::train::Bar::new(false),
+                )
+                .with_context(|| format!("training {name}"))?;
         }
     }
     if stage == "train" {
@@ -222,12 +172,9 @@ pub fn run(
         models: Default::default(),
     };
     let eval_dir = out.join("eval");
-    let sumo_dir = out.join("sumo-runs");
-    let backend =
-        move |_: &Job| -> Result<Box<dyn BackendBox>> { make_backend("native", &sumo_dir) };
     let workers =
         jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    eval::evaluate(&ec, &eval_dir, shard, workers, &factory, &backend)?;
+    crate::cmd::evaluate::evaluate(&ec, &eval_dir, shard, workers)?;
     if shard.is_some() {
         eprintln!("shard done; `vclight merge` the shards' eval folders, then run without --shard for the report");
         return Ok(());
@@ -260,7 +207,7 @@ pub fn run(
         &bars,
         true,
     )?;
-    eval::write_atomic(&out.join("report.md"), md.as_bytes())?;
+    vclight_core::fsio::write_atomic(&out.join("report.md"), md.as_bytes())?;
     eprintln!("transfer report in {}", out.join("report.md").display());
     Ok(())
 }

@@ -8,7 +8,7 @@
 //! at), and a decision that fails anyway stops the run with its error
 //! ([`Controller::try_decide`]).
 
-use anyhow::{Context, Result};
+use crate::{Context, Error, Result};
 use std::path::Path;
 use vclight_core::controllers::{Controller, Decision};
 use vclight_core::env::ControllerView;
@@ -32,9 +32,9 @@ pub struct ModelController {
 impl ModelController {
     /// Loads the model in `dir` (a training output folder or its checkpoint folder).
     pub fn load(name: &str, dir: &Path) -> Result<Self> {
-        let ck = crate::train::checkpoint_dir(dir);
+        let ck = checkpoint::checkpoint_dir(dir);
         let (agent, meta) =
-            checkpoint::load(&ck).with_context(|| format!("loading model {}", dir.display()))?;
+            checkpoint::load(&ck).ctx(|| format!("loading model {}", dir.display()))?;
         let policy = agent.freeze()?;
         let mut norm = meta.normaliser.clone();
         norm.frozen = true;
@@ -59,7 +59,7 @@ impl ModelController {
             } else {
                 String::new()
             };
-            crate::InputError(format!(
+            Error::Input(format!(
                 "model {} ({} partition, {} cells, first cell {} m) cannot run at range \
                  {} m: {e}{need}",
                 self.name,
@@ -68,7 +68,6 @@ impl ModelController {
                 spec.first_cell_m,
                 vclight_core::Num(range_m)
             ))
-            .into()
         })
     }
 
@@ -111,7 +110,7 @@ impl Controller for ModelController {
         })
     }
     fn try_decide(&mut self, view: &ControllerView) -> std::result::Result<Decision, String> {
-        let (a, _) = self.act(view).map_err(|e| format!("{e:#}"))?;
+        let (a, _) = self.act(view).map_err(|e| e.to_string())?;
         let phase = Phase::new(a as usize)
             .ok_or_else(|| format!("model {} chose action {a}, not a phase", self.name))?;
         Ok(Decision {

@@ -1,10 +1,11 @@
-//! The evaluation grid (controllers × flows × runs) behind `vclight evaluate` and
-//! `vclight merge`: parallel runs, crash-safe per-run results, shards, summaries.
+//! The evaluation grid (controllers × flows × runs) behind `vclight evaluate`: jobs,
+//! seeds, shards, parallel runs and crash-safe per-run results.
 //!
 //! Every run writes its result atomically to `results/<controller>_<flow>_<seed>.json`
 //! (and its signal timeline to `timelines/…csv`) as soon as it finishes, so a killed
 //! evaluation resumes where it stopped and shards merge by reading those files.
-//! `runs.csv`, `summary.csv`, `summary.md` and the plots are rebuilt from them.
+//! `runs.csv`, `summary.csv` and `summary.md` are rebuilt from them (the plots are the
+//! caller's, from the returned [`Summary`]).
 //!
 //! Stale results: a result file is named by controller, flow and seed only, so an
 //! output folder holds the results of one configuration. `config.toml` records it,
@@ -15,8 +16,8 @@
 //! the differing fields. Only the grid may change (more controllers, flows or runs);
 //! the summaries then cover exactly the requested grid.
 
-use crate::plot;
-use anyhow::{Context, Result};
+use crate::summary::{read_results, write_outputs, Summary};
+use crate::{Context, Error, Result};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -26,26 +27,10 @@ use vclight_core::backend::{Backend, Scenario};
 use vclight_core::controllers::{by_name, movement_flows, run_controller, Controller};
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::env::{Env, EnvConfig, TimelineEntry};
+use vclight_core::fsio::write_atomic;
 use vclight_core::metrics::Metrics;
 use vclight_core::testbed::Testbed;
-
-/// Evaluation seeds have the top bit set; training seeds never do, so the two sets are
-/// disjoint by construction.
-pub const EVAL_SEED_BIT: u64 = 1 << 63;
-
-/// SplitMix64: a well-mixed function of its input (seed derivation).
-pub fn mix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
-/// The seed of run `run` at `flow` under base seed `base` (same for every controller,
-/// so all controllers face the same demand).
-pub fn eval_seed(base: u64, flow: f64, run: usize) -> u64 {
-    mix(base ^ mix((flow as u64) << 16 ^ run as u64)) | EVAL_SEED_BIT
-}
+use vclight_train::{eval_seed, BoxedBackend};
 
 /// What an evaluation runs (saved as `config.toml` beside its results).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -156,11 +141,34 @@ impl std::str::FromStr for Shard {
 /// Builds a controller for a job. Trained models are plugged in by the caller.
 pub type ControllerFactory<'a> = dyn Fn(&str, &Scenario) -> Result<Box<dyn Controller>> + Sync + 'a;
 
+/// A backend factory for the runs of the grid.
+pub type BackendFactory<'a> = dyn Fn(&Job) -> Result<BoxedBackend> + Sync + 'a;
+
+/// What an evaluation reports as it goes (the command line draws a progress bar);
+/// every method does nothing by default.
+pub trait GridObserver: Sync {
+    /// The configuration is checked (trained models load and fit the range); `runs`
+    /// is not known yet.
+    fn begin(&self, _cfg: &EvalConfig) {}
+    /// `runs` runs are about to start (those without a result yet).
+    fn start(&self, _runs: usize) {}
+    /// A run finished (or failed).
+    fn run_done(&self) {}
+    /// Every run finished.
+    fn finish(&self) {}
+}
+
+/// An observer that ignores everything.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Quiet;
+
+impl GridObserver for Quiet {}
+
 /// The classical controllers by name (Webster from the scenario's own demand).
 pub fn classical_factory(name: &str, sc: &Scenario) -> Result<Box<dyn Controller>> {
     let horizon = sc.trips.last().map_or(3600.0, |t| t.depart_s).max(1.0);
     let flows = movement_flows(&sc.testbed, &sc.trips, horizon);
-    by_name(name, Some(&flows)).map_err(|e| crate::InputError(e).into())
+    by_name(name, Some(&flows)).map_err(Error::Input)
 }
 
 /// The name a controller spec is reported under: `model:LABEL=DIR` → `LABEL`.
@@ -171,7 +179,7 @@ pub fn display_name(spec: &str) -> String {
     }
 }
 
-fn file_stem(j: &Job) -> String {
+pub(crate) fn file_stem(j: &Job) -> String {
     let safe: String = j
         .controller
         .chars()
@@ -184,17 +192,6 @@ fn file_stem(j: &Job) -> String {
         })
         .collect();
     format!("{safe}_{}_{:016x}", j.flow as u64, j.seed)
-}
-
-/// Writes `text` to `path` atomically (temporary file, then rename).
-pub fn write_atomic(path: &Path, text: &[u8]) -> Result<()> {
-    if let Some(d) = path.parent() {
-        std::fs::create_dir_all(d).with_context(|| format!("creating {}", d.display()))?;
-    }
-    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
-    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("renaming to {}", path.display()))?;
-    Ok(())
 }
 
 /// Runs one job on `backend`.
@@ -237,15 +234,17 @@ pub fn run_job<B: Backend>(
 
 /// Runs the grid (or a shard of it) with `jobs` workers, skipping runs whose result
 /// already exists; then rebuilds the outputs of `out`.
+/// Returns the summary of the requested grid.
 pub fn evaluate(
     cfg: &EvalConfig,
     out: &Path,
     shard: Option<Shard>,
     workers: usize,
     factory: &ControllerFactory<'_>,
-    backend: &(dyn Fn(&Job) -> Result<Box<dyn BackendBox>> + Sync),
-) -> Result<()> {
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    backend: &BackendFactory<'_>,
+    observer: &dyn GridObserver,
+) -> Result<Summary> {
+    std::fs::create_dir_all(out).ctx(|| format!("creating {}", out.display()))?;
     let mut cfg = cfg.clone();
     for c in &cfg.controllers {
         if let Some(m) = c.strip_prefix("model:") {
@@ -253,14 +252,12 @@ pub fn evaluate(
             cfg.models.insert(c.clone(), model_fingerprint(dir)?);
             // A model that cannot run at this range is refused once, before any run.
             crate::model::ModelController::load(&display_name(c), dir)
-                .map_err(|e| crate::InputError(format!("{e:#}")))?
+                .map_err(|e| Error::Input(e.to_string()))?
                 .check_range(cfg.env.range_m)?;
         }
     }
     let cfg = &cfg;
-    if !cfg.models.is_empty() {
-        crate::warn_pedestrian(cfg.env.green_s);
-    }
+    observer.begin(cfg);
     refuse_stale(cfg, out)?;
     write_atomic(
         &out.join("config.toml"),
@@ -278,26 +275,20 @@ pub fn evaluate(
                 .exists()
         })
         .collect();
-    let bar = indicatif::ProgressBar::new(mine.len() as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left) {msg}",
-        )
-        .expect("progress template")
-        .progress_chars("=> "),
-    );
+    observer.start(mine.len());
     // A backend that cannot start (SUMO not installed) fails here once, not per run.
     if let Some(j) = mine.first() {
         drop(backend(j)?);
     }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(workers.max(1))
-        .build()?;
+        .build()
+        .map_err(Error::other)?;
     let errors: Vec<String> = pool.install(|| {
         mine.par_iter()
             .filter_map(|j| {
-                let res = backend(j).and_then(|b| b.run(cfg, j, factory));
-                bar.inc(1);
+                let res = backend(j).and_then(|b| run_job(cfg, j, b, factory));
+                observer.run_done();
                 match res {
                     Ok((r, tl)) => {
                         let stem = file_stem(j);
@@ -311,30 +302,35 @@ pub fn evaluate(
                                 e.end_s
                             ));
                         }
-                        let w = write_atomic(
-                            &out.join("timelines").join(format!("{stem}.csv")),
-                            csv.as_bytes(),
-                        )
-                        .and_then(|_| {
+                        let w = || -> Result<()> {
+                            write_atomic(
+                                &out.join("timelines").join(format!("{stem}.csv")),
+                                csv.as_bytes(),
+                            )?;
                             write_atomic(
                                 &out.join("results").join(format!("{stem}.json")),
                                 serde_json::to_string_pretty(&r)?.as_bytes(),
-                            )
-                        });
-                        w.err()
-                            .map(|e| format!("{} {} {}: {e:#}", j.controller, j.flow, j.run))
+                            )?;
+                            Ok(())
+                        };
+                        w().err()
+                            .map(|e| format!("{} {} {}: {e}", j.controller, j.flow, j.run))
                     }
                     Err(e) => Some(format!(
-                        "{} at {} veh/h run {}: {e:#}",
+                        "{} at {} veh/h run {}: {e}",
                         j.controller, j.flow, j.run
                     )),
                 }
             })
             .collect()
     });
-    bar.finish_and_clear();
+    observer.finish();
     if !errors.is_empty() {
-        anyhow::bail!("{} run(s) failed:\n{}", errors.len(), errors.join("\n"));
+        return Err(Error::Other(format!(
+            "{} run(s) failed:\n{}",
+            errors.len(),
+            errors.join("\n")
+        )));
     }
     // The summaries cover the requested grid (the folder may hold more of it).
     let grid: std::collections::BTreeSet<(String, u64, u64)> = cfg
@@ -352,9 +348,9 @@ pub fn evaluate(
 
 /// A fingerprint of a model's checkpoint (FNV-1a over its files' names and bytes).
 pub fn model_fingerprint(dir: &Path) -> Result<String> {
-    let ck = crate::train::checkpoint_dir(dir);
+    let ck = vclight_train::checkpoint_dir(dir);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&ck)
-        .with_context(|| format!("reading model {}", ck.display()))?
+        .ctx(|| format!("reading model {}", ck.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.is_file())
         .collect();
@@ -368,7 +364,7 @@ pub fn model_fingerprint(dir: &Path) -> Result<String> {
     };
     for f in &files {
         eat(f.file_name().map_or(&[][..], |n| n.as_encoded_bytes()));
-        eat(&std::fs::read(f).with_context(|| format!("reading {}", f.display()))?);
+        eat(&std::fs::read(f).ctx(|| format!("reading {}", f.display()))?);
     }
     Ok(format!("{h:016x}"))
 }
@@ -422,7 +418,7 @@ fn refuse_stale(cfg: &EvalConfig, out: &Path) -> Result<()> {
         .ok()
         .and_then(|t| toml::from_str(&t).ok())
         .ok_or_else(|| {
-            crate::InputError(format!(
+            Error::Input(format!(
                 "{} holds results but no readable config.toml: use another --out, or delete \
                  its results/ to start over",
                 out.display()
@@ -445,13 +441,12 @@ fn refuse_stale(cfg: &EvalConfig, out: &Path) -> Result<()> {
     if diff.is_empty() {
         return Ok(());
     }
-    Err(crate::InputError(format!(
+    Err(Error::Input(format!(
         "{} holds results of another configuration ({}); its runs would be mixed into this \
          summary: use another --out, or delete its results/ to start over",
         out.display(),
         diff.join("; ")
-    ))
-    .into())
+    )))
 }
 
 fn kind_name(k: vclight_core::guard::IntervalKind) -> &'static str {
@@ -462,210 +457,6 @@ fn kind_name(k: vclight_core::guard::IntervalKind) -> &'static str {
         AllRed => "all-red",
         Green => "green",
     }
-}
-
-/// A backend that can run a job (type-erased so native and SUMO share the grid code).
-pub trait BackendBox: Send {
-    /// Runs the job.
-    fn run(
-        self: Box<Self>,
-        cfg: &EvalConfig,
-        job: &Job,
-        factory: &ControllerFactory<'_>,
-    ) -> Result<(RunResult, Vec<TimelineEntry>)>;
-}
-
-impl<B: Backend + Send + 'static> BackendBox for B {
-    fn run(
-        self: Box<Self>,
-        cfg: &EvalConfig,
-        job: &Job,
-        factory: &ControllerFactory<'_>,
-    ) -> Result<(RunResult, Vec<TimelineEntry>)> {
-        run_job(cfg, job, *self, factory)
-    }
-}
-
-/// Reads every run result under the given output folders (deduplicated by
-/// controller, flow and seed).
-pub fn read_results(dirs: &[PathBuf]) -> Result<Vec<RunResult>> {
-    let mut map: BTreeMap<(String, u64, u64), RunResult> = BTreeMap::new();
-    for d in dirs {
-        let rd = d.join("results");
-        let entries =
-            std::fs::read_dir(&rd).with_context(|| format!("reading {}", rd.display()))?;
-        for e in entries {
-            let p = e?.path();
-            if p.extension().and_then(|x| x.to_str()) != Some("json") {
-                continue;
-            }
-            let text =
-                std::fs::read_to_string(&p).with_context(|| format!("reading {}", p.display()))?;
-            let r: RunResult =
-                serde_json::from_str(&text).with_context(|| format!("parsing {}", p.display()))?;
-            map.insert((r.controller.clone(), r.flow.to_bits(), r.seed), r);
-        }
-    }
-    Ok(map.into_values().collect())
-}
-
-/// Mean and sample standard deviation.
-pub fn mean_std(xs: &[f64]) -> (f64, f64) {
-    let n = xs.len() as f64;
-    if xs.is_empty() {
-        return (f64::NAN, f64::NAN);
-    }
-    let m = xs.iter().sum::<f64>() / n;
-    let v = if xs.len() > 1 {
-        xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)
-    } else {
-        0.0
-    };
-    (m, v.sqrt())
-}
-
-/// Per controller × flow: mean and std of each metric.
-pub type Summary = Vec<(String, f64, [(f64, f64); 6])>;
-
-/// Summarises results, controllers in `order` (others after, by name), flows ascending.
-pub fn summarise(order: &[String], results: &[RunResult]) -> Summary {
-    let mut names: Vec<String> = order.to_vec();
-    for r in results {
-        if !names.contains(&r.controller) {
-            names.push(r.controller.clone());
-        }
-    }
-    let mut out = Vec::new();
-    for c in &names {
-        let mut flows: Vec<f64> = results
-            .iter()
-            .filter(|r| &r.controller == c)
-            .map(|r| r.flow)
-            .collect();
-        flows.sort_by(f64::total_cmp);
-        flows.dedup();
-        for f in flows {
-            let rs: Vec<&RunResult> = results
-                .iter()
-                .filter(|r| &r.controller == c && r.flow == f)
-                .collect();
-            let stats = std::array::from_fn(|k| {
-                mean_std(&rs.iter().map(|r| r.metrics.values()[k]).collect::<Vec<_>>())
-            });
-            out.push((c.clone(), f, stats));
-        }
-    }
-    out
-}
-
-/// Writes `runs.csv`, `summary.csv`, `summary.md` and the plots.
-pub fn write_outputs(out: &Path, order: &[String], results: &[RunResult]) -> Result<()> {
-    let summary = summarise(order, results);
-    let pos = |c: &str| {
-        summary
-            .iter()
-            .position(|(n, _, _)| n == c)
-            .unwrap_or(usize::MAX)
-    };
-    let mut sorted: Vec<&RunResult> = results.iter().collect();
-    sorted.sort_by(|a, b| {
-        pos(&a.controller)
-            .cmp(&pos(&b.controller))
-            .then(a.flow.total_cmp(&b.flow))
-            .then(a.run.cmp(&b.run))
-            .then(a.seed.cmp(&b.seed))
-    });
-    let mut csv = format!("controller,flow,seed,{}\n", Metrics::NAMES.join(","));
-    for r in &sorted {
-        let vals: Vec<String> = r.metrics.values().iter().map(|v| format!("{v}")).collect();
-        csv.push_str(&format!(
-            "{},{},{},{}\n",
-            r.controller,
-            r.flow,
-            r.seed,
-            vals.join(",")
-        ));
-    }
-    write_atomic(&out.join("runs.csv"), csv.as_bytes())?;
-    let mut head = vec!["controller".to_string(), "flow".to_string()];
-    for n in Metrics::NAMES {
-        head.push(format!("{n}_mean"));
-        head.push(format!("{n}_std"));
-    }
-    let mut s = head.join(",") + "\n";
-    for (c, f, st) in &summary {
-        let cells: Vec<String> = st
-            .iter()
-            .flat_map(|(m, d)| [format!("{m}"), format!("{d}")])
-            .collect();
-        s.push_str(&format!("{c},{f},{}\n", cells.join(",")));
-    }
-    write_atomic(&out.join("summary.csv"), s.as_bytes())?;
-    write_atomic(
-        &out.join("summary.md"),
-        summary_markdown(&summary, results.len()).as_bytes(),
-    )?;
-    for (k, name) in Metrics::NAMES.iter().enumerate() {
-        let series: Vec<plot::Series> = summary_series(&summary, k);
-        plot::metric_vs_flow(
-            &out.join("plots").join(format!("{name}.png")),
-            name,
-            &series,
-        )?;
-    }
-    Ok(())
-}
-
-/// Per controller, the `(flow, mean, std)` points of metric `k`.
-pub fn summary_series(summary: &Summary, k: usize) -> Vec<plot::Series> {
-    let mut series: Vec<plot::Series> = Vec::new();
-    for (c, f, st) in summary {
-        match series.iter_mut().find(|(n, _)| n == c) {
-            Some((_, pts)) => pts.push((*f, st[k].0, st[k].1)),
-            None => series.push((c.clone(), vec![(*f, st[k].0, st[k].1)])),
-        }
-    }
-    series
-}
-
-fn summary_markdown(summary: &Summary, n_runs: usize) -> String {
-    let mut md = format!("# Evaluation summary\n\n{n_runs} runs; mean ± standard deviation over the runs of each cell.\n\n");
-    md.push_str("| controller | flow (veh/h) | cumulative queue (veh·s) | cumulative waiting (s) | mean waiting / veh (s) | mean travel time (s) | throughput | fuel (L) |\n");
-    md.push_str("|---|---|---|---|---|---|---|---|\n");
-    for (c, f, st) in summary {
-        let cells: Vec<String> = st.iter().map(|(m, d)| format!("{m:.1} ± {d:.1}")).collect();
-        md.push_str(&format!("| {c} | {f} | {} |\n", cells.join(" | ")));
-    }
-    md
-}
-
-/// `vclight merge`: joins shard folders into `out`.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
-    let results = read_results(dirs)?;
-    anyhow::ensure!(!results.is_empty(), "no results found under {dirs:?}");
-    let cfg_text = std::fs::read_to_string(dirs[0].join("config.toml")).ok();
-    let order: Vec<String> = cfg_text
-        .as_deref()
-        .and_then(|t| toml::from_str::<EvalConfig>(t).ok())
-        .map(|c| c.controllers.iter().map(|x| display_name(x)).collect())
-        .unwrap_or_default();
-    std::fs::create_dir_all(out.join("results"))?;
-    for r in &results {
-        let j = Job {
-            controller: r.controller.clone(),
-            flow: r.flow,
-            run: r.run,
-            seed: r.seed,
-        };
-        write_atomic(
-            &out.join("results").join(format!("{}.json", file_stem(&j))),
-            serde_json::to_string_pretty(r)?.as_bytes(),
-        )?;
-    }
-    if let Some(t) = cfg_text {
-        write_atomic(&out.join("config.toml"), t.as_bytes())?;
-    }
-    write_outputs(out, &order, &results)
 }
 
 #[cfg(test)]
@@ -693,12 +484,20 @@ mod tests {
     #[test]
     fn a_backend_that_cannot_start_is_reported_once() {
         let tmp = tempfile::tempdir().unwrap();
-        let backend = |_: &Job| -> Result<Box<dyn BackendBox>> {
-            anyhow::bail!("SUMO not found: looked everywhere")
+        let backend = |_: &Job| -> Result<BoxedBackend> {
+            Err(Error::Other("SUMO not found: looked everywhere".into()))
         };
-        let e = evaluate(&cfg(4), tmp.path(), None, 2, &classical_factory, &backend)
-            .unwrap_err()
-            .to_string();
+        let e = evaluate(
+            &cfg(4),
+            tmp.path(),
+            None,
+            2,
+            &classical_factory,
+            &backend,
+            &Quiet,
+        )
+        .unwrap_err()
+        .to_string();
         assert_eq!(e.matches("SUMO not found").count(), 1, "{e}");
     }
 

@@ -1,11 +1,11 @@
-//! The training loop behind `vclight train`: parallel environments stepped in lock
-//! step on worker threads with batched inference, demand regenerated every 25
-//! episodes, the state normaliser updated as it goes, learning curves, and atomic
-//! checkpoints from which `--resume` continues exactly.
+//! The training loop: parallel environments stepped in lock step on worker threads
+//! with batched inference, demand regenerated every `regenerate_every` episodes, the
+//! state normaliser updated as it goes, learning curves, and atomic checkpoints from
+//! which a resumed run continues exactly.
 //!
 //! Nothing lost: a checkpoint is written every `checkpoint_every` episodes and at
 //! least every `checkpoint_every_s` seconds of wall time (default 60), atomically, so
-//! a killed run loses at most a minute; `--resume` on a folder whose run never reached
+//! a killed run loses at most a minute; resuming a folder whose run never reached
 //! a checkpoint starts it from the beginning (and says so). A non-finite loss stops the
 //! run with an error before anything else is written, so the last checkpoint is the
 //! last good model.
@@ -18,223 +18,82 @@
 //! the same model. Environments are merged in index order, every random draw comes
 //! from seeded host RNGs (the agent's RNG for actions, minibatches and dropout; demand
 //! and simulator seeds derived from the run seed), and no hash-map order is involved.
-//! Training seeds have the top bit clear, evaluation seeds set (see `eval`).
+//! Training seeds have the top bit clear, evaluation seeds set (see [`crate::seeds`]).
+//!
+//! The loop draws nothing: it reports to an [`Observer`] (the command line's draws the
+//! progress bar and the learning-curve plot).
 
-use crate::plot;
-use anyhow::{Context, Result};
-use rand::{Rng, SeedableRng};
+use crate::config::{block_demand, has_checkpoint, read_curve, CURVE_HEADER};
+use crate::{train_seed, Context, CurveRow, Error, Result, Timing, TrainConfig};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 use vclight_core::backend::{Backend, Scenario};
 use vclight_core::demand::{generate, DemandConfig, Trip};
-use vclight_core::env::{Env, EnvConfig};
+use vclight_core::env::Env;
+use vclight_core::fsio::write_atomic;
 use vclight_core::junction::Phase;
 use vclight_core::state::{Normaliser, StateTensor};
 use vclight_core::testbed::Testbed;
 use vclight_rl::checkpoint::{self, Agent, Algo, Meta, RngState};
-use vclight_rl::dqn::{DqnAgent, DqnConfig};
-use vclight_rl::ppo::{PpoAgent, PpoConfig, Step};
+use vclight_rl::dqn::DqnAgent;
+use vclight_rl::ppo::{PpoAgent, Step};
 
-/// Where the demand of each episode comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
-pub enum DemandSchedule {
-    /// The paper's: Q = 400·U{3..6} veh/h and heavy share U[0, 0.2], regenerated every
-    /// `regenerate_every` episodes.
-    Paper,
-    /// A fixed flow (veh/h), e.g. the paper's 1600 for the transfer study.
-    Fixed {
-        /// Flow (veh/h).
-        flow: f64,
-    },
-    /// The paper's stochastic-demand study: 400·U{3..5} for 30 episodes, then
-    /// 400·U{2..7}.
-    Stochastic,
-}
-
-/// Everything a training run is (saved as `config.toml` beside its results).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct TrainConfig {
-    /// PPO or DQN.
-    pub algo: Algo,
-    /// Episodes (one simulated horizon each).
+/// Where a run stands, after each round of episodes.
+#[derive(Debug, Clone, Copy)]
+pub struct Progress<'a> {
+    /// Episodes done (of the whole run, resumed ones included).
+    pub episodes_done: usize,
+    /// Episodes of the run.
     pub episodes: usize,
-    /// Run seed.
-    pub seed: u64,
-    /// Parallel environments (a setting, not the core count, so runs reproduce).
-    pub envs: usize,
-    /// Simulation backend.
-    pub backend: String,
-    /// Demand of the episodes.
-    pub demand: DemandSchedule,
-    /// Episodes per demand draw.
-    pub regenerate_every: usize,
-    /// Checkpoint every this many episodes (and at the end).
-    pub checkpoint_every: usize,
-    /// Also checkpoint whenever this many seconds of wall time have passed since the
-    /// last checkpoint, so a killed run loses at most that much.
-    pub checkpoint_every_s: f64,
-    /// Environment: partition, range, green, horizon, guard, reward.
-    pub env: EnvConfig,
-    /// PPO settings.
-    pub ppo: PpoConfig,
-    /// DQN settings.
-    pub dqn: DqnConfig,
+    /// The learning curve so far.
+    pub curve: &'a [CurveRow],
+    /// Mean reward per decision over the last 25 episodes.
+    pub mean_reward_recent: f64,
+    /// Episodes per second of this process.
+    pub episodes_per_s: f64,
 }
 
-impl Default for TrainConfig {
-    fn default() -> Self {
-        Self {
-            algo: Algo::Ppo,
-            episodes: 3000,
-            seed: 0,
-            envs: 2,
-            backend: "native".into(),
-            demand: DemandSchedule::Paper,
-            regenerate_every: 25,
-            checkpoint_every: 50,
-            checkpoint_every_s: 60.0,
-            env: EnvConfig::default(),
-            ppo: PpoConfig::default(),
-            dqn: DqnConfig::default(),
-        }
-    }
+/// A checkpoint being written: the learning curve is on disk, the model not yet.
+#[derive(Debug, Clone, Copy)]
+pub struct Saving<'a> {
+    /// The run's output folder.
+    pub out: &'a Path,
+    /// The run's configuration.
+    pub cfg: &'a TrainConfig,
+    /// Episodes done.
+    pub episode: usize,
+    /// The learning curve.
+    pub curve: &'a [CurveRow],
 }
 
-impl TrainConfig {
-    /// Checks the settings.
-    pub fn validate(&self) -> Result<()> {
-        self.env
-            .validate()
-            .map_err(|e| crate::InputError(e.to_string()))?;
-        let bad = |m: &str| Err(crate::InputError(m.to_string()).into());
-        if self.episodes == 0 {
-            return bad("episodes must be at least 1");
-        }
-        if self.envs == 0 {
-            return bad("envs must be at least 1");
-        }
-        if self.regenerate_every == 0 || self.checkpoint_every == 0 {
-            return bad("regenerate_every and checkpoint_every must be at least 1");
-        }
-        if let DemandSchedule::Fixed { flow } = self.demand {
-            if !(flow.is_finite() && flow > 0.0 && flow <= vclight_core::demand::MAX_FLOW_VEH_H) {
-                return bad("demand flow must be positive and at most 20000 veh/h");
-            }
-        }
-        if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {
-            return bad("checkpoint_every_s must be a positive number of seconds");
-        }
-        self.ppo
-            .validate()
-            .map_err(|e| crate::InputError(e.to_string()))?;
-        self.dqn
-            .validate()
-            .map_err(|e| crate::InputError(e.to_string()))?;
+/// What a training run reports as it goes; every method does nothing by default.
+pub trait Observer {
+    /// The configuration is valid and the run begins.
+    fn begin(&mut self, _cfg: &TrainConfig) {}
+    /// Something the user should know (e.g. a resume that starts from the beginning).
+    fn notice(&mut self, _message: &str) {}
+    /// The environments are ready; the first episode to run is `first`.
+    fn start(&mut self, _first: usize) {}
+    /// A round of episodes finished.
+    fn progress(&mut self, _progress: &Progress<'_>) {}
+    /// A checkpoint is being written (e.g. to draw the learning curve beside it); an
+    /// error stops the run.
+    fn saving(&mut self, _saving: &Saving<'_>) -> Result<()> {
         Ok(())
     }
+    /// The run finished.
+    fn finish(&mut self) {}
 }
 
-/// One row of `learning_curve.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct CurveRow {
-    /// Episode (0-based).
-    pub episode: usize,
-    /// Its demand (veh/h).
-    pub flow: f64,
-    /// Its heavy share.
-    pub heavy_share: f64,
-    /// Σ rewards.
-    pub reward_sum: f64,
-    /// Mean reward per decision.
-    pub reward_mean: f64,
-    /// Decisions.
-    pub decisions: usize,
-    /// ε (DQN) or 0.
-    pub epsilon: f64,
-}
+/// An observer that ignores everything.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Quiet;
 
-const CURVE_HEADER: &str = "episode,flow,heavy_share,reward_sum,reward_mean,decisions,epsilon";
-
-/// A training seed: top bit clear (evaluation seeds have it set).
-pub fn train_seed(seed: u64, tag: u64, k: u64) -> u64 {
-    let mix = crate::eval::mix;
-    mix(seed ^ mix(tag ^ mix(k))) & !crate::eval::EVAL_SEED_BIT
-}
-
-/// The demand of a block of episodes.
-pub fn block_demand(cfg: &TrainConfig, block: usize) -> DemandConfig {
-    let mut rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 1, block as u64));
-    let duration = cfg.env.horizon_s;
-    match cfg.demand {
-        DemandSchedule::Paper => DemandConfig::sample_training(&mut rng, duration),
-        DemandSchedule::Fixed { flow } => DemandConfig {
-            flow_veh_h: flow,
-            duration_s: duration,
-            heavy_share: rng.random_range(0.0..0.2),
-            ..Default::default()
-        },
-        DemandSchedule::Stochastic => {
-            let first = block * cfg.regenerate_every < 30;
-            let k = if first {
-                rng.random_range(3..=5)
-            } else {
-                rng.random_range(2..=7)
-            };
-            DemandConfig {
-                flow_veh_h: 400.0 * k as f64,
-                duration_s: duration,
-                heavy_share: rng.random_range(0.0..0.2),
-                ..Default::default()
-            }
-        }
-    }
-}
-
-/// Wall-time breakdown of a run (s).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct Timing {
-    /// Stepping the simulators.
-    pub simulation_s: f64,
-    /// Network inference for actions.
-    pub inference_s: f64,
-    /// Gradient steps.
-    pub learning_s: f64,
-    /// Everything.
-    pub total_s: f64,
-    /// Decisions made.
-    pub decisions: u64,
-    /// Minibatch gradient steps.
-    pub gradient_steps: u64,
-    /// Episodes run in this process.
-    pub episodes: u64,
-}
-
-impl Timing {
-    /// The sum of two timings (e.g. the runs before a resume and this one).
-    pub fn plus(&self, o: &Timing) -> Timing {
-        Timing {
-            simulation_s: self.simulation_s + o.simulation_s,
-            inference_s: self.inference_s + o.inference_s,
-            learning_s: self.learning_s + o.learning_s,
-            total_s: self.total_s + o.total_s,
-            decisions: self.decisions + o.decisions,
-            gradient_steps: self.gradient_steps + o.gradient_steps,
-            episodes: self.episodes + o.episodes,
-        }
-    }
-}
-
-/// Whether `out` holds a checkpoint (or the `.old` twin of an interrupted save).
-pub fn has_checkpoint(out: &Path) -> bool {
-    out.join("checkpoint").join("checkpoint.json").is_file()
-        || out.join("checkpoint.old").join("checkpoint.json").is_file()
-}
+impl Observer for Quiet {}
 
 /// Refuses a non-finite loss: training stops there, and the last checkpoint (written
 /// before this update) stays the last good model.
@@ -249,54 +108,89 @@ pub fn check_loss(loss: f64, episode: usize, out: &Path, last_saved: Option<usiz
         ),
         None => "no checkpoint had been written yet".to_string(),
     };
-    anyhow::bail!(
+    Err(Error::Diverged(format!(
         "training diverged: non-finite loss ({loss}) in the update after episode {episode}; \
          stopped, {kept}; lower the learning rate or check the reward and loss settings"
-    )
+    )))
 }
 
-/// A backend factory for the environments.
+/// A backend factory for the environments: environment index → a fresh backend.
 pub type MakeBackend<'a, B> = dyn Fn(usize) -> Result<B> + 'a;
 
-/// Trains (or resumes) into `out`. Returns the learning curve.
-pub fn train<B: Backend + Send>(
+/// A training run: a configuration and its output folder, fresh or resumed.
+#[derive(Debug, Clone)]
+pub struct Trainer {
+    cfg: TrainConfig,
+    out: PathBuf,
+    resume: bool,
+}
+
+impl Trainer {
+    /// A fresh run of `cfg` into `out`.
+    pub fn new(cfg: &TrainConfig, out: &Path) -> Self {
+        Self {
+            cfg: cfg.clone(),
+            out: out.to_path_buf(),
+            resume: false,
+        }
+    }
+
+    /// Continue the run in `out` from its last checkpoint (from the beginning if it
+    /// never reached one).
+    pub fn resume(mut self, resume: bool) -> Self {
+        self.resume = resume;
+        self
+    }
+
+    /// Trains with the backends `make` builds, reporting to `observer`. Returns the
+    /// learning curve.
+    pub fn run<B: Backend + Send>(
+        &self,
+        make: &MakeBackend<'_, B>,
+        observer: &mut dyn Observer,
+    ) -> Result<Vec<CurveRow>> {
+        run(&self.cfg, &self.out, self.resume, make, observer)
+    }
+}
+
+fn run<B: Backend + Send>(
     cfg: &TrainConfig,
     out: &Path,
     resume: bool,
     make: &MakeBackend<'_, B>,
-    quiet: bool,
+    observer: &mut dyn Observer,
 ) -> Result<Vec<CurveRow>> {
     cfg.validate()?;
-    crate::warn_pedestrian(cfg.env.green_s);
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    observer.begin(cfg);
+    std::fs::create_dir_all(out).ctx(|| format!("creating {}", out.display()))?;
     let ck_dir = out.join("checkpoint");
     let lanes = vclight_core::junction::N_CONTROLLED_LANES;
     let cells = cfg.env.partition.n_cells();
     let resume = if resume && !has_checkpoint(out) {
-        eprintln!(
+        observer.notice(&format!(
             "{}: the run never reached a checkpoint; starting it from the beginning",
             out.display()
-        );
+        ));
         false
     } else {
         resume
     };
     let mut earlier = Timing::default();
     let (mut agent, mut norm, mut rng, mut curve, start) = if resume {
-        let (agent, meta) = checkpoint::load(&ck_dir)
-            .with_context(|| format!("resuming from {}", ck_dir.display()))?;
-        anyhow::ensure!(
-            meta.algo == cfg.algo,
-            "checkpoint is {} but the configuration says {}",
-            meta.algo,
-            cfg.algo
-        );
+        let (agent, meta) =
+            checkpoint::load(&ck_dir).ctx(|| format!("resuming from {}", ck_dir.display()))?;
+        if meta.algo != cfg.algo {
+            return Err(Error::Other(format!(
+                "checkpoint is {} but the configuration says {}",
+                meta.algo, cfg.algo
+            )));
+        }
         let rng = meta
             .rngs
             .first()
-            .ok_or_else(|| anyhow::anyhow!("checkpoint has no RNG state"))?
+            .ok_or_else(|| Error::Other("checkpoint has no RNG state".into()))?
             .restore()
-            .map_err(anyhow::Error::msg)?;
+            .map_err(Error::Other)?;
         let curve = read_curve(&out.join("learning_curve.csv"))?
             .into_iter()
             .take(meta.episode)
@@ -321,27 +215,15 @@ pub fn train<B: Backend + Send>(
             0,
         )
     };
-    crate::eval::write_atomic(
+    write_atomic(
         &out.join("config.toml"),
         toml::to_string_pretty(cfg)?.as_bytes(),
     )?;
     let tb = Arc::new(Testbed::paper());
     let mut envs: Vec<Env<B>> = (0..cfg.envs)
-        .map(|k| Env::new(make(k)?, cfg.env).map_err(anyhow::Error::from))
+        .map(|k| Ok(Env::new(make(k)?, cfg.env)?))
         .collect::<Result<_>>()?;
-    let bar = if quiet {
-        indicatif::ProgressBar::hidden()
-    } else {
-        indicatif::ProgressBar::new(cfg.episodes as u64)
-    };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:30}] ep {pos}/{len} {msg}",
-        )
-        .expect("template")
-        .progress_chars("=> "),
-    );
-    bar.set_position(start as u64);
+    observer.start(start);
     let mut timing = Timing::default();
     let t_start = Instant::now();
     let mut last_save = Instant::now();
@@ -516,34 +398,60 @@ pub fn train<B: Backend + Send>(
         let recent = &curve[curve.len().saturating_sub(25)..];
         let mean = recent.iter().map(|r| r.reward_mean).sum::<f64>() / recent.len().max(1) as f64;
         let rate = timing.episodes as f64 / t_start.elapsed().as_secs_f64().max(1e-9);
-        bar.set_position(e0 as u64);
-        bar.set_message(format!("mean reward (25 ep) {mean:.3}  {rate:.2} ep/s"));
+        observer.progress(&Progress {
+            episodes_done: e0,
+            episodes: cfg.episodes,
+            curve: &curve,
+            mean_reward_recent: mean,
+            episodes_per_s: rate,
+        });
         let due = (e0 / cfg.checkpoint_every) != ((e0 - n) / cfg.checkpoint_every)
             || e0 == cfg.episodes
             || last_save.elapsed().as_secs_f64() >= cfg.checkpoint_every_s;
         if due {
             timing.total_s = t_start.elapsed().as_secs_f64();
-            save_all(out, cfg, &agent, &norm, &rng, e0, &curve, &timing, &earlier)?;
+            let run = Run {
+                out,
+                cfg,
+                agent: &agent,
+                norm: &norm,
+                rng: &rng,
+            };
+            save_all(&run, e0, &curve, &timing, &earlier, observer)?;
             last_save = Instant::now();
             last_saved = Some(e0);
         }
     }
-    bar.finish_and_clear();
+    observer.finish();
     Ok(curve)
 }
 
-#[allow(clippy::too_many_arguments)]
+/// What a checkpoint is made of.
+struct Run<'a> {
+    out: &'a Path,
+    cfg: &'a TrainConfig,
+    agent: &'a Agent,
+    norm: &'a Normaliser,
+    rng: &'a ChaCha8Rng,
+}
+
+/// Writes the learning curve, lets the observer draw it, then the checkpoint and
+/// `summary.json`, each atomically.
 fn save_all(
-    out: &Path,
-    cfg: &TrainConfig,
-    agent: &Agent,
-    norm: &Normaliser,
-    rng: &ChaCha8Rng,
+    run: &Run<'_>,
     episode: usize,
     curve: &[CurveRow],
     timing: &Timing,
     earlier: &Timing,
+    observer: &mut dyn Observer,
 ) -> Result<()> {
+    let Run {
+        out,
+        cfg,
+        agent,
+        norm,
+        rng,
+    } = *run;
     let mut csv = String::from(CURVE_HEADER);
     csv.push('\n');
     for r in curve {
@@ -552,34 +460,13 @@ fn save_all(
             r.episode, r.flow, r.heavy_share, r.reward_sum, r.reward_mean, r.decisions, r.epsilon
         ));
     }
-    crate::eval::write_atomic(&out.join("learning_curve.csv"), csv.as_bytes())?;
-    let pts: Vec<(f64, f64, f64)> = curve
-        .iter()
-        .map(|r| (r.episode as f64, r.reward_mean, 0.0))
-        .collect();
-    let w = 25usize;
-    let ma: Vec<(f64, f64, f64)> = (0..curve.len())
-        .map(|i| {
-            let lo = i.saturating_sub(w - 1);
-            let s = &curve[lo..=i];
-            (
-                i as f64,
-                s.iter().map(|r| r.reward_mean).sum::<f64>() / s.len() as f64,
-                0.0,
-            )
-        })
-        .collect();
-    plot::lines(
-        &out.join("learning_curve.png"),
-        &format!("{} learning curve", cfg.algo),
-        "episode",
-        "mean reward per decision",
-        &[
-            ("per episode".to_string(), pts),
-            (format!("moving average ({w})"), ma),
-        ],
-        false,
-    )?;
+    write_atomic(&out.join("learning_curve.csv"), csv.as_bytes())?;
+    observer.saving(&Saving {
+        out,
+        cfg,
+        episode,
+        curve,
+    })?;
     let (lanes, cells) = agent.shape();
     // `timing` is this process's; `timing_earlier` the processes before a resume;
     // `timing_total` their sum, the whole run.
@@ -614,61 +501,17 @@ fn save_all(
         summary: summary.clone(),
     };
     checkpoint::save(&out.join("checkpoint"), agent, &meta)?;
-    crate::eval::write_atomic(
+    write_atomic(
         &out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
     Ok(())
 }
 
-/// Reads `learning_curve.csv`.
-pub fn read_curve(path: &Path) -> Result<Vec<CurveRow>> {
-    if !path.exists() {
-        return Ok(Vec::new());
-    }
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut rows = Vec::new();
-    for (i, line) in text.lines().enumerate().skip(1) {
-        let f: Vec<&str> = line.split(',').collect();
-        anyhow::ensure!(
-            f.len() == 7,
-            "{}:{}: expected 7 columns",
-            path.display(),
-            i + 1
-        );
-        let num = |k: usize| {
-            f[k].parse::<f64>()
-                .with_context(|| format!("{}:{} column {}", path.display(), i + 1, k + 1))
-        };
-        rows.push(CurveRow {
-            episode: num(0)? as usize,
-            flow: num(1)?,
-            heavy_share: num(2)?,
-            reward_sum: num(3)?,
-            reward_mean: num(4)?,
-            decisions: num(5)? as usize,
-            epsilon: num(6)?,
-        });
-    }
-    Ok(rows)
-}
-
-/// The checkpoint folder of a model path (a training output folder or the checkpoint
-/// folder itself).
-pub fn checkpoint_dir(model: &Path) -> PathBuf {
-    if model.join("checkpoint").join("checkpoint.json").is_file()
-        || model.join("checkpoint.old").is_dir()
-    {
-        model.join("checkpoint")
-    } else {
-        model.to_path_buf()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use vclight_rl::checkpoint;
 
     fn tiny(algo: Algo) -> TrainConfig {
         let mut c = TrainConfig {
@@ -696,7 +539,9 @@ mod tests {
     fn dqn_stores_truncated_episodes_as_non_terminal() {
         let tmp = tempfile::tempdir().unwrap();
         let cfg = tiny(Algo::Dqn);
-        train(&cfg, tmp.path(), false, &native, true).unwrap();
+        Trainer::new(&cfg, tmp.path())
+            .run(&native, &mut Quiet)
+            .unwrap();
         let (agent, _) = checkpoint::load(&tmp.path().join("checkpoint")).unwrap();
         let Agent::Dqn(a) = agent else {
             panic!("a DQN")
@@ -711,14 +556,19 @@ mod tests {
     fn a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint() {
         let tmp = tempfile::tempdir().unwrap();
         let good = tiny(Algo::Ppo);
-        train(&good, tmp.path(), false, &native, true).unwrap();
+        Trainer::new(&good, tmp.path())
+            .run(&native, &mut Quiet)
+            .unwrap();
         let before = std::fs::read(tmp.path().join("checkpoint/weights.safetensors")).unwrap();
         // Rewards of 1e30 per decision: the critic's squared error overflows f32, so
         // the next update's loss is not finite.
         let mut bad = good.clone();
         bad.episodes = 4;
         bad.env.reward.speed_weight = 1e30;
-        let e = train(&bad, tmp.path(), true, &native, true).unwrap_err();
+        let e = Trainer::new(&bad, tmp.path())
+            .resume(true)
+            .run(&native, &mut Quiet)
+            .unwrap_err();
         let msg = format!("{e:#}");
         assert!(msg.contains("non-finite loss"), "{msg}");
         assert!(msg.contains("after episode 2"), "{msg}");

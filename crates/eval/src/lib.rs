@@ -1,0 +1,41 @@
+//! vclight-eval: evaluating signal controllers, as a library.
+//!
+//! - [`grid`]: the evaluation grid (controllers × flows × runs): jobs, seeds, shards,
+//!   parallel runs, crash-safe per-run results and stale-result refusal;
+//! - [`summary`]: reading results, summaries (`runs.csv`, `summary.csv`,
+//!   `summary.md`) and merging shards;
+//! - [`model`]: a trained model as a signal controller;
+//! - [`experiments`]: the paper's experiments (compare, transfer, sumo-check): their
+//!   configurations and what they train and evaluate.
+//!
+//! Plots and report wording are the caller's (the command line's); this crate writes
+//! data files only. Errors are `vclight_train`'s [`Error`].
+
+pub mod experiments;
+pub mod grid;
+pub mod model;
+pub mod summary;
+
+pub use grid::{
+    classical_factory, differing_fields, display_name, evaluate, model_fingerprint, run_job,
+    BackendFactory, ControllerFactory, EvalConfig, GridObserver, Job, Quiet, RunResult, Shard,
+};
+pub use model::ModelController;
+pub use summary::{
+    mean_std, merge, read_results, summarise, summary_series, write_outputs, Series, Summary,
+};
+pub use vclight_train::{chain, eval_seed, mix, Context, Error, Result, EVAL_SEED_BIT};
+
+/// Classical controllers by name, trained models as `model:DIR` or `model:LABEL=DIR`.
+pub fn factory(
+    name: &str,
+    sc: &vclight_core::backend::Scenario,
+) -> Result<Box<dyn vclight_core::controllers::Controller>> {
+    match name.strip_prefix("model:") {
+        Some(m) => Ok(Box::new(ModelController::load(
+            &display_name(name),
+            std::path::Path::new(m.split_once('=').map_or(m, |(_, d)| d)),
+        )?)),
+        None => classical_factory(name, sc),
+    }
+}

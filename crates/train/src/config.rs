@@ -1,0 +1,245 @@
+//! What a training run is: its configuration (saved as `config.toml`), the demand of
+//! its episodes, its learning curve (`learning_curve.csv`) and its wall-time breakdown;
+//! and where a run keeps its checkpoint.
+
+use crate::{train_seed, Context, Error, Result};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use vclight_core::demand::DemandConfig;
+use vclight_core::env::EnvConfig;
+use vclight_rl::checkpoint::Algo;
+use vclight_rl::dqn::DqnConfig;
+use vclight_rl::ppo::PpoConfig;
+
+/// Where the demand of each episode comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum DemandSchedule {
+    /// The paper's: Q = 400·U{3..6} veh/h and heavy share U[0, 0.2], regenerated every
+    /// `regenerate_every` episodes.
+    Paper,
+    /// A fixed flow (veh/h), e.g. the paper's 1600 for the transfer study.
+    Fixed {
+        /// Flow (veh/h).
+        flow: f64,
+    },
+    /// The paper's stochastic-demand study: 400·U{3..5} for 30 episodes, then
+    /// 400·U{2..7}.
+    Stochastic,
+}
+
+/// Everything a training run is (saved as `config.toml` beside its results).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrainConfig {
+    /// PPO or DQN.
+    pub algo: Algo,
+    /// Episodes (one simulated horizon each).
+    pub episodes: usize,
+    /// Run seed.
+    pub seed: u64,
+    /// Parallel environments (a setting, not the core count, so runs reproduce).
+    pub envs: usize,
+    /// Simulation backend.
+    pub backend: String,
+    /// Demand of the episodes.
+    pub demand: DemandSchedule,
+    /// Episodes per demand draw.
+    pub regenerate_every: usize,
+    /// Checkpoint every this many episodes (and at the end).
+    pub checkpoint_every: usize,
+    /// Also checkpoint whenever this many seconds of wall time have passed since the
+    /// last checkpoint, so a killed run loses at most that much.
+    pub checkpoint_every_s: f64,
+    /// Environment: partition, range, green, horizon, guard, reward.
+    pub env: EnvConfig,
+    /// PPO settings.
+    pub ppo: PpoConfig,
+    /// DQN settings.
+    pub dqn: DqnConfig,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            algo: Algo::Ppo,
+            episodes: 3000,
+            seed: 0,
+            envs: 2,
+            backend: "native".into(),
+            demand: DemandSchedule::Paper,
+            regenerate_every: 25,
+            checkpoint_every: 50,
+            checkpoint_every_s: 60.0,
+            env: EnvConfig::default(),
+            ppo: PpoConfig::default(),
+            dqn: DqnConfig::default(),
+        }
+    }
+}
+
+impl TrainConfig {
+    /// Checks the settings.
+    pub fn validate(&self) -> Result<()> {
+        self.env
+            .validate()
+            .map_err(|e| Error::Input(e.to_string()))?;
+        let bad = |m: &str| Err(Error::Input(m.to_string()));
+        if self.episodes == 0 {
+            return bad("episodes must be at least 1");
+        }
+        if self.envs == 0 {
+            return bad("envs must be at least 1");
+        }
+        if self.regenerate_every == 0 || self.checkpoint_every == 0 {
+            return bad("regenerate_every and checkpoint_every must be at least 1");
+        }
+        if let DemandSchedule::Fixed { flow } = self.demand {
+            if !(flow.is_finite() && flow > 0.0 && flow <= vclight_core::demand::MAX_FLOW_VEH_H) {
+                return bad("demand flow must be positive and at most 20000 veh/h");
+            }
+        }
+        if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {
+            return bad("checkpoint_every_s must be a positive number of seconds");
+        }
+        self.ppo
+            .validate()
+            .map_err(|e| Error::Input(e.to_string()))?;
+        self.dqn
+            .validate()
+            .map_err(|e| Error::Input(e.to_string()))?;
+        Ok(())
+    }
+}
+
+/// One row of `learning_curve.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CurveRow {
+    /// Episode (0-based).
+    pub episode: usize,
+    /// Its demand (veh/h).
+    pub flow: f64,
+    /// Its heavy share.
+    pub heavy_share: f64,
+    /// Σ rewards.
+    pub reward_sum: f64,
+    /// Mean reward per decision.
+    pub reward_mean: f64,
+    /// Decisions.
+    pub decisions: usize,
+    /// ε (DQN) or 0.
+    pub epsilon: f64,
+}
+
+/// The header of `learning_curve.csv`.
+pub const CURVE_HEADER: &str = "episode,flow,heavy_share,reward_sum,reward_mean,decisions,epsilon";
+
+/// The demand of a block of episodes.
+pub fn block_demand(cfg: &TrainConfig, block: usize) -> DemandConfig {
+    let mut rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 1, block as u64));
+    let duration = cfg.env.horizon_s;
+    match cfg.demand {
+        DemandSchedule::Paper => DemandConfig::sample_training(&mut rng, duration),
+        DemandSchedule::Fixed { flow } => DemandConfig {
+            flow_veh_h: flow,
+            duration_s: duration,
+            heavy_share: rng.random_range(0.0..0.2),
+            ..Default::default()
+        },
+        DemandSchedule::Stochastic => {
+            let first = block * cfg.regenerate_every < 30;
+            let k = if first {
+                rng.random_range(3..=5)
+            } else {
+                rng.random_range(2..=7)
+            };
+            DemandConfig {
+                flow_veh_h: 400.0 * k as f64,
+                duration_s: duration,
+                heavy_share: rng.random_range(0.0..0.2),
+                ..Default::default()
+            }
+        }
+    }
+}
+
+/// Wall-time breakdown of a run (s).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Timing {
+    /// Stepping the simulators.
+    pub simulation_s: f64,
+    /// Network inference for actions.
+    pub inference_s: f64,
+    /// Gradient steps.
+    pub learning_s: f64,
+    /// Everything.
+    pub total_s: f64,
+    /// Decisions made.
+    pub decisions: u64,
+    /// Minibatch gradient steps.
+    pub gradient_steps: u64,
+    /// Episodes run in this process.
+    pub episodes: u64,
+}
+
+impl Timing {
+    /// The sum of two timings (e.g. the runs before a resume and this one).
+    pub fn plus(&self, o: &Timing) -> Timing {
+        Timing {
+            simulation_s: self.simulation_s + o.simulation_s,
+            inference_s: self.inference_s + o.inference_s,
+            learning_s: self.learning_s + o.learning_s,
+            total_s: self.total_s + o.total_s,
+            decisions: self.decisions + o.decisions,
+            gradient_steps: self.gradient_steps + o.gradient_steps,
+            episodes: self.episodes + o.episodes,
+        }
+    }
+}
+
+/// Whether `out` holds a checkpoint (or the `.old` twin of an interrupted save).
+pub fn has_checkpoint(out: &Path) -> bool {
+    out.join("checkpoint").join("checkpoint.json").is_file()
+        || out.join("checkpoint.old").join("checkpoint.json").is_file()
+}
+
+/// Reads `learning_curve.csv`.
+pub fn read_curve(path: &Path) -> Result<Vec<CurveRow>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = std::fs::read_to_string(path).ctx(|| format!("reading {}", path.display()))?;
+    let mut rows = Vec::new();
+    for (i, line) in text.lines().enumerate().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() != 7 {
+            return Err(Error::Other(format!(
+                "{}:{}: expected 7 columns",
+                path.display(),
+                i + 1
+            )));
+        }
+        let num = |k: usize| {
+            f[k].parse::<f64>().map_err(|e| {
+                Error::Other(format!(
+                    "{}:{} column {}: {e}",
+                    path.display(),
+                    i + 1,
+                    k + 1
+                ))
+            })
+        };
+        rows.push(CurveRow {
+            episode: num(0)? as usize,
+            flow: num(1)?,
+            heavy_share: num(2)?,
+            reward_sum: num(3)?,
+            reward_mean: num(4)?,
+            decisions: num(5)? as usize,
+            epsilon: num(6)?,
+        });
+    }
+    Ok(rows)
+}
