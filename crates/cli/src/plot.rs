@@ -164,6 +164,20 @@ pub fn lines(
     Ok(())
 }
 
+/// The evaluation plots: `plots/<metric>.png`, each metric against the flow, one line
+/// per controller.
+pub fn summary_plots(out: &Path, summary: &vclight_eval::Summary) -> Result<()> {
+    for (k, name) in vclight_core::metrics::Metrics::NAMES.iter().enumerate() {
+        let series: Vec<Series> = vclight_eval::summary_series(summary, k);
+        metric_vs_flow(
+            &out.join("plots").join(format!("{name}.png")),
+            name,
+            &series,
+        )?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -180,18 +194,4 @@ mod tests {
         }
         std::fs::remove_dir_all(&tmp).ok();
     }
-}
-
-/// The evaluation plots: `plots/<metric>.png`, each metric against the flow, one line
-/// per controller.
-pub fn summary_plots(out: &Path, summary: &vclight_eval::Summary) -> Result<()> {
-    for (k, name) in vclight_core::metrics::Metrics::NAMES.iter().enumerate() {
-        let series: Vec<Series> = vclight_eval::summary_series(summary, k);
-        metric_vs_flow(
-            &out.join("plots").join(format!("{name}.png")),
-            name,
-            &series,
-        )?;
-    }
-    Ok(())
 }
