@@ -478,12 +478,7 @@ fn noise_rng(seed: u64) -> ChaCha8Rng {
     ChaCha8Rng::seed_from_u64(z ^ (z >> 31))
 }
 
-/// A standard normal draw (Box–Muller).
-fn normal(rng: &mut ChaCha8Rng) -> f64 {
-    let u1: f64 = 1.0 - rng.random::<f64>();
-    let u2: f64 = rng.random();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-}
+use crate::random::standard_normal as normal;
 
 /// The reward's inputs from the last observation of an interval, the fuel burnt on the
 /// incoming lanes during it and the number of distinct vehicles seen there.

@@ -14,6 +14,7 @@
 //! - [`fsio`]: the atomic file write;
 //! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
 //! - [`control`]: the fixed-time plan and running signal plans on a backend;
+//! - [`random`]: the one standard-normal draw (Box–Muller);
 //! - [`metrics`]: node-9 metrics over a measurement window;
 //! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`).
 //!
@@ -31,6 +32,7 @@ pub mod layout;
 pub mod metrics;
 pub mod netinfo;
 pub mod partition;
+pub mod random;
 pub mod reward;
 pub mod state;
 pub mod testbed;
@@ -50,6 +52,19 @@ impl std::fmt::Display for Num {
             write!(f, "{x:e}")
         }
     }
+}
+
+/// An error and its causes on one line (`what: because: because`), as `anyhow`'s
+/// alternate form prints them.
+pub fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut cur = e.source();
+    while let Some(c) = cur {
+        s.push_str(": ");
+        s.push_str(&c.to_string());
+        cur = c.source();
+    }
+    s
 }
 
 pub use backend::{Backend, BackendError, Observation, Scenario};

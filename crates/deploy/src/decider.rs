@@ -47,9 +47,9 @@ use vclight_core::env::ControllerView;
 use vclight_core::guard::{GuardConfig, PhaseGuard, Running, SignalPlan};
 use vclight_core::junction::{Approach, Phase, N_CONTROLLED_LANES, N_PHASES};
 use vclight_core::partition::Partition;
-use vclight_core::state::{encode_lane, Detection, Normaliser, StateTensor};
-use vclight_rl::checkpoint::{self, Meta};
-use vclight_rl::infer::Policy;
+use vclight_core::state::Detection;
+use vclight_rl::checkpoint::Meta;
+use vclight_rl::policy::ModelPolicy;
 
 /// The largest sensor time accepted (s): above Unix time for the next 250 years, far
 /// below where an `f64` loses sub-millisecond resolution.
@@ -219,10 +219,8 @@ pub struct Health {
 
 /// A trained model serving decisions.
 pub struct Decider {
-    /// The frozen greedy policy (plain-slice forward; see `vclight_rl::infer`).
-    policy: Policy,
-    meta: Meta,
-    norm: Normaliser,
+    /// The trained model (the policy evaluation runs too).
+    model: ModelPolicy,
     guard: PhaseGuard,
     cfg: DeployConfig,
     partitions: BTreeMap<u64, Partition>,
@@ -237,25 +235,21 @@ impl Decider {
     /// checking that it is a 12-row, 8-action model whose weights are finite.
     pub fn load(dir: &Path, cfg: DeployConfig) -> Result<Self, DeployError> {
         cfg.validate()?;
-        let ck = checkpoint::checkpoint_dir(dir);
-        let (agent, meta) = checkpoint::load(&ck).map_err(|e| DeployError::Model(e.to_string()))?;
+        let model = ModelPolicy::load(dir).map_err(|e| DeployError::Model(e.to_string()))?;
+        let meta = model.meta();
         if meta.lanes != N_CONTROLLED_LANES {
             return Err(DeployError::Model(format!(
                 "the model has {} lane rows; the testbed junction has {N_CONTROLLED_LANES}",
                 meta.lanes
             )));
         }
-        let policy = agent
-            .freeze()
-            .map_err(|e| DeployError::Model(e.to_string()))?;
         let guard = PhaseGuard::new(cfg.guard).map_err(|e| DeployError::Config {
             field: "guard",
             message: e.to_string(),
         })?;
-        let mut norm = meta.normaliser.clone();
-        norm.frozen = true;
         // One forward on an empty state: the action head must score the 8 phases.
-        let probe = policy
+        let probe = model
+            .policy()
             .greedy(&vec![0.0; meta.lanes * meta.cells * 3])
             .map_err(|e| DeployError::Model(format!("the model does not run: {e}")))?;
         let scores = &probe[0].1;
@@ -267,9 +261,7 @@ impl Decider {
             )));
         }
         Ok(Self {
-            policy,
-            meta,
-            norm,
+            model,
             guard,
             cfg,
             partitions: BTreeMap::new(),
@@ -288,7 +280,7 @@ impl Decider {
 
     /// The model's metadata.
     pub fn meta(&self) -> &Meta {
-        &self.meta
+        self.model.meta()
     }
 
     /// Settings.
@@ -364,7 +356,8 @@ impl Decider {
             return Ok(p.clone());
         }
         let p = self
-            .meta
+            .model
+            .meta()
             .partition
             .build(range)
             .map_err(|e| bad(field, e.to_string()))?;
@@ -487,17 +480,11 @@ impl Decider {
         dets: &[Vec<Detection>],
         parts: &[Partition],
     ) -> Result<(u32, Vec<f32>), DeployError> {
-        let mut t = StateTensor::zeros(self.meta.lanes, self.meta.cells);
-        for (row, (d, p)) in dets.iter().zip(parts).enumerate() {
-            encode_lane(&mut t, row, d, p);
-        }
-        let mut x = vec![0.0f32; t.data.len()];
-        self.norm.normalise_slice(&t.data, &mut x);
-        let mut out = self
-            .policy
-            .greedy(&x)
+        let rows = dets.iter().map(Vec::as_slice).zip(parts);
+        let (a, scores) = self
+            .model
+            .act(rows, &mut Vec::new())
             .map_err(|e| DeployError::Model(e.to_string()))?;
-        let (a, scores) = out.remove(0);
         if a as usize >= N_PHASES || scores.iter().any(|s| !s.is_finite()) {
             return Err(DeployError::Model(format!(
                 "non-finite scores or action {a} out of range: {scores:?}"
@@ -638,7 +625,7 @@ impl Decider {
         let (phase, green, probs, mode) = match model {
             Some((action, scores)) => (
                 Phase::new(action as usize).expect("action checked < 8"),
-                self.meta.green_s,
+                self.model.meta().green_s,
                 scores,
                 "model",
             ),

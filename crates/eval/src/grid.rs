@@ -251,9 +251,10 @@ pub fn evaluate(
             let dir = Path::new(m.split_once('=').map_or(m, |(_, d)| d));
             cfg.models.insert(c.clone(), model_fingerprint(dir)?);
             // A model that cannot run at this range is refused once, before any run.
-            crate::model::ModelController::load(&display_name(c), dir)
-                .map_err(|e| Error::Input(e.to_string()))?
-                .check_range(cfg.env.range_m)?;
+            crate::ModelController::load(&display_name(c), dir)
+                .map_err(|e| Error::Input(crate::chain(&e)))?
+                .check_range(cfg.env.range_m)
+                .map_err(|e| Error::Input(crate::chain(&e)))?;
         }
     }
     let cfg = &cfg;

@@ -4,7 +4,6 @@
 //!   parallel runs, crash-safe per-run results and stale-result refusal;
 //! - [`summary`]: reading results, summaries (`runs.csv`, `summary.csv`,
 //!   `summary.md`) and merging shards;
-//! - [`model`]: a trained model as a signal controller;
 //! - [`experiments`]: the paper's experiments (compare, transfer, sumo-check): their
 //!   configurations and what they train and evaluate.
 //!
@@ -13,17 +12,17 @@
 
 pub mod experiments;
 pub mod grid;
-pub mod model;
 pub mod summary;
 
 pub use grid::{
     classical_factory, differing_fields, display_name, evaluate, model_fingerprint, run_job,
     BackendFactory, ControllerFactory, EvalConfig, GridObserver, Job, Quiet, RunResult, Shard,
 };
-pub use model::ModelController;
 pub use summary::{
     mean_std, merge, read_results, summarise, summary_series, write_outputs, Series, Summary,
 };
+/// A trained model as a signal controller (the one policy-as-controller, `vclight-rl`'s).
+pub use vclight_rl::policy::ModelController;
 pub use vclight_train::{chain, eval_seed, mix, Context, Error, Result, EVAL_SEED_BIT};
 
 /// Classical controllers by name, trained models as `model:DIR` or `model:LABEL=DIR`.

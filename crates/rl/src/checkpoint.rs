@@ -82,86 +82,7 @@ fn corrupt(path: &Path, e: impl std::fmt::Display) -> CheckpointError {
     }
 }
 
-/// The learning algorithm.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Algo {
-    /// Proximal policy optimisation.
-    Ppo,
-    /// Deep Q-network.
-    Dqn,
-}
-
-impl std::fmt::Display for Algo {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Algo::Ppo => "ppo",
-            Algo::Dqn => "dqn",
-        })
-    }
-}
-
-/// A trained or training agent. (One lives per process, so the size difference of the
-/// variants does not matter.)
-#[derive(Debug, Clone)]
-#[allow(clippy::large_enum_variant)]
-pub enum Agent {
-    /// PPO.
-    Ppo(PpoAgent),
-    /// DQN.
-    Dqn(DqnAgent),
-}
-
-impl Agent {
-    /// Its algorithm.
-    pub fn algo(&self) -> Algo {
-        match self {
-            Agent::Ppo(_) => Algo::Ppo,
-            Agent::Dqn(_) => Algo::Dqn,
-        }
-    }
-
-    /// Input `(lanes, cells)`.
-    pub fn shape(&self) -> (usize, usize) {
-        match self {
-            Agent::Ppo(a) => (a.lanes, a.cells),
-            Agent::Dqn(a) => (a.lanes, a.cells),
-        }
-    }
-
-    /// Greedy actions and per-action scores (PPO: probabilities; DQN: Q-values) for a
-    /// batch of normalised states.
-    pub fn greedy(&self, states: &[f32]) -> candle_core::Result<Vec<(u32, Vec<f32>)>> {
-        Ok(match self {
-            Agent::Ppo(a) => a
-                .probs(states)?
-                .into_iter()
-                .map(|p| (PpoAgent::greedy(&p), p))
-                .collect(),
-            Agent::Dqn(a) => a
-                .q_values(states)?
-                .into_iter()
-                .map(|q| (DqnAgent::act(&q, 0.0, &mut crate::nets::init_rng(0)), q))
-                .collect(),
-        })
-    }
-
-    /// The frozen greedy policy of the current weights (same actions and scores as
-    /// [`Agent::greedy`], several times faster for small batches).
-    pub fn freeze(&self) -> candle_core::Result<crate::infer::Policy> {
-        Ok(match self {
-            Agent::Ppo(a) => crate::infer::Policy::from_logits(a.freeze_actor()?),
-            Agent::Dqn(a) => crate::infer::Policy::from_q(a.freeze()?),
-        })
-    }
-
-    fn params(&self) -> &Params {
-        match self {
-            Agent::Ppo(a) => &a.params,
-            Agent::Dqn(a) => &a.params,
-        }
-    }
-}
+pub use crate::agent::{Agent, Algo};
 
 /// A saved RNG state (ChaCha8: seed, stream, word position).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -401,8 +322,9 @@ fn sibling(dir: &Path, suffix: &str) -> PathBuf {
     dir.with_file_name(format!("{name}.{suffix}"))
 }
 
-/// Loads the checkpoint folder `dir` (or its `.old` twin after an interrupted save).
-pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
+/// The folder holding `dir`'s checkpoint (`dir` or its `.old` twin after an interrupted
+/// save), its `checkpoint.json` path and its checked metadata.
+fn read_meta(dir: &Path) -> Result<(PathBuf, PathBuf, Meta)> {
     let dir = if dir.join("checkpoint.json").is_file() {
         dir.to_path_buf()
     } else if sibling(dir, "old").join("checkpoint.json").is_file() {
@@ -425,22 +347,50 @@ pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
     if meta.partition.n_cells() != meta.cells || meta.lanes == 0 {
         return Err(corrupt(&mp, "partition and input shape disagree"));
     }
-    let weights = load_tensors(&dir.join("weights.safetensors"))?;
-    let opt_map = load_tensors(&dir.join("optimizer.safetensors"))?;
-    let mut agent = match meta.algo {
+    Ok((dir, mp, meta))
+}
+
+/// A fresh agent of the checkpoint's algorithm and shape; `replay` overrides the DQN's
+/// replay capacity (a policy that only acts needs none).
+fn new_agent(meta: &Meta, mp: &Path, replay: Option<usize>) -> Result<Agent> {
+    Ok(match meta.algo {
         Algo::Ppo => {
             let cfg = meta
                 .ppo
-                .ok_or_else(|| corrupt(&mp, "PPO checkpoint without PPO settings"))?;
+                .ok_or_else(|| corrupt(mp, "PPO checkpoint without PPO settings"))?;
             Agent::Ppo(PpoAgent::new(cfg, meta.lanes, meta.cells, 0)?)
         }
         Algo::Dqn => {
-            let cfg = meta
+            let mut cfg = meta
                 .dqn
-                .ok_or_else(|| corrupt(&mp, "DQN checkpoint without DQN settings"))?;
+                .ok_or_else(|| corrupt(mp, "DQN checkpoint without DQN settings"))?;
+            if let Some(r) = replay {
+                cfg.replay = r;
+            }
             Agent::Dqn(DqnAgent::new(cfg, meta.lanes, meta.cells, 0)?)
         }
-    };
+    })
+}
+
+/// Loads only what acting needs from the checkpoint folder `dir` (or its `.old` twin):
+/// the metadata and `weights.safetensors`, frozen into the greedy policy. Adam's
+/// moments, the DQN's target network and its replay are not read.
+pub fn load_policy(dir: &Path) -> Result<(crate::infer::Policy, Meta)> {
+    let (dir, mp, meta) = read_meta(dir)?;
+    let wp = dir.join("weights.safetensors");
+    let weights = load_tensors(&wp)?;
+    let agent = new_agent(&meta, &mp, Some(1))?;
+    set_params(agent.params(), &weights, &wp)?;
+    Ok((agent.freeze()?, meta))
+}
+
+/// Loads the checkpoint folder `dir` (or its `.old` twin after an interrupted save):
+/// everything a run needs to continue.
+pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
+    let (dir, mp, meta) = read_meta(dir)?;
+    let weights = load_tensors(&dir.join("weights.safetensors"))?;
+    let opt_map = load_tensors(&dir.join("optimizer.safetensors"))?;
+    let mut agent = new_agent(&meta, &mp, None)?;
     set_params(agent.params(), &weights, &dir.join("weights.safetensors"))?;
     let op = dir.join("optimizer.safetensors");
     let names: Vec<String> = agent.params().vars.iter().map(|(n, _)| n.clone()).collect();

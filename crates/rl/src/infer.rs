@@ -11,7 +11,8 @@
 //! on channels-last buffers. The tests hold it to the candle networks' outputs.
 
 use crate::matmul::{gemm_into, Operand};
-use crate::nets::Result;
+/// The result type of the forward passes (candle's, so that errors travel unchanged).
+pub type Result<T> = candle_core::Result<T>;
 
 /// A stride-1 convolution, its weight as the im2col matrix `[k·k·in, out]`.
 #[derive(Debug, Clone)]
@@ -294,7 +295,7 @@ impl Policy {
                 } else {
                     row.to_vec()
                 };
-                (crate::nets::argmax(&scores), scores)
+                (argmax(&scores), scores)
             })
             .collect())
     }
@@ -330,6 +331,18 @@ pub fn rows(net: &Frozen, states: &[f32]) -> Result<Vec<Vec<f32>>> {
         .chunks(net.outputs())
         .map(<[f32]>::to_vec)
         .collect())
+}
+
+/// The index of the first maximum: the greedy action of probabilities, logits or
+/// Q-values alike (ties go to the lower phase, as PyTorch's `argmax`).
+pub fn argmax(xs: &[f32]) -> u32 {
+    let mut best = 0;
+    for (i, &x) in xs.iter().enumerate() {
+        if x > xs[best] {
+            best = i;
+        }
+    }
+    best as u32
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 //! Tensors stay inside this crate: agents take and return plain Rust types
 //! (`vclight_core::StateTensor`, phases, `f32` slices).
 
+pub mod agent;
 pub mod checkpoint;
 pub mod dqn;
 pub mod infer;
@@ -10,5 +11,6 @@ pub mod matmul;
 pub mod nets;
 pub mod ops;
 pub mod optim;
+pub mod policy;
 pub mod ppo;
 pub mod settings;

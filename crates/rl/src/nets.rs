@@ -443,17 +443,7 @@ impl Module for DqnNet {
     }
 }
 
-/// The index of the first maximum: the greedy action of probabilities, logits or
-/// Q-values alike (ties go to the lower phase, as PyTorch's `argmax`).
-pub fn argmax(xs: &[f32]) -> u32 {
-    let mut best = 0;
-    for (i, &x) in xs.iter().enumerate() {
-        if x > xs[best] {
-            best = i;
-        }
-    }
-    best as u32
-}
+pub use crate::infer::argmax;
 
 /// A seeded RNG for initialisation.
 pub fn init_rng(seed: u64) -> ChaCha8Rng {

@@ -929,9 +929,4 @@ fn arrival_time(d: f64, v0: f64, a: f64, vmax: f64) -> f64 {
     }
 }
 
-/// A standard normal draw (Box–Muller; one of the pair is used, for a simple stream).
-fn normal(rng: &mut ChaCha8Rng) -> f64 {
-    let u1: f64 = 1.0 - rng.random::<f64>();
-    let u2: f64 = rng.random();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-}
+use vclight_core::random::standard_normal as normal;

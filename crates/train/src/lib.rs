@@ -42,17 +42,7 @@ pub enum Error {
 /// The result type of this crate.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
-/// An error and its causes on one line (`what: because: because`).
-pub fn chain(e: &dyn std::error::Error) -> String {
-    let mut s = e.to_string();
-    let mut cur = e.source();
-    while let Some(c) = cur {
-        s.push_str(": ");
-        s.push_str(&c.to_string());
-        cur = c.source();
-    }
-    s
-}
+pub use vclight_core::error_chain as chain;
 
 impl Error {
     /// The same error with `what` in front (`what: error`), of the same kind.
@@ -88,6 +78,7 @@ other_from!(
     vclight_core::PartitionError,
     vclight_core::fsio::IoError,
     vclight_rl::checkpoint::CheckpointError,
+    vclight_rl::policy::ModelError,
     candle_core::Error,
     toml::ser::Error,
     serde_json::Error,

@@ -130,8 +130,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     for m in &a.model {
         // Load once here so a bad model is refused before any run starts.
         vclight_eval::ModelController::load(&m.display().to_string(), m)
-            .map_err(|e| InputError(e.to_string()))?
-            .check_range(env.range_m)?;
+            .map_err(|e| InputError(vclight_eval::chain(&e)))?
+            .check_range(env.range_m)
+            .map_err(|e| InputError(vclight_eval::chain(&e)))?;
         controllers.push(format!("model:{}", m.display()));
     }
     if controllers.is_empty() {

@@ -1,0 +1,183 @@
+//! A trained model acting: the one policy-as-controller that evaluation and the
+//! deployment service share.
+//!
+//! [`ModelPolicy`] is detections → state (each row encoded with its partition) →
+//! frozen normaliser → greedy action and scores, loaded with
+//! [`checkpoint::load_policy`] (weights and metadata only). [`ModelController`] is the
+//! same policy as a simulation [`Controller`]: the partition recomputed for the
+//! evaluation range with the model's n and l1, the model's fixed green.
+//!
+//! A model that cannot run is refused, never reported as a result: evaluation checks
+//! the model's partition at the evaluation range when it loads the model
+//! ([`ModelController::check_range`], naming the smallest range that model can run
+//! at), and a decision that fails anyway stops the run with its error
+//! ([`Controller::try_decide`]).
+
+use crate::checkpoint::{self, CheckpointError, Meta};
+use crate::infer::Policy;
+use std::path::Path;
+use vclight_core::controllers::{Controller, Decision};
+use vclight_core::env::ControllerView;
+use vclight_core::junction::Phase;
+use vclight_core::partition::Partition;
+use vclight_core::state::{encode_lane, Detection, Normaliser, StateTensor};
+
+/// A trained model's greedy policy with its frozen normaliser.
+#[derive(Debug, Clone)]
+pub struct ModelPolicy {
+    /// The frozen greedy policy (plain-slice forward; see [`crate::infer`]).
+    policy: Policy,
+    meta: Meta,
+    norm: Normaliser,
+}
+
+impl ModelPolicy {
+    /// Loads the model in `dir` (a training output folder or its checkpoint folder):
+    /// weights and metadata only.
+    pub fn load(dir: &Path) -> Result<Self, CheckpointError> {
+        let (policy, meta) = checkpoint::load_policy(&checkpoint::checkpoint_dir(dir))?;
+        let mut norm = meta.normaliser.clone();
+        norm.frozen = true;
+        Ok(Self { policy, meta, norm })
+    }
+
+    /// The model's metadata.
+    pub fn meta(&self) -> &Meta {
+        &self.meta
+    }
+
+    /// The frozen policy.
+    pub fn policy(&self) -> &Policy {
+        &self.policy
+    }
+
+    /// The greedy action and per-action scores for the detections of each lane row
+    /// (in the model's row order), each row with its partition. `buf` is scratch.
+    pub fn act<'a>(
+        &self,
+        rows: impl IntoIterator<Item = (&'a [Detection], &'a Partition)>,
+        buf: &mut Vec<f32>,
+    ) -> candle_core::Result<(u32, Vec<f32>)> {
+        let mut t = StateTensor::zeros(self.meta.lanes, self.meta.cells);
+        for (row, (dets, p)) in rows.into_iter().enumerate().take(self.meta.lanes) {
+            encode_lane(&mut t, row, dets, p);
+        }
+        buf.resize(t.data.len(), 0.0);
+        self.norm.normalise_slice(&t.data, buf);
+        let mut out = self.policy.greedy(buf)?;
+        Ok(out.remove(0))
+    }
+}
+
+/// Why a model cannot drive a run.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    /// The checkpoint could not be loaded.
+    #[error("loading model {model}")]
+    Load {
+        /// The model folder.
+        model: String,
+        /// Why.
+        #[source]
+        source: CheckpointError,
+    },
+    /// The model's partition cannot be built for the detection range.
+    #[error("{0}")]
+    Range(String),
+    /// The forward pass failed.
+    #[error(transparent)]
+    Tensor(#[from] candle_core::Error),
+}
+
+/// A loaded model driving node 9 as a simulation controller.
+pub struct ModelController {
+    name: String,
+    model: ModelPolicy,
+    partition: Option<(f64, Partition)>,
+    buf: Vec<f32>,
+}
+
+impl ModelController {
+    /// Loads the model in `dir` (a training output folder or its checkpoint folder),
+    /// reported as `name`.
+    pub fn load(name: &str, dir: &Path) -> Result<Self, ModelError> {
+        let model = ModelPolicy::load(dir).map_err(|source| ModelError::Load {
+            model: dir.display().to_string(),
+            source,
+        })?;
+        Ok(Self {
+            name: name.to_string(),
+            model,
+            partition: None,
+            buf: Vec::new(),
+        })
+    }
+
+    /// Refuses a detection range this model's partition cannot be built for, naming
+    /// the smallest range it can run at (e.g. n = 20, l1 = 7 m needs more than 381.7 m).
+    pub fn check_range(&self, range_m: f64) -> Result<(), ModelError> {
+        let spec = self.model.meta.partition;
+        spec.build(range_m).map(|_| ()).map_err(|e| {
+            let min = spec.min_range();
+            let need = if min > 0.0 {
+                format!("; this model can run only at a range above {min:.1} m")
+            } else {
+                String::new()
+            };
+            ModelError::Range(format!(
+                "model {} ({} partition, {} cells, first cell {} m) cannot run at range \
+                 {} m: {e}{need}",
+                self.name,
+                spec.scheme,
+                spec.cells,
+                spec.first_cell_m,
+                vclight_core::Num(range_m)
+            ))
+        })
+    }
+
+    fn partition_for(&mut self, range: f64) -> Result<&Partition, ModelError> {
+        if self.partition.as_ref().is_none_or(|(r, _)| *r != range) {
+            self.check_range(range)?;
+            let p = self
+                .model
+                .meta
+                .partition
+                .build(range)
+                .map_err(|e| ModelError::Range(e.to_string()))?;
+            self.partition = Some((range, p));
+        }
+        Ok(&self.partition.as_ref().expect("partition").1)
+    }
+
+    /// The greedy action and scores for a view.
+    pub fn act(&mut self, view: &ControllerView) -> Result<(u32, Vec<f32>), ModelError> {
+        let p = self.partition_for(view.range_m)?.clone();
+        let rows = view.lanes.iter().map(|d| (d.as_slice(), &p));
+        Ok(self.model.act(rows, &mut self.buf)?)
+    }
+}
+
+impl Controller for ModelController {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn reset(&mut self) {}
+    /// The infallible form holds the running phase when the model fails; runs use
+    /// [`Controller::try_decide`], which reports the failure instead.
+    fn decide(&mut self, view: &ControllerView) -> Decision {
+        self.try_decide(view).unwrap_or(Decision {
+            phase: view.running.map_or(Phase::ALL[0], |r| r.phase),
+            green_s: self.model.meta.green_s,
+        })
+    }
+    fn try_decide(&mut self, view: &ControllerView) -> Result<Decision, String> {
+        let (a, _) = self.act(view).map_err(|e| vclight_core::error_chain(&e))?;
+        let phase = Phase::new(a as usize)
+            .ok_or_else(|| format!("model {} chose action {a}, not a phase", self.name))?;
+        Ok(Decision {
+            phase,
+            green_s: self.model.meta.green_s,
+        })
+    }
+}
