@@ -7,7 +7,8 @@
 //! Stage-based controllers cycle 0 → 1 → 2 → 3 (E–W through, E–W left, N–S through,
 //! N–S left).
 //!
-//! - `fixed`: greens 25/15/25/15 s;
+//! - `fixed`: greens 25/15/25/15 s ([`FixedTimeController`], and [`FixedTime`], the
+//!   same plan through the phase guard for running on a backend directly);
 //! - `webster`: cycle `C0 = (1.5·L + 5)/(1 − Y)` from the critical flow ratios of the
 //!   demand, greens in proportion to them;
 //! - `actuated`: green = 2 s start-up + 2.0 s headway × the longest queue of the
@@ -20,7 +21,7 @@
 
 use crate::demand::Trip;
 use crate::env::{ControllerView, Env};
-use crate::guard::Running;
+use crate::guard::{GuardError, PhaseGuard, Running, SignalPlan};
 use crate::junction::{Approach, IncomingLane, Movement, Phase, Turn};
 use crate::testbed::{Testbed, CONTROLLED_NODE};
 use serde::{Deserialize, Serialize};
@@ -61,32 +62,56 @@ fn stage_phase(k: usize) -> Phase {
 /// The names `--controller` accepts.
 pub const NAMES: [&str; 5] = ["fixed", "webster", "actuated", "max-pressure", "sotl"];
 
-/// Cycles fixed stages.
+/// The paper's fixed-time stages (SPEC §8): E–W through 25 s, E–W left 15 s, N–S
+/// through 25 s, N–S left 15 s, with the guard's yellow between them.
+pub const FIXED_STAGES: [(usize, f64); 4] = [(0, 25.0), (1, 15.0), (2, 25.0), (3, 15.0)];
+
+/// The one fixed-time controller: cycles fixed stages (phase, green seconds) in order.
+/// As a [`Controller`] it drives an environment; [`FixedTime`] adds the phase guard
+/// for code that runs signal plans on a backend directly.
 #[derive(Debug, Clone)]
 pub struct FixedTimeController {
     name: String,
-    greens: [f64; 4],
+    stages: Vec<(Phase, f64)>,
     next: usize,
 }
 
 impl FixedTimeController {
     /// Stages 0–3 with the given greens.
     pub fn new(name: &str, greens: [f64; 4]) -> Self {
+        let stages = (0..4).map(|k| (stage_phase(k), greens[k])).collect();
+        Self::with_stages(name, stages)
+    }
+
+    /// Cycles `stages` (phase, green seconds) in order.
+    pub fn with_stages(name: &str, stages: Vec<(Phase, f64)>) -> Self {
+        assert!(!stages.is_empty(), "fixed-time plan needs a stage");
         Self {
             name: name.to_string(),
-            greens,
+            stages,
             next: 0,
         }
     }
 
-    /// SPEC §8's 25/15/25/15 s.
+    /// SPEC §8's 25/15/25/15 s ([`FIXED_STAGES`]).
     pub fn paper() -> Self {
-        Self::new("fixed", [25.0, 15.0, 25.0, 15.0])
+        let stages = FIXED_STAGES
+            .iter()
+            .map(|&(p, g)| (Phase::new(p).expect("phase"), g))
+            .collect();
+        Self::with_stages("fixed", stages)
     }
 
-    /// Its greens.
-    pub fn greens(&self) -> [f64; 4] {
-        self.greens
+    /// The stages.
+    pub fn stages(&self) -> &[(Phase, f64)] {
+        &self.stages
+    }
+
+    /// The next stage (phase, green seconds), advancing the cycle.
+    pub fn next_stage(&mut self) -> (Phase, f64) {
+        let stage = self.stages[self.next];
+        self.next = (self.next + 1) % self.stages.len();
+        stage
     }
 }
 
@@ -98,12 +123,59 @@ impl Controller for FixedTimeController {
         self.next = 0;
     }
     fn decide(&mut self, _view: &ControllerView) -> Decision {
-        let k = self.next;
-        self.next = (k + 1) % 4;
-        Decision {
-            phase: stage_phase(k),
-            green_s: self.greens[k],
+        let (phase, green_s) = self.next_stage();
+        Decision { phase, green_s }
+    }
+}
+
+/// The fixed-time plan through the phase guard: each stage's timed signal sequence,
+/// for running on a backend with [`crate::signals::run_plan`].
+#[derive(Debug, Clone)]
+pub struct FixedTime {
+    guard: PhaseGuard,
+    stages: FixedTimeController,
+    running: Option<Running>,
+}
+
+impl FixedTime {
+    /// Cycles `stages` (phase, green seconds) in order.
+    pub fn new(guard: PhaseGuard, stages: Vec<(Phase, f64)>) -> Self {
+        Self::of(guard, FixedTimeController::with_stages("fixed", stages))
+    }
+
+    /// The documented 4-stage plan of SPEC §8.
+    pub fn paper(guard: PhaseGuard) -> Self {
+        Self::of(guard, FixedTimeController::paper())
+    }
+
+    fn of(guard: PhaseGuard, stages: FixedTimeController) -> Self {
+        Self {
+            guard,
+            stages,
+            running: None,
         }
+    }
+
+    /// The stages.
+    pub fn stages(&self) -> &[(Phase, f64)] {
+        self.stages.stages()
+    }
+
+    /// The next stage's timed signal sequence.
+    pub fn next_plan(&mut self) -> Result<SignalPlan, GuardError> {
+        let (phase, green) = self.stages.next_stage();
+        let plan = self.guard.plan(self.running, phase, green)?;
+        self.running = Some(match self.running {
+            Some(r) if !plan.switched && r.phase == plan.phase => Running {
+                phase: r.phase,
+                green_elapsed_s: r.green_elapsed_s + plan.green_s(),
+            },
+            _ => Running {
+                phase: plan.phase,
+                green_elapsed_s: plan.green_s(),
+            },
+        });
+        Ok(plan)
     }
 }
 

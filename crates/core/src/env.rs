@@ -15,12 +15,12 @@
 //! seen there during it.
 
 use crate::backend::{Backend, BackendError, Observation, Scenario, N_EXIT_LANES};
-use crate::control::steps_of;
 use crate::guard::{GuardConfig, IntervalKind, PhaseGuard, Running};
 use crate::junction::{controlled_lane, lane_signals, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES};
 use crate::metrics::MetricsAccumulator;
 use crate::partition::{Partition, PartitionSpec};
 use crate::reward::{reward, RewardConfig, RewardInputs};
+use crate::signals::steps_of;
 use crate::state::{encode_lane, Detection, StateTensor};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

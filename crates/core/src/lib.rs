@@ -12,8 +12,9 @@
 //! - [`backend`]: the contract every simulator implements;
 //! - [`env`]: the signal-control environment over any backend;
 //! - [`fsio`]: the atomic file write;
-//! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
-//! - [`control`]: the fixed-time plan and running signal plans on a backend;
+//! - [`controllers`]: fixed-time (also as plans through the guard), Webster, actuated,
+//!   max-pressure and SOTL;
+//! - [`signals`]: running a guard's signal plan on a backend;
 //! - [`random`]: the one standard-normal draw (Box–Muller);
 //! - [`metrics`]: node-9 metrics over a measurement window;
 //! - [`netinfo`]: what vclight makes of a SUMO scenario (`scenario info`).
@@ -21,7 +22,6 @@
 //! Plain Rust types only: tensors live in `vclight-rl`.
 
 pub mod backend;
-pub mod control;
 pub mod controllers;
 pub mod demand;
 pub mod env;
@@ -34,6 +34,7 @@ pub mod netinfo;
 pub mod partition;
 pub mod random;
 pub mod reward;
+pub mod signals;
 pub mod state;
 pub mod testbed;
 

@@ -2,12 +2,12 @@
 
 use std::sync::Arc;
 use vclight_core::backend::{Backend, Scenario};
-use vclight_core::control::run_plan;
 use vclight_core::controllers::{by_name, movement_flows, run_controller};
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::env::{Env, EnvConfig};
 use vclight_core::guard::{IntervalKind, PhaseGuard, Running};
 use vclight_core::junction::Phase;
+use vclight_core::signals::run_plan;
 use vclight_core::testbed::Testbed;
 use vclight_sim::NativeBackend;
 

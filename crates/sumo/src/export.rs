@@ -13,7 +13,7 @@ use crate::SumoError;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use vclight_core::control::FixedTime;
+use vclight_core::controllers::FixedTime;
 use vclight_core::demand::{Trip, VehicleClass};
 use vclight_core::guard::{GuardConfig, PhaseGuard};
 use vclight_core::junction::{lane_signals, IncomingLane, MovementSignals};

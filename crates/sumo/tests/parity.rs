@@ -9,9 +9,10 @@
 
 use std::sync::Arc;
 use vclight_core::backend::{Backend, Scenario};
-use vclight_core::control::{run_plan, FixedTime};
+use vclight_core::controllers::FixedTime;
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::guard::PhaseGuard;
+use vclight_core::signals::run_plan;
 use vclight_core::testbed::Testbed;
 use vclight_sim::NativeBackend;
 use vclight_sumo::locate::SumoTools;

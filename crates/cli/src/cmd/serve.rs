@@ -142,8 +142,8 @@ fn control_loop<B: vclight_core::backend::Backend>(
     b: &mut B,
     a: &ControlArgs,
 ) -> anyhow::Result<()> {
-    use vclight_core::control::steps_of;
     use vclight_core::junction::lane_signals;
+    use vclight_core::signals::steps_of;
     let mut d = decider(&a.model, DeployConfig::default())?;
     let sc = crate::cmd::simulate::scenario(a.flow, a.duration, a.seed, 0.1)?;
     b.load(&sc)?;

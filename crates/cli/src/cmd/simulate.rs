@@ -9,10 +9,11 @@ use serde::Serialize;
 use std::sync::Arc;
 use std::time::Instant;
 use vclight_core::backend::{Backend, Scenario};
-use vclight_core::control::{run_plan, FixedTime};
+use vclight_core::controllers::FixedTime;
 use vclight_core::demand::generate;
 use vclight_core::guard::{GuardConfig, PhaseGuard};
 use vclight_core::metrics::MetricsAccumulator;
+use vclight_core::signals::run_plan;
 use vclight_core::testbed::Testbed;
 use vclight_sim::NativeBackend;
 

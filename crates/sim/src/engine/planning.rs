@@ -1,0 +1,147 @@
+//! Planning (step phase 2): every vehicle's safe next speed from the state at the start
+//! of the step (Krauss, leaders across lanes and junctions).
+
+use super::*;
+
+impl Engine {
+    pub(super) fn lane_max(&self, x: &Veh, lane: LaneIdx) -> f64 {
+        (self.net.lanes[lane as usize].speed * x.factor).mn(x.p.max_speed)
+    }
+
+    /// Phase 2: every vehicle's next speed.
+    pub(super) fn plan(&mut self) {
+        for lane in 0..self.lane_q.len() {
+            let n = self.lane_q[lane].len();
+            for qi in 0..n {
+                let v = self.lane_q[lane][qi] as usize;
+                let v_pos = self.safe_speed(lane as LaneIdx, qi, v);
+                let r: f64 = self.rng.random();
+                let x = &self.vehs[v];
+                self.next_speed[v] = krauss::finalize(&x.p, x.speed, v_pos, r);
+            }
+        }
+    }
+
+    /// The Krauss safe speed of vehicle `v`, `qi`-th from the front of `lane`.
+    pub(super) fn safe_speed(&self, lane: LaneIdx, qi: usize, v: usize) -> f64 {
+        let x = &self.vehs[v];
+        let info = &self.net.lanes[lane as usize];
+        let q = &self.lane_q[lane as usize];
+        let lane_max = x.lmax;
+        let mut v_pos = krauss::max_next_speed(&x.p, x.speed).mn(lane_max);
+        let look = x.look;
+        if qi > 0 {
+            let l = &self.vehs[q[qi - 1] as usize];
+            let gap = l.pos - l.length - x.pos - x.min_gap;
+            // Beyond the look-ahead (SUMO's own horizon) a leader cannot bind.
+            if gap < look {
+                v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+            }
+        }
+        let seen = info.length - x.pos;
+        if info.internal.is_some() {
+            if qi == 0 {
+                v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen, v));
+            }
+            return v_pos;
+        }
+        if x.next_link == NONE {
+            if x.route_idx + 1 < x.route_len {
+                // On a lane that does not lead on: wait at its end for a lane change.
+                v_pos = v_pos.mn(krauss::stop_speed(&x.p, x.speed, (seen - 0.1).mx(0.0)));
+            }
+            return v_pos;
+        }
+        if seen > look {
+            return v_pos;
+        }
+        let lk = &self.net.links[x.next_link as usize];
+        let can_brake = seen > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
+        let mut stop: Option<f64> = None;
+        let minor = match lk.control {
+            Control::Signal(k) => match self.signals[k as usize] {
+                SignalState::Red => {
+                    stop = Some(self.cfg.stop_line_gap_m);
+                    false
+                }
+                SignalState::Yellow => {
+                    if can_brake {
+                        stop = Some(self.cfg.stop_line_gap_m);
+                    }
+                    false
+                }
+                SignalState::Green => false,
+                SignalState::GreenYield => true,
+            },
+            Control::Priority(_) => lk.foes.iter().any(|f| f.yields),
+        };
+        if stop.is_none() && can_brake {
+            let offset = if minor {
+                0.1
+            } else {
+                self.cfg.stop_line_gap_m.mn(seen)
+            };
+            if minor && seen > self.cfg.minor_visibility_m {
+                stop = Some(0.1);
+            } else if (minor && self.blocked_by_foes(x, lane_max, seen))
+                || self.junction_occupied(x.next_link)
+                || !self.room_behind(x)
+            {
+                stop = Some(offset);
+            }
+        }
+        if let Some(off) = stop {
+            return v_pos.mn(krauss::stop_speed(&x.p, x.speed, (seen - off).mx(0.0)));
+        }
+        let via = &self.net.lanes[lk.via as usize];
+        v_pos = v_pos.mn(krauss::free_speed(x.p.decel, seen, via.speed * x.factor)
+            .mx(krauss::min_next_speed(&x.p, x.speed)));
+        if qi == 0 {
+            // Leaders on the junction path and beyond it.
+            let vq = &self.lane_q[lk.via as usize];
+            if let Some(&u) = vq.last() {
+                let l = &self.vehs[u as usize];
+                let gap = seen + l.pos - l.length - x.min_gap;
+                v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+            } else if x.next_lane != NONE {
+                v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen + via.length, v));
+            }
+        }
+        v_pos
+    }
+
+    /// Safe speed toward the lane after a junction: its last vehicle and vehicles on
+    /// other junction paths merging into it ahead of us. `dist` is our distance to the
+    /// start of `target`.
+    pub(super) fn beyond(&self, x: &Veh, target: LaneIdx, dist: f64, me: usize) -> f64 {
+        if target == NONE {
+            return f64::INFINITY;
+        }
+        let mut v_pos = f64::INFINITY;
+        if let Some(&u) = self.lane_q[target as usize].last() {
+            let l = &self.vehs[u as usize];
+            let gap = dist + l.pos - l.length - x.min_gap;
+            v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+        }
+        let edge = self.net.lanes[target as usize].edge;
+        for &lk in &self.net.edge_incoming_links[edge.index()] {
+            let via = self.net.links[lk as usize].via;
+            let via_len = self.net.lanes[via as usize].length;
+            for &u in &self.lane_q[via as usize] {
+                if u as usize == me {
+                    continue;
+                }
+                let l = &self.vehs[u as usize];
+                if l.next_lane != target {
+                    continue;
+                }
+                let rest = via_len - l.pos;
+                if rest < dist - 1e-9 {
+                    let gap = dist - rest - l.length - x.min_gap;
+                    v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+                }
+            }
+        }
+        v_pos
+    }
+}

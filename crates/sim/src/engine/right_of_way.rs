@@ -1,0 +1,173 @@
+//! Right of way (step phase 1 and the junction checks of phase 2): approach
+//! registrations on the links, foes, occupied junctions and room behind them.
+
+use super::*;
+
+impl Engine {
+    /// Phase 1: target lanes after the junction and approach registrations.
+    pub(super) fn register_approaches(&mut self) {
+        for a in &mut self.approaches {
+            a.clear();
+        }
+        for lane in 0..self.lane_q.len() {
+            let info = &self.net.lanes[lane];
+            for qi in 0..self.lane_q[lane].len() {
+                let v = self.lane_q[lane][qi] as usize;
+                let x = &mut self.vehs[v];
+                let lmax = (info.speed * x.factor)
+                    .mn(x.p.max_speed)
+                    .mx(krauss::min_next_speed(&x.p, x.speed));
+                let max_v = krauss::max_next_speed(&x.p, x.speed).mn(lmax);
+                x.lmax = lmax;
+                x.look = max_v + krauss::brake_gap(max_v, x.p.decel, x.p.tau);
+                let x = &self.vehs[v];
+                if let Some(link) = info.internal {
+                    // On the junction: committed, leaves when its back clears the path.
+                    let rest = info.length - x.pos + x.length;
+                    let leave = self.time + rest / x.speed.mx(0.5);
+                    self.approaches[link as usize].push(ApproachRec {
+                        arrival: x.junction_entry,
+                        arrival_braking: x.junction_entry,
+                        leave,
+                    });
+                    continue;
+                }
+                if x.next_link == NONE {
+                    continue;
+                }
+                let seen = info.length - x.pos;
+                let lane_max = x.lmax;
+                if seen > x.look {
+                    continue;
+                }
+                let link = x.next_link;
+                let lk = &self.net.links[link as usize];
+                let can_brake =
+                    seen > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
+                let will_pass = match lk.control {
+                    Control::Signal(k) => match self.signals[k as usize] {
+                        SignalState::Red => false,
+                        SignalState::Yellow => !can_brake,
+                        _ => true,
+                    },
+                    Control::Priority(_) => true,
+                };
+                if !will_pass {
+                    continue;
+                }
+                let via = &self.net.lanes[lk.via as usize];
+                let v_link = lane_max.mn(via.speed * x.factor);
+                let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
+                let cross = arrival_time(
+                    via.length + x.length,
+                    v_link.mn(x.speed.mx(v_link)),
+                    x.p.accel,
+                    via.speed * x.factor,
+                );
+                self.approaches[link as usize].push(ApproachRec {
+                    arrival,
+                    arrival_braking: if can_brake { arrival + 30.0 } else { arrival },
+                    leave: arrival + cross,
+                });
+            }
+        }
+    }
+
+    /// Whether a foe this minor link yields to is due at the conflict too soon.
+    pub(super) fn blocked_by_foes(&self, x: &Veh, lane_max: f64, seen: f64) -> bool {
+        let lk = &self.net.links[x.next_link as usize];
+        let via = &self.net.lanes[lk.via as usize];
+        let v_link = lane_max.mn(via.speed * x.factor);
+        let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
+        let leave = arrival
+            + arrival_time(
+                via.length + x.length,
+                x.speed.mn(v_link),
+                x.p.accel,
+                via.speed * x.factor,
+            );
+        let impatience = (x.wait_consec / self.cfg.time_to_impatience_s).clamp(0.0, 1.0);
+        let look = self.cfg.gap_acceptance_s;
+        for f in &lk.foes {
+            let yields = match (lk.control, self.net.links[f.link as usize].control) {
+                (Control::Signal(_), Control::Signal(k)) => {
+                    self.signals[k as usize] == SignalState::Green
+                }
+                _ => f.yields,
+            };
+            if !yields {
+                continue;
+            }
+            for a in &self.approaches[f.link as usize] {
+                let foe_arrival = (1.0 - impatience) * a.arrival + impatience * a.arrival_braking;
+                let blocked = if a.leave < arrival {
+                    f.kind == ConflictKind::Merge && arrival - a.leave < look
+                } else {
+                    foe_arrival <= leave + look
+                };
+                if blocked {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// Whether a vehicle is on a path crossing this link's (it entered first).
+    pub(super) fn junction_occupied(&self, link: LinkIdx) -> bool {
+        let lk = &self.net.links[link as usize];
+        lk.foes.iter().any(|f| {
+            f.kind == ConflictKind::Cross
+                && !self.lane_q[self.net.links[f.link as usize].via as usize].is_empty()
+        })
+    }
+
+    /// Whether the vehicle fits behind the junction (SUMO's junction blocking rule): the
+    /// space on its target lane up to a (nearly) standing last vehicle, minus what the
+    /// vehicles already on the junction toward it need, holds its length + minGap.
+    pub(super) fn room_behind(&self, x: &Veh) -> bool {
+        let target = x.next_lane;
+        if target == NONE {
+            return true;
+        }
+        let mut space = match self.lane_q[target as usize].last() {
+            Some(&u) => {
+                let l = &self.vehs[u as usize];
+                if l.speed < 1.0 {
+                    l.pos - l.length
+                } else {
+                    f64::INFINITY
+                }
+            }
+            None => f64::INFINITY,
+        };
+        let edge = self.net.lanes[target as usize].edge;
+        for &lk in &self.net.edge_incoming_links[edge.index()] {
+            for &u in &self.lane_q[self.net.links[lk as usize].via as usize] {
+                let l = &self.vehs[u as usize];
+                if l.next_lane == target {
+                    space -= l.length + l.min_gap;
+                }
+            }
+        }
+        space >= x.length + x.min_gap
+    }
+}
+
+/// Time to cover `d` metres from speed `v0`, accelerating at `a` up to `vmax`.
+fn arrival_time(d: f64, v0: f64, a: f64, vmax: f64) -> f64 {
+    if d <= 0.0 {
+        return 0.0;
+    }
+    let vmax = vmax.mx(0.1);
+    if v0 >= vmax {
+        return d / v0.mx(0.1);
+    }
+    let t_acc = (vmax - v0) / a;
+    let d_acc = (v0 + vmax) / 2.0 * t_acc;
+    if d <= d_acc {
+        ((v0 * v0 + 2.0 * a * d).sqrt() - v0) / a
+    } else {
+        t_acc + (d - d_acc) / vmax
+    }
+}
