@@ -170,15 +170,44 @@ impl IncomingLane {
 
     /// The state-tensor row of this lane, or `None` for the right-turn lane.
     pub fn controlled_row(self) -> Option<usize> {
-        let k = match self.sumo_index {
-            3 => 0,
-            2 => 1,
-            1 => 2,
-            _ => return None,
-        };
+        let k = APPROACH_ROWS
+            .iter()
+            .position(|r| r.sumo_index == self.sumo_index)?;
         Some(self.approach.index() * 3 + k)
     }
 }
+
+/// One controlled lane of an approach, as a state-tensor row.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RowLane {
+    /// Its SUMO lane index (0 is the right-most lane).
+    pub sumo_index: u8,
+    /// The movement it serves, as a deployment frame names it (`left`, `through`).
+    pub movement: &'static str,
+    /// Its index among that movement's lanes, as a frame numbers them.
+    pub index: u8,
+}
+
+/// The one lane-row order: the controlled lanes of an approach in state-tensor row
+/// order (row = approach · 3 + position here): left (SUMO 3), through 0 (SUMO 2),
+/// through 1 (SUMO 1).
+pub const APPROACH_ROWS: [RowLane; 3] = [
+    RowLane {
+        sumo_index: 3,
+        movement: "left",
+        index: 0,
+    },
+    RowLane {
+        sumo_index: 2,
+        movement: "through",
+        index: 0,
+    },
+    RowLane {
+        sumo_index: 1,
+        movement: "through",
+        index: 1,
+    },
+];
 
 /// The incoming lane of state-tensor row `row` (0..12): approach `row / 3`, and within
 /// it left (SUMO 3), through 0 (SUMO 2), through 1 (SUMO 1).
@@ -189,7 +218,7 @@ pub fn controlled_lane(row: usize) -> IncomingLane {
     );
     IncomingLane {
         approach: Approach::ALL[row / 3],
-        sumo_index: [3, 2, 1][row % 3],
+        sumo_index: APPROACH_ROWS[row % 3].sumo_index,
     }
 }
 

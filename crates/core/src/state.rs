@@ -20,8 +20,10 @@ use thiserror::Error;
 /// Number of state channels.
 pub const N_CHANNELS: usize = 3;
 
-/// One detected vehicle on one lane.
+/// One detected vehicle on one lane (also a deployment frame's vehicle, whose JSON
+/// refuses unknown fields).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Detection {
     /// Distance of the front bumper upstream of the stop line (m).
     pub distance_m: f64,

@@ -45,7 +45,7 @@ use thiserror::Error;
 use vclight_core::controllers::{Controller, FixedTimeController};
 use vclight_core::env::ControllerView;
 use vclight_core::guard::{GuardConfig, PhaseGuard, Running, SignalPlan};
-use vclight_core::junction::{Approach, Phase, N_CONTROLLED_LANES, N_PHASES};
+use vclight_core::junction::{Approach, Phase, APPROACH_ROWS, N_CONTROLLED_LANES, N_PHASES};
 use vclight_core::partition::Partition;
 use vclight_core::state::Detection;
 use vclight_rl::checkpoint::Meta;
@@ -403,10 +403,11 @@ impl Decider {
                     format!("{:?} is not N, E, S or W", l.approach),
                 )
             })?;
-            let k = match (l.movement.as_str(), l.index) {
-                ("left", 0) => 0,
-                ("through", 0) => 1,
-                ("through", 1) => 2,
+            let known = APPROACH_ROWS
+                .iter()
+                .position(|r| r.movement == l.movement && r.index == l.index);
+            let k = match (l.movement.as_str(), known) {
+                (_, Some(k)) => k,
                 ("left", _) => return Err(bad(at("index"), "a left lane has index 0")),
                 ("through", _) => return Err(bad(at("index"), "through lanes have index 0 or 1")),
                 (m, _) => {
@@ -447,11 +448,7 @@ impl Decider {
             }
             let mut dets = Vec::with_capacity(l.vehicles.len());
             for (j, v) in l.vehicles.iter().enumerate() {
-                let d = Detection {
-                    distance_m: v.distance_m,
-                    speed_mps: v.speed_mps,
-                    length_m: v.length_m,
-                };
+                let d = *v;
                 d.validate(row, j).map_err(|e| {
                     let name = e.to_string();
                     let which = ["distance_m", "speed_mps", "length_m"]

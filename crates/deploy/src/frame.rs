@@ -5,18 +5,11 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vclight_core::guard::{SignalInterval, SignalPlan};
 use vclight_core::junction::Movement;
+use vclight_core::state::Detection;
 
-/// One detected vehicle.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct VehicleIn {
-    /// Front bumper's distance upstream of the stop line (m).
-    pub distance_m: f64,
-    /// Speed (m/s).
-    pub speed_mps: f64,
-    /// Length (m).
-    pub length_m: f64,
-}
+/// One detected vehicle: the core's [`Detection`], the same type the encoder reads (a
+/// frame's vehicle has no field besides distance, speed and length).
+pub type VehicleIn = Detection;
 
 /// One controlled lane of a frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -67,11 +60,8 @@ impl Frame {
             .enumerate()
             .map(|(row, dets)| {
                 let l = vclight_core::junction::controlled_lane(row);
-                let (movement, index) = match l.sumo_index {
-                    3 => ("left", 0),
-                    2 => ("through", 0),
-                    _ => ("through", 1),
-                };
+                let r = vclight_core::junction::APPROACH_ROWS[row % 3];
+                let (movement, index) = (r.movement, r.index);
                 let vehicles = dets
                     .into_iter()
                     .map(|v| VehicleIn {
