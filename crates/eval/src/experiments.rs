@@ -3,10 +3,13 @@
 //! `transfer` — models trained at several detection ranges, run at the last one.
 //! The command line runs them and writes their reports.
 
+use crate::EvalConfig;
 use serde::{Deserialize, Serialize};
+use std::path::Path;
+use vclight_core::env::EnvConfig;
 use vclight_core::partition::{PartitionSpec, Scheme};
 use vclight_rl::checkpoint::Algo;
-use vclight_train::TrainConfig;
+use vclight_train::{DemandSchedule, TrainConfig};
 
 /// One learned method of the comparison.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -189,6 +192,106 @@ impl TransferConfig {
 /// The label of the model trained at `range` m (`PPO-300m`).
 pub fn model_name(range: f64) -> String {
     format!("PPO-{range:.0}m")
+}
+
+impl TransferConfig {
+    /// The models to train, by label: one PPO per range at the fixed flow, and the
+    /// stochastic-demand one at the deployment range when asked for.
+    pub fn models(&self) -> Vec<(String, TrainConfig)> {
+        let cfg = self;
+        let deploy = *cfg.ranges.last().expect("a range");
+        let mut models: Vec<(String, TrainConfig)> = Vec::new();
+        for &r in &cfg.ranges {
+            let mut tc = cfg.train.clone();
+            tc.algo = vclight_rl::checkpoint::Algo::Ppo;
+            tc.env.range_m = r;
+            tc.demand = DemandSchedule::Fixed { flow: cfg.flow };
+            models.push((model_name(r), tc));
+        }
+        if cfg.stochastic {
+            let mut tc = cfg.train.clone();
+            tc.env.range_m = deploy;
+            tc.demand = DemandSchedule::Stochastic;
+            models.push(("PPO-stochastic".into(), tc));
+        }
+        models
+    }
+
+    /// The evaluation at the deployment range (the last range): fixed time and every
+    /// range model unchanged, with the models under `out/models/`.
+    pub fn eval_config(&self, out: &Path) -> EvalConfig {
+        let cfg = self;
+        let deploy = *cfg.ranges.last().expect("a range");
+        // Deployment at the last range: every range model unchanged, and fixed time.
+        let mut controllers = vec!["fixed".to_string()];
+        for &r in &cfg.ranges {
+            let label = if r == deploy {
+                model_name(r)
+            } else {
+                format!("{} at {deploy:.0}m", model_name(r))
+            };
+            controllers.push(format!(
+                "model:{label}={}",
+                out.join("models")
+                    .join(model_name(r).to_lowercase())
+                    .display()
+            ));
+        }
+        EvalConfig {
+            controllers,
+            flows: vec![cfg.flow],
+            runs: cfg.runs,
+            seed: cfg.seed,
+            backend: "native".into(),
+            heavy_share: 0.1,
+            env: EnvConfig {
+                range_m: deploy,
+                horizon_s: cfg.duration_s,
+                warmup_s: 0.0,
+                ..cfg.train.env
+            },
+            models: Default::default(),
+        }
+    }
+}
+
+impl CompareConfig {
+    /// The evaluation of the classical controllers and the methods' models (under
+    /// `models_dir`, one folder per [`slug`]) on the experiment's grid.
+    pub fn eval_config(&self, models_dir: &Path) -> EvalConfig {
+        let cfg = self;
+        let mut controllers = cfg.classical.clone();
+        for m in &cfg.methods {
+            controllers.push(format!(
+                "model:{}={}",
+                m.name,
+                models_dir.join(slug(&m.name)).display()
+            ));
+        }
+        EvalConfig {
+            controllers,
+            flows: cfg.flows.clone(),
+            runs: cfg.runs,
+            seed: cfg.seed,
+            backend: cfg.backend.clone(),
+            heavy_share: 0.1,
+            env: EnvConfig {
+                horizon_s: cfg.duration_s,
+                warmup_s: cfg.warmup_s,
+                ..cfg.train.env
+            },
+            models: Default::default(),
+        }
+    }
+}
+
+/// Episodes done by the model in `dir` (a training output folder; 0 without a
+/// readable checkpoint): a model with all its episodes is not retrained, one with
+/// fewer resumes.
+pub fn episodes_done(dir: &Path) -> usize {
+    vclight_rl::checkpoint::load(&dir.join("checkpoint"))
+        .map(|(_, meta)| meta.episode)
+        .unwrap_or(0)
 }
 
 #[cfg(test)]

@@ -9,10 +9,9 @@
 use crate::InputError;
 use anyhow::{Context, Result};
 use std::path::{Path, PathBuf};
-use vclight_core::env::EnvConfig;
 use vclight_core::metrics::Metrics;
-use vclight_eval::experiments::{slug, CompareConfig};
-use vclight_eval::{self as eval, EvalConfig, Shard};
+use vclight_eval::experiments::{episodes_done, slug, CompareConfig};
+use vclight_eval::{self as eval, Shard};
 use vclight_rl::checkpoint::Algo;
 
 /// Arguments of `vclight experiment`.
@@ -109,9 +108,7 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
         for m in &cfg.methods {
             let dir = models_dir.join(slug(&m.name));
             let tc = m.train_config(&cfg.train);
-            let done = vclight_rl::checkpoint::load(&dir.join("checkpoint"))
-                .map(|(_, meta)| meta.episode)
-                .unwrap_or(0);
+            let done = episodes_done(&dir);
             if done >= tc.episodes {
                 eprintln!("{}: already trained ({} episodes)", m.name, done);
                 continue;
@@ -138,28 +135,7 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
     if a.stage == "train" {
         return Ok(());
     }
-    let mut controllers = cfg.classical.clone();
-    for m in &cfg.methods {
-        controllers.push(format!(
-            "model:{}={}",
-            m.name,
-            models_dir.join(slug(&m.name)).display()
-        ));
-    }
-    let ec = EvalConfig {
-        controllers,
-        flows: cfg.flows.clone(),
-        runs: cfg.runs,
-        seed: cfg.seed,
-        backend: cfg.backend.clone(),
-        heavy_share: 0.1,
-        env: EnvConfig {
-            horizon_s: cfg.duration_s,
-            warmup_s: cfg.warmup_s,
-            ..cfg.train.env
-        },
-        models: Default::default(),
-    };
+    let ec = cfg.eval_config(&models_dir);
     let eval_dir = out.join(if sumo { "sumo-eval" } else { "eval" });
     let workers = a
         .jobs

@@ -10,10 +10,9 @@
 use crate::{plot, InputError};
 use anyhow::{Context, Result};
 use std::path::Path;
-use vclight_core::env::EnvConfig;
-use vclight_eval::experiments::{model_name, TransferConfig};
-use vclight_eval::{self as eval, EvalConfig, Shard};
-use vclight_train::{read_curve, DemandSchedule, TrainConfig};
+use vclight_eval::experiments::{episodes_done, model_name, TransferConfig};
+use vclight_eval::{self as eval, Shard};
+use vclight_train::read_curve;
 
 /// Runs the experiment; `shard` runs only that slice of the evaluation (no report),
 /// `jobs` sets the evaluation workers (default: the cores).
@@ -44,26 +43,11 @@ pub fn run(
         toml::to_string_pretty(&cfg)?.as_bytes(),
     )?;
     let deploy = *cfg.ranges.last().expect("a range");
-    let mut models: Vec<(String, TrainConfig)> = Vec::new();
-    for &r in &cfg.ranges {
-        let mut tc = cfg.train.clone();
-        tc.algo = vclight_rl::checkpoint::Algo::Ppo;
-        tc.env.range_m = r;
-        tc.demand = DemandSchedule::Fixed { flow: cfg.flow };
-        models.push((model_name(r), tc));
-    }
-    if cfg.stochastic {
-        let mut tc = cfg.train.clone();
-        tc.env.range_m = deploy;
-        tc.demand = DemandSchedule::Stochastic;
-        models.push(("PPO-stochastic".into(), tc));
-    }
+    let models = cfg.models();
     if stage == "train" || stage == "all" {
         for (name, tc) in &models {
             let dir = out.join("models").join(name.to_lowercase());
-            let done = vclight_rl::checkpoint::load(&dir.join("checkpoint"))
-                .map(|(_, m)| m.episode)
-                .unwrap_or(0);
+            let done = episodes_done(&dir);
             if done >= tc.episodes {
                 eprintln!("{name}: already trained ({done} episodes)");
                 continue;
@@ -141,36 +125,7 @@ pub fn run(
             false,
         )?;
     }
-    // Deployment at the last range: every range model unchanged, and fixed time.
-    let mut controllers = vec!["fixed".to_string()];
-    for &r in &cfg.ranges {
-        let label = if r == deploy {
-            model_name(r)
-        } else {
-            format!("{} at {deploy:.0}m", model_name(r))
-        };
-        controllers.push(format!(
-            "model:{label}={}",
-            out.join("models")
-                .join(model_name(r).to_lowercase())
-                .display()
-        ));
-    }
-    let ec = EvalConfig {
-        controllers,
-        flows: vec![cfg.flow],
-        runs: cfg.runs,
-        seed: cfg.seed,
-        backend: "native".into(),
-        heavy_share: 0.1,
-        env: EnvConfig {
-            range_m: deploy,
-            horizon_s: cfg.duration_s,
-            warmup_s: 0.0,
-            ..cfg.train.env
-        },
-        models: Default::default(),
-    };
+    let ec = cfg.eval_config(out);
     let eval_dir = out.join("eval");
     let workers =
         jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
