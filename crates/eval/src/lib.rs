@@ -10,6 +10,8 @@
 //! Plots and report wording are the caller's (the command line's); this crate writes
 //! data files only. Errors are `vclight_train`'s [`Error`].
 
+#![warn(missing_docs)]
+
 pub mod experiments;
 pub mod grid;
 pub mod summary;

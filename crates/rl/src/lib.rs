@@ -3,6 +3,8 @@
 //! Tensors stay inside this crate: agents take and return plain Rust types
 //! (`vclight_core::StateTensor`, phases, `f32` slices).
 
+#![warn(missing_docs)]
+
 pub mod agent;
 pub mod checkpoint;
 pub mod dqn;

@@ -11,6 +11,8 @@
 //! Errors are [`Error`]s: [`Error::Input`] for what the user asked wrongly, the other
 //! variants for what went wrong running it.
 
+#![warn(missing_docs)]
+
 pub mod backend;
 pub mod config;
 pub mod seeds;
