@@ -12,8 +12,11 @@
 //! - [`demand`]: random-walk trips and demand sampling;
 //! - [`backend`]: the contract every simulator implements;
 //! - [`env`]: the signal-control environment over any backend;
-//! - [`controllers`]: fixed-time, Webster, actuated, max-pressure and SOTL;
-//! - [`control`]: the fixed-time plan and running signal plans on a backend;
+//! - [`fsio`]: the atomic file write;
+//! - [`controllers`]: fixed-time (also as plans through the guard), Webster, actuated,
+//!   max-pressure and SOTL;
+//! - [`signals`]: running a guard's signal plan on a backend;
+//! - [`random`]: the one standard-normal draw (Box–Muller);
 //! - [`metrics`]: node-9 metrics over a measurement window;
 //! - [`program`]: a traffic light's own program replayed exactly (offsets included);
 //! - [`netbackend`]: the contract of a simulation over any network;
@@ -25,10 +28,10 @@
 //! Plain Rust types only: tensors live in `vclight-rl`.
 
 pub mod backend;
-pub mod control;
 pub mod controllers;
 pub mod demand;
 pub mod env;
+pub mod fsio;
 pub mod guard;
 pub mod junction;
 pub mod layout;
@@ -40,8 +43,10 @@ pub mod netinfo;
 pub mod netmetrics;
 pub mod partition;
 pub mod program;
+pub mod random;
 pub mod reward;
 pub mod rewards;
+pub mod signals;
 pub mod state;
 pub mod testbed;
 
@@ -60,6 +65,19 @@ impl std::fmt::Display for Num {
             write!(f, "{x:e}")
         }
     }
+}
+
+/// An error and its causes on one line (`what: because: because`), as `anyhow`'s
+/// alternate form prints them.
+pub fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut cur = e.source();
+    while let Some(c) = cur {
+        s.push_str(": ");
+        s.push_str(&c.to_string());
+        cur = c.source();
+    }
+    s
 }
 
 pub use backend::{Backend, BackendError, Observation, Scenario};

@@ -1,0 +1,321 @@
+//! The paper's experiments as configurations: `compare` (and `sumo-check`, the same
+//! evaluation on SUMO) — learned methods against the classical controllers — and
+//! `transfer` — models trained at several detection ranges, run at the last one.
+//! The command line runs them and writes their reports.
+
+use crate::EvalConfig;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use vclight_core::env::EnvConfig;
+use vclight_core::partition::{PartitionSpec, Scheme};
+use vclight_rl::checkpoint::Algo;
+use vclight_train::{DemandSchedule, TrainConfig};
+
+/// One learned method of the comparison.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Method {
+    /// Label in tables and plots.
+    pub name: String,
+    /// Algorithm.
+    pub algo: Algo,
+    /// State partition.
+    pub partition: PartitionSpec,
+    /// Training episodes of this method, when not `train.episodes` (e.g. a smaller
+    /// budget for the DQN, whose 100 minibatches per episode make it the slowest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub episodes: Option<usize>,
+}
+
+impl Method {
+    /// The training configuration of this method.
+    pub fn train_config(&self, shared: &TrainConfig) -> TrainConfig {
+        let mut tc = shared.clone();
+        tc.algo = self.algo;
+        tc.env.partition = self.partition;
+        if let Some(e) = self.episodes {
+            tc.episodes = e;
+        }
+        tc
+    }
+}
+
+/// The experiment (saved as `experiment.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompareConfig {
+    /// Learned methods.
+    pub methods: Vec<Method>,
+    /// Classical controllers.
+    pub classical: Vec<String>,
+    /// Training settings shared by the methods (algorithm and partition per method).
+    pub train: TrainConfig,
+    /// Evaluation grid.
+    pub flows: Vec<f64>,
+    /// Runs per flow.
+    pub runs: usize,
+    /// Simulated seconds per evaluation run.
+    pub duration_s: f64,
+    /// Warm-up (s).
+    pub warmup_s: f64,
+    /// Evaluation base seed.
+    pub seed: u64,
+    /// Backend of the evaluation.
+    pub backend: String,
+}
+
+impl CompareConfig {
+    /// The paper's protocol (3000 training episodes; 6 flows × 10 runs × 2 h).
+    pub fn paper() -> Self {
+        let vcl = PartitionSpec::default();
+        Self {
+            methods: vec![
+                Method {
+                    name: "VCL-PPO".into(),
+                    algo: Algo::Ppo,
+                    partition: vcl,
+                    episodes: None,
+                },
+                Method {
+                    name: "VCL-DQN".into(),
+                    algo: Algo::Dqn,
+                    partition: vcl,
+                    episodes: None,
+                },
+                Method {
+                    name: "FCL-PPO".into(),
+                    algo: Algo::Ppo,
+                    partition: PartitionSpec {
+                        scheme: Scheme::Fcl,
+                        ..vcl
+                    },
+                    episodes: None,
+                },
+                Method {
+                    name: "PPO (no cells)".into(),
+                    algo: Algo::Ppo,
+                    partition: PartitionSpec {
+                        scheme: Scheme::Lane,
+                        ..vcl
+                    },
+                    episodes: None,
+                },
+            ],
+            classical: vec![
+                "fixed".into(),
+                "webster".into(),
+                "actuated".into(),
+                "max-pressure".into(),
+            ],
+            train: TrainConfig::default(),
+            flows: vec![500.0, 1000.0, 1500.0, 2000.0, 2500.0, 3000.0],
+            runs: 10,
+            duration_s: 7200.0,
+            warmup_s: 1800.0,
+            seed: 0,
+            backend: "native".into(),
+        }
+    }
+
+    /// A few minutes' budget: VCL-PPO only, 150 one-hour episodes, 2 flows × 2 runs of
+    /// one hour.
+    pub fn quick() -> Self {
+        let mut c = Self::paper();
+        c.methods.truncate(1);
+        c.train.episodes = 150;
+        c.train.checkpoint_every = 25;
+        c.flows = vec![1000.0, 2000.0];
+        c.runs = 2;
+        c.duration_s = 3600.0;
+        c.warmup_s = 900.0;
+        c
+    }
+}
+
+/// The folder name of a method (`VCL-PPO` → `vcl-ppo`).
+pub fn slug(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect()
+}
+
+/// The transfer experiment (saved as `transfer.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransferConfig {
+    /// Training settings (range and demand set per model).
+    pub train: TrainConfig,
+    /// Training flow of the two range models (veh/h).
+    pub flow: f64,
+    /// The ranges trained at (m); the last is also the deployment range.
+    pub ranges: Vec<f64>,
+    /// Also train the stochastic-demand model.
+    pub stochastic: bool,
+    /// Evaluation runs.
+    pub runs: usize,
+    /// Evaluation length (s).
+    pub duration_s: f64,
+    /// Evaluation base seed.
+    pub seed: u64,
+}
+
+impl TransferConfig {
+    /// The paper's settings.
+    pub fn paper() -> Self {
+        Self {
+            train: TrainConfig::default(),
+            flow: 1600.0,
+            ranges: vec![300.0, 500.0],
+            stochastic: true,
+            runs: 10,
+            duration_s: 1800.0,
+            seed: 0,
+        }
+    }
+
+    /// A few minutes' budget.
+    pub fn quick() -> Self {
+        let mut c = Self::paper();
+        c.train.episodes = 100;
+        c.train.checkpoint_every = 25;
+        c.runs = 3;
+        c
+    }
+}
+
+/// The label of the model trained at `range` m (`PPO-300m`).
+pub fn model_name(range: f64) -> String {
+    format!("PPO-{range:.0}m")
+}
+
+impl TransferConfig {
+    /// The models to train, by label: one PPO per range at the fixed flow, and the
+    /// stochastic-demand one at the deployment range when asked for.
+    pub fn models(&self) -> Vec<(String, TrainConfig)> {
+        let cfg = self;
+        let deploy = *cfg.ranges.last().expect("a range");
+        let mut models: Vec<(String, TrainConfig)> = Vec::new();
+        for &r in &cfg.ranges {
+            let mut tc = cfg.train.clone();
+            tc.algo = vclight_rl::checkpoint::Algo::Ppo;
+            tc.env.range_m = r;
+            tc.demand = DemandSchedule::Fixed { flow: cfg.flow };
+            models.push((model_name(r), tc));
+        }
+        if cfg.stochastic {
+            let mut tc = cfg.train.clone();
+            tc.env.range_m = deploy;
+            tc.demand = DemandSchedule::Stochastic;
+            models.push(("PPO-stochastic".into(), tc));
+        }
+        models
+    }
+
+    /// The evaluation at the deployment range (the last range): fixed time and every
+    /// range model unchanged, with the models under `out/models/`.
+    pub fn eval_config(&self, out: &Path) -> EvalConfig {
+        let cfg = self;
+        let deploy = *cfg.ranges.last().expect("a range");
+        // Deployment at the last range: every range model unchanged, and fixed time.
+        let mut controllers = vec!["fixed".to_string()];
+        for &r in &cfg.ranges {
+            let label = if r == deploy {
+                model_name(r)
+            } else {
+                format!("{} at {deploy:.0}m", model_name(r))
+            };
+            controllers.push(format!(
+                "model:{label}={}",
+                out.join("models")
+                    .join(model_name(r).to_lowercase())
+                    .display()
+            ));
+        }
+        EvalConfig {
+            controllers,
+            flows: vec![cfg.flow],
+            runs: cfg.runs,
+            seed: cfg.seed,
+            backend: "native".into(),
+            heavy_share: 0.1,
+            env: EnvConfig {
+                range_m: deploy,
+                horizon_s: cfg.duration_s,
+                warmup_s: 0.0,
+                ..cfg.train.env
+            },
+            models: Default::default(),
+        }
+    }
+}
+
+impl CompareConfig {
+    /// The evaluation of the classical controllers and the methods' models (under
+    /// `models_dir`, one folder per [`slug`]) on the experiment's grid.
+    pub fn eval_config(&self, models_dir: &Path) -> EvalConfig {
+        let cfg = self;
+        let mut controllers = cfg.classical.clone();
+        for m in &cfg.methods {
+            controllers.push(format!(
+                "model:{}={}",
+                m.name,
+                models_dir.join(slug(&m.name)).display()
+            ));
+        }
+        EvalConfig {
+            controllers,
+            flows: cfg.flows.clone(),
+            runs: cfg.runs,
+            seed: cfg.seed,
+            backend: cfg.backend.clone(),
+            heavy_share: 0.1,
+            env: EnvConfig {
+                horizon_s: cfg.duration_s,
+                warmup_s: cfg.warmup_s,
+                ..cfg.train.env
+            },
+            models: Default::default(),
+        }
+    }
+}
+
+/// Episodes done by the model in `dir` (a training output folder; 0 without a
+/// readable checkpoint): a model with all its episodes is not retrained, one with
+/// fewer resumes.
+pub fn episodes_done(dir: &Path) -> usize {
+    vclight_rl::checkpoint::load(&dir.join("checkpoint"))
+        .map(|(_, meta)| meta.episode)
+        .unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The configurations of the README's full runs stay readable and stay the paper's
+    /// protocol apart from the lines they are documented to change.
+    #[test]
+    fn shipped_configs_are_the_papers_but_for_their_budgets() {
+        let c: CompareConfig =
+            toml::from_str(include_str!("../../../configs/compare-full.toml")).unwrap();
+        let mut want = CompareConfig::paper();
+        want.methods[1].episodes = Some(1000);
+        want.train.checkpoint_every = 100;
+        assert_eq!(c, want);
+        let s: CompareConfig =
+            toml::from_str(include_str!("../../../configs/sumo-check.toml")).unwrap();
+        assert_eq!(s, CompareConfig { runs: 2, ..want });
+        let t: TransferConfig =
+            toml::from_str(include_str!("../../../configs/transfer-full.toml")).unwrap();
+        let mut want = TransferConfig::paper();
+        want.train.episodes = 1000;
+        want.train.checkpoint_every = 100;
+        assert_eq!(t, want);
+    }
+}
