@@ -16,11 +16,10 @@
 
 use crate::backend::{Backend, BackendError, Observation, Scenario, N_EXIT_LANES};
 use crate::guard::{GuardConfig, IntervalKind, PhaseGuard, Running};
-use crate::junction::{controlled_lane, lane_signals, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES};
+use crate::junction::{controlled_lane, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES};
 use crate::metrics::MetricsAccumulator;
 use crate::partition::{Partition, PartitionSpec};
 use crate::reward::{reward, RewardConfig, RewardInputs};
-use crate::signals::steps_of;
 use crate::state::{encode_lane, Detection, StateTensor};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -394,25 +393,29 @@ impl<B: Backend> Env<B> {
         let start = self.backend.time_s();
         self.seen.clear();
         self.fuel_ml = 0.0;
-        'plan: for iv in &plan.intervals {
-            self.backend.set_signals(&lane_signals(&iv.signals))?;
-            let t0 = self.backend.time_s();
-            for _ in 0..steps_of(iv.duration_s) {
-                if self.done() {
-                    self.push_timeline(plan.phase, iv.kind, t0);
-                    break 'plan;
-                }
-                let o = self.backend.step()?;
-                self.metrics.observe(o);
+        let (metrics, fuel, seen, timeline) = (
+            &mut self.metrics,
+            &mut self.fuel_ml,
+            &mut self.seen,
+            &mut self.timeline,
+        );
+        // Up to the horizon as `done` reads it.
+        crate::signals::apply_plan(
+            &mut self.backend,
+            &plan,
+            self.cfg.horizon_s - 1e-9,
+            |b| {
+                let o = b.observation();
+                metrics.observe(o);
                 for lane in &o.incoming {
                     for v in lane {
-                        self.fuel_ml += v.fuel_ml;
-                        self.seen.push(v.id);
+                        *fuel += v.fuel_ml;
+                        seen.push(v.id);
                     }
                 }
-            }
-            self.push_timeline(plan.phase, iv.kind, t0);
-        }
+            },
+            |b, iv, t0| push_timeline(timeline, plan.phase, iv.kind, t0, b.time_s()),
+        )?;
         // Track the running phase and its green time.
         let elapsed = match self.running {
             Some(r) if !plan.switched && r.phase == plan.phase => {
@@ -442,30 +445,36 @@ impl<B: Backend> Env<B> {
             },
         })
     }
+}
 
-    fn push_timeline(&mut self, phase: Phase, kind: IntervalKind, t0: f64) {
-        let t1 = self.backend.time_s();
-        if t1 <= t0 {
+/// Adds an interval `[t0, t1)` of `phase` to a timeline, merging a green that extends the
+/// previous green of the same phase.
+fn push_timeline(
+    timeline: &mut Vec<TimelineEntry>,
+    phase: Phase,
+    kind: IntervalKind,
+    t0: f64,
+    t1: f64,
+) {
+    if t1 <= t0 {
+        return;
+    }
+    if let Some(last) = timeline.last_mut() {
+        if last.kind == kind
+            && last.phase as usize == phase.index()
+            && (last.end_s - t0).abs() < 1e-9
+            && kind == IntervalKind::Green
+        {
+            last.end_s = t1;
             return;
         }
-        // Merge a green that extends the previous green of the same phase.
-        if let Some(last) = self.timeline.last_mut() {
-            if last.kind == kind
-                && last.phase as usize == phase.index()
-                && (last.end_s - t0).abs() < 1e-9
-                && kind == IntervalKind::Green
-            {
-                last.end_s = t1;
-                return;
-            }
-        }
-        self.timeline.push(TimelineEntry {
-            phase: phase.index() as u8,
-            kind,
-            start_s: t0,
-            end_s: t1,
-        });
     }
+    timeline.push(TimelineEntry {
+        phase: phase.index() as u8,
+        kind,
+        start_s: t0,
+        end_s: t1,
+    });
 }
 
 /// The sensor-noise stream of a run: seeded from the run's seed (SplitMix64-mixed with

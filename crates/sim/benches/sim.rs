@@ -6,7 +6,7 @@ use vclight_sim::{Engine, SimConfig};
 
 fn hour(tb: &Testbed, trips: &[vclight_core::demand::Trip]) -> u64 {
     let mut e = Engine::new(tb, trips, 1, SimConfig::default()).unwrap();
-    e.run_fixed_time(3600.0, |_| {});
+    vclight_sim::run_fixed_time(&mut e, 3600.0, |_| {});
     e.totals().vehicle_steps
 }
 fn bench(c: &mut Criterion) {

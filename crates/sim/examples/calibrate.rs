@@ -32,7 +32,7 @@ fn main() {
             .unwrap();
             let mut e = Engine::new(&tb, &d.trips, seed, cfg).unwrap();
             let (mut c, mut w, mut tr, mut n) = (0usize, 0.0, 0.0, 0usize);
-            e.run_fixed_time(3600.0, |e| {
+            vclight_sim::run_fixed_time(&mut e, 3600.0, |e| {
                 let o = e.observation();
                 c += o.crossings.len();
                 w += o.crossings.iter().map(|x| x.waiting_s).sum::<f64>();

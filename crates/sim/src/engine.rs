@@ -29,11 +29,8 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use vclight_core::backend::{Arrival, Crossing, Observation, VehicleObs, HALTING_SPEED_MPS};
-use vclight_core::controllers::FixedTime;
 use vclight_core::demand::Trip;
-use vclight_core::guard::PhaseGuard;
-use vclight_core::junction::{lane_signals, SignalState, N_INCOMING_LANES};
-use vclight_core::signals::steps_of;
+use vclight_core::junction::{SignalState, N_INCOMING_LANES};
 use vclight_core::testbed::{EdgeId, Testbed};
 
 mod insert;
@@ -367,26 +364,6 @@ impl Engine {
         })
     }
 
-    /// Runs the paper's fixed-time plan (SPEC §8, through the core phase guard) until
-    /// `until_s`, calling `on_step` after every step.
-    pub fn run_fixed_time(&mut self, until_s: f64, mut on_step: impl FnMut(&Engine)) {
-        let guard = PhaseGuard::new(Default::default()).expect("default guard");
-        let mut ctl = FixedTime::paper(guard);
-        while self.time < until_s {
-            let plan = ctl.next_plan().expect("fixed plan");
-            for iv in &plan.intervals {
-                self.set_signals(&lane_signals(&iv.signals));
-                for _ in 0..steps_of(iv.duration_s) {
-                    if self.time >= until_s {
-                        return;
-                    }
-                    self.step();
-                    on_step(self);
-                }
-            }
-        }
-    }
-
     /// Vehicles in each state: `(not yet due, pending insertion, running, teleporting, done)`.
     pub fn state_counts(&self) -> (usize, usize, usize, usize, usize) {
         let mut c = (0, 0, 0, 0, 0);
@@ -456,3 +433,19 @@ impl Engine {
 }
 
 use vclight_core::random::standard_normal as normal;
+
+/// The engine shows plans like any backend, through the core's one plan loop.
+impl vclight_core::signals::SignalTarget for Engine {
+    type Error = std::convert::Infallible;
+    fn now_s(&self) -> f64 {
+        self.time
+    }
+    fn show(&mut self, lanes: &[SignalState; N_INCOMING_LANES]) -> Result<(), Self::Error> {
+        self.set_signals(lanes);
+        Ok(())
+    }
+    fn tick(&mut self) -> Result<(), Self::Error> {
+        self.step();
+        Ok(())
+    }
+}

@@ -21,6 +21,23 @@ mod tests;
 
 pub use engine::{Engine, SimConfig, Totals};
 
+/// Runs the paper's fixed-time plan (SPEC §8: the core's `FixedTime` through the phase
+/// guard, shown by the core's plan loop) on `engine` until `until_s`, calling `on_step`
+/// after every step — for tests, benchmarks and calibration; the engine itself holds
+/// no controller.
+pub fn run_fixed_time(engine: &mut Engine, until_s: f64, mut on_step: impl FnMut(&Engine)) {
+    let guard = vclight_core::guard::PhaseGuard::new(Default::default()).expect("default guard");
+    let mut ctl = vclight_core::controllers::FixedTime::paper(guard);
+    while engine.time() < until_s {
+        let plan = ctl.next_plan().expect("the fixed plan");
+        let Ok(ran) =
+            vclight_core::signals::apply_plan(engine, &plan, until_s, |e| on_step(e), |_, _, _| {});
+        if !ran {
+            return;
+        }
+    }
+}
+
 use vclight_core::backend::{Backend, BackendError, Observation, Scenario};
 use vclight_core::junction::{SignalState, N_INCOMING_LANES};
 

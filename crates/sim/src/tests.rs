@@ -164,7 +164,7 @@ fn conservation_and_no_overlap_at_2000() {
     let mut step = 0;
     let (mut pairs, mut close) = (0usize, 0usize);
     let n_trips = d.trips.len();
-    e.run_fixed_time(3600.0, |e| {
+    crate::run_fixed_time(&mut e, 3600.0, |e| {
         step += 1;
         let (p, c) = check_invariants(e, step);
         pairs += p;
@@ -212,7 +212,7 @@ fn light_demand_never_jams() {
     )
     .unwrap();
     let mut e = Engine::new(&tb, &d.trips, 5, SimConfig::default()).unwrap();
-    e.run_fixed_time(3600.0, |_| {});
+    crate::run_fixed_time(&mut e, 3600.0, |_| {});
     assert_eq!(e.totals().teleports, 0);
     assert!(e.finished(), "{:?}", e.state_counts());
 }

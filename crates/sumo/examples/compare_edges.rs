@@ -22,7 +22,7 @@ fn main() {
     )
     .unwrap();
     let mut e = Engine::new(&tb, &d.trips, seed, SimConfig::default()).unwrap();
-    e.run_fixed_time(3600.0, |_| {});
+    vclight_sim::run_fixed_time(&mut e, 3600.0, |_| {});
     let tools = SumoTools::find().unwrap();
     let dir = std::env::temp_dir().join(format!("vclight-cmp-{flow}-{seed}"));
     let opts = RunOptions {

@@ -142,8 +142,6 @@ fn control_loop<B: vclight_core::backend::Backend>(
     b: &mut B,
     a: &ControlArgs,
 ) -> anyhow::Result<()> {
-    use vclight_core::junction::lane_signals;
-    use vclight_core::signals::steps_of;
     let mut d = decider(&a.model, DeployConfig::default())?;
     let sc = crate::cmd::simulate::scenario(a.flow, a.duration, a.seed, 0.1)?;
     b.load(&sc)?;
@@ -158,16 +156,7 @@ fn control_loop<B: vclight_core::backend::Backend>(
         *modes.entry(out.mode.clone()).or_insert(0usize) += 1;
         decisions += 1;
         let plan = d.last_plan("n9").cloned().expect("a decision has a plan");
-        for iv in &plan.intervals {
-            b.set_signals(&lane_signals(&iv.signals))?;
-            for _ in 0..steps_of(iv.duration_s) {
-                if b.time_s() >= a.duration {
-                    break;
-                }
-                let o = b.step()?;
-                acc.observe(o);
-            }
-        }
+        vclight_core::signals::run_plan(b, &plan, a.duration, |o| acc.observe(o))?;
     }
     let m = acc.metrics();
     println!(
