@@ -343,16 +343,8 @@ fn program_replay_matches_sumo_with_offset_and_begin() {
 #[test]
 fn driven_program_replay_equals_sumos_own_programs() {
     let Some(tools) = tools() else { return };
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     for (name, begin, end) in [("tjunction", 0.0, 600.0), ("grid4", 100.0, 700.0)] {
-        let s =
-            vclight_net::Scenario::load(&root.join(name).join(format!("{name}.sumocfg"))).unwrap();
-        let layouts = vclight_core::layout::JunctionLayout::all(
-            &s.net,
-            &vclight_core::layout::LayoutConfig::default(),
-            &Default::default(),
-        )
-        .unwrap();
+        let (s, layouts) = scenario_layouts(name);
         let tmp = tempfile::tempdir().unwrap();
         let (own, _) = vclight_sumo::scenario::run_programs(
             &tools,
@@ -416,6 +408,27 @@ fn driven_program_replay_equals_sumos_own_programs() {
     }
 }
 
+/// A generated scenario (`scenarios/NAME/NAME.sumocfg`) and the layouts of its lights.
+fn scenario_layouts(
+    name: &str,
+) -> (
+    vclight_net::Scenario,
+    Vec<vclight_core::layout::JunctionLayout>,
+) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(name)
+        .join(format!("{name}.sumocfg"));
+    let s = vclight_net::Scenario::load(&path).unwrap();
+    let layouts = vclight_core::layout::JunctionLayout::all(
+        &s.net,
+        &vclight_core::layout::LayoutConfig::default(),
+        &Default::default(),
+    )
+    .unwrap();
+    (s, layouts)
+}
+
 /// A backend wrapper that records every state set, per traffic light, by time.
 struct Recording<'a> {
     inner: vclight_sumo::driven::DrivenRun<'a>,
@@ -443,18 +456,10 @@ impl vclight_core::netbackend::NetworkBackend for Recording<'_> {
 #[test]
 fn classical_controllers_on_any_junction_are_safe_in_sumo() {
     let Some(tools) = tools() else { return };
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     let guard =
         vclight_core::guard::PhaseGuard::new(vclight_core::guard::GuardConfig::default()).unwrap();
     for name in ["tjunction", "grid4"] {
-        let s =
-            vclight_net::Scenario::load(&root.join(name).join(format!("{name}.sumocfg"))).unwrap();
-        let layouts = vclight_core::layout::JunctionLayout::all(
-            &s.net,
-            &vclight_core::layout::LayoutConfig::default(),
-            &Default::default(),
-        )
-        .unwrap();
+        let (s, layouts) = scenario_layouts(name);
         let end = 900.0;
         let tmp = tempfile::tempdir().unwrap();
         for ctl in ["fixed", "webster", "actuated", "max-pressure", "sotl"] {
@@ -538,14 +543,7 @@ fn classical_controllers_on_any_junction_are_safe_in_sumo() {
 #[test]
 fn network_env_with_sixteen_agents_and_the_maximum_red() {
     let Some(tools) = tools() else { return };
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/grid4");
-    let s = vclight_net::Scenario::load(&root.join("grid4.sumocfg")).unwrap();
-    let layouts = vclight_core::layout::JunctionLayout::all(
-        &s.net,
-        &vclight_core::layout::LayoutConfig::default(),
-        &Default::default(),
-    )
-    .unwrap();
+    let (s, layouts) = scenario_layouts("grid4");
     let tmp = tempfile::tempdir().unwrap();
     let end = 900.0;
     let mut arrived = Vec::new();
