@@ -749,6 +749,11 @@ fn simulate_a_scenario_in_sumo() {
         assert!(v[k].is_number(), "{k}: {v}");
     }
     assert!(v["arrived"].as_f64().unwrap() > 100.0, "{v}");
+    // Vehicle-steps count the running vehicles every second: each runs for ~a minute.
+    assert!(
+        v["vehicle_steps"].as_f64().unwrap() > 30.0 * v["departed"].as_f64().unwrap(),
+        "{v}"
+    );
     assert_eq!(v["guard"]["max_red_s"], 120.0);
     assert!(
         v["junctions"]["C"]["throughput"].as_f64().unwrap() > 100.0,

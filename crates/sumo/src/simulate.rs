@@ -39,7 +39,8 @@ pub struct ScenarioSummary {
     pub mean_queue: f64,
     /// Vehicles inserted.
     pub departed: u64,
-    /// Σ over steps of vehicles seen on the layouts' lanes.
+    /// Σ over steps of the vehicles running (inserted, not yet arrived), as the
+    /// testbed's `simulate` counts it.
     pub vehicle_steps: u64,
     /// Wall-clock seconds of the run.
     pub wall_s: f64,
@@ -76,12 +77,13 @@ pub fn simulate_scenario(
     let started = Instant::now();
     let mut sim = DrivenRun::start(tools, s, layouts, dir, begin, end, warmup)?;
     let mut acc = vec![JunctionAccumulator::default(); layouts.len()];
-    let (mut departed, mut vehicle_steps) = (0u64, 0u64);
+    let (mut departed, mut arrived, mut vehicle_steps) = (0u64, 0u64, 0u64);
     let from = begin + warmup;
     run(&mut sim, s, layouts, controls, guard, end, |st| {
         departed += st.departed as u64;
+        arrived += st.arrived as u64;
+        vehicle_steps += departed.saturating_sub(arrived);
         for (a, v) in acc.iter_mut().zip(&st.tls) {
-            vehicle_steps += v.scored.len() as u64;
             if st.time_s > from {
                 let halting = v
                     .scored
