@@ -781,3 +781,35 @@ fn simulate_a_scenario_in_sumo() {
         assert!(err.contains(want), "{err}");
     }
 }
+
+/// `scenario site` writes one light's layout as JSON (atomically with `--out`); an
+/// unknown light is a clear error naming the ones there are.
+#[test]
+fn scenario_site_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let f = tmp.path().join("site.json");
+    let t = scenario_file("tjunction");
+    let out = vclight(&[
+        "scenario",
+        "site",
+        &t,
+        "--tls",
+        "C",
+        "--out",
+        f.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&f).unwrap()).unwrap();
+    assert_eq!(v["layout"]["id"], "C");
+    assert_eq!(v["layout"]["rows"][0]["lane"], "EC_1");
+    assert_eq!(v["layout"]["actions"].as_array().unwrap().len(), 2);
+    assert_eq!(v["detection"], "upstream");
+    let out = vclight(&["scenario", "site", "testbed", "--tls", "5"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no traffic light \"5\" (it has 9)"), "{err}");
+}

@@ -45,6 +45,16 @@ pub enum LayoutError {
         /// Some ids it has.
         known: String,
     },
+    /// A traffic light asked for by id (`--tls`) that the scenario does not have.
+    #[error("{scenario}: no traffic light {id:?} (it has {known})")]
+    NoSuchTls {
+        /// The scenario.
+        scenario: String,
+        /// The id asked for.
+        id: String,
+        /// Some ids it has.
+        known: String,
+    },
     /// A state string of the wrong length or with a bad character.
     #[error("{file}:{line}: traffic light {id}: {message}")]
     BadState {

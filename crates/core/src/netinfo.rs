@@ -164,6 +164,60 @@ pub fn info(
     })
 }
 
+/// A site file (NETWORKS §8, `vclight scenario site`): one traffic light's layout fixed
+/// for deployment — its rows (lane ids, bearings, movements, links), the lanes each
+/// row's sensor covers, its actions and stages — with the range and detection mode it
+/// was derived for.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Site {
+    /// The scenario it comes from.
+    pub scenario: String,
+    /// Sensor range (m).
+    pub range_m: f64,
+    /// Detection mode.
+    pub detection: crate::layout::Detection,
+    /// The layout.
+    pub layout: JunctionLayout,
+}
+
+/// The site of traffic light `tls` of `path` (as [`info`] reads it).
+pub fn site(
+    path: &str,
+    tls: &str,
+    cfg: &LayoutConfig,
+    phases: Option<&Path>,
+) -> Result<Site, InfoError> {
+    let (net, sets) = if path == "testbed" {
+        testbed()
+    } else {
+        let s = Scenario::load(Path::new(path))?;
+        let sets = match phases {
+            Some(p) => read_phase_sets(p, &s.net)?,
+            None => PhaseSets::new(),
+        };
+        (s.net, sets)
+    };
+    let Some(t) = net.tl(tls) else {
+        let mut known: Vec<&str> = net.tls.iter().map(|t| t.id.as_str()).take(8).collect();
+        if net.tls.len() > 8 {
+            known.push("…");
+        }
+        return Err(LayoutError::NoSuchTls {
+            scenario: path.to_string(),
+            id: tls.to_string(),
+            known: known.join(", "),
+        }
+        .into());
+    };
+    let layout = JunctionLayout::derive(&net, t, cfg, sets.get(tls).map(Vec::as_slice))?;
+    Ok(Site {
+        scenario: path.to_string(),
+        range_m: cfg.range_m,
+        detection: cfg.detection,
+        layout,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -182,5 +236,23 @@ mod tests {
         assert_eq!((t.rows.len(), t.phases.len(), t.stages.len()), (12, 8, 4));
         assert!(t.controllable);
         assert_eq!(t.rows[0].bearing_deg, 180.0);
+    }
+
+    /// The testbed's site: node 9's 12 rows by lane id, its 8 phases; an unknown id is
+    /// an error naming the lights there are.
+    #[test]
+    fn testbed_site() {
+        let cfg = LayoutConfig {
+            detection: crate::layout::Detection::Lane,
+            ..Default::default()
+        };
+        let s = site("testbed", "9", &cfg, None).unwrap();
+        assert_eq!(s.layout.rows.len(), 12);
+        assert_eq!(s.layout.rows[0].lane, "6to9_3");
+        assert_eq!(s.layout.actions.len(), 8);
+        let j = serde_json::to_value(&s).unwrap();
+        assert_eq!(j["layout"]["detection"][0][0]["lane"], "6to9_3");
+        let e = site("testbed", "7", &cfg, None).unwrap_err().to_string();
+        assert!(e.contains("\"7\"") && e.contains("9"), "{e}");
     }
 }

@@ -17,6 +17,31 @@ pub struct Args {
 enum Sub {
     /// Traffic lights, rows, stages and actions, demand and what was ignored.
     Info(InfoArgs),
+    /// One traffic light's layout fixed as a site file (JSON) for deployment.
+    Site(SiteArgs),
+}
+
+/// Arguments of `vclight scenario site`.
+#[derive(clap::Args, Debug)]
+struct SiteArgs {
+    /// A `.sumocfg`, a `.net.xml`, or `testbed`.
+    path: String,
+    /// The traffic light.
+    #[arg(long)]
+    tls: String,
+    /// A phase-set file replacing the stages as the actions.
+    #[arg(long)]
+    phases: Option<PathBuf>,
+    /// Detection: `lane` or `upstream` (default: `lane` on the testbed, `upstream`
+    /// elsewhere).
+    #[arg(long)]
+    detection: Option<String>,
+    /// Sensor range (m).
+    #[arg(long, default_value_t = 500.0)]
+    range: f64,
+    /// Write the site file here (atomically) instead of standard output.
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 /// Arguments of `vclight scenario info`.
@@ -40,28 +65,50 @@ struct InfoArgs {
     json: bool,
 }
 
-/// Runs `vclight scenario`.
-pub fn run(a: Args) -> anyhow::Result<()> {
-    let Sub::Info(a) = a.command;
-    let detection = match a.detection.as_deref() {
-        None if a.path == "testbed" => Detection::Lane,
+/// The layout settings from `--detection` and `--range`.
+fn layout_config(path: &str, detection: Option<&str>, range: f64) -> anyhow::Result<LayoutConfig> {
+    let detection = match detection {
+        None if path == "testbed" => Detection::Lane,
         None | Some("upstream") => Detection::Upstream,
         Some("lane") => Detection::Lane,
         Some(o) => return Err(InputError(format!("--detection {o:?}: lane or upstream")).into()),
     };
-    if !(a.range.is_finite() && a.range > 0.0 && a.range <= 10_000.0) {
-        return Err(InputError(format!("--range {}: from 0 to 10000 m", a.range)).into());
+    if !(range.is_finite() && range > 0.0 && range <= 10_000.0) {
+        return Err(InputError(format!("--range {range}: from 0 to 10000 m")).into());
     }
-    let cfg = LayoutConfig {
+    Ok(LayoutConfig {
         detection,
-        range_m: a.range,
+        range_m: range,
+    })
+}
+
+/// Runs `vclight scenario`.
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let a = match a.command {
+        Sub::Info(a) => a,
+        Sub::Site(s) => return site(s),
     };
+    let cfg = layout_config(&a.path, a.detection.as_deref(), a.range)?;
     let info =
         netinfo::info(&a.path, &cfg, a.phases.as_deref()).map_err(|e| InputError(e.to_string()))?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&info)?);
     } else {
         print!("{}", text(&info));
+    }
+    Ok(())
+}
+
+/// Runs `vclight scenario site`.
+fn site(a: SiteArgs) -> anyhow::Result<()> {
+    let cfg = layout_config(&a.path, a.detection.as_deref(), a.range)?;
+    let site = netinfo::site(&a.path, &a.tls, &cfg, a.phases.as_deref())
+        .map_err(|e| InputError(e.to_string()))?;
+    let text = serde_json::to_string_pretty(&site)? + "\n";
+    match &a.out {
+        Some(p) => vclight_core::fsio::write_atomic(p, text.as_bytes())
+            .map_err(|e| InputError(e.to_string()))?,
+        None => print!("{text}"),
     }
     Ok(())
 }
