@@ -5,6 +5,8 @@ use std::process::Command;
 // The checks of issue 13 (refusals, stale results, resume, rough edges).
 #[path = "cli/checks.rs"]
 mod checks;
+#[path = "cli/scenarios.rs"]
+mod scenarios;
 
 fn vclight(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_vclight"))
@@ -698,118 +700,4 @@ fn serve_names_the_bad_setting_and_the_busy_address() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains(&addr), "{err}");
-}
-
-fn scenario_file(name: &str) -> String {
-    format!(
-        "{}/../../scenarios/{name}/{name}.sumocfg",
-        env!("CARGO_MANIFEST_DIR")
-    )
-}
-
-/// `simulate --scenario` on the T junction in SUMO: NETWORKS §8's fields, the guard
-/// stated, one junction; the native backend, an unknown `--tls` and `--begin` ≥ `--end`
-/// are clear errors (exit 2).
-#[test]
-fn simulate_a_scenario_in_sumo() {
-    let t = scenario_file("tjunction");
-    let out = vclight(&[
-        "simulate",
-        "--scenario",
-        &t,
-        "--backend",
-        "sumo",
-        "--controller",
-        "webster",
-        "--end",
-        "600",
-        "--warmup",
-        "100",
-        "--json",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for k in [
-        "mean_delay_s",
-        "mean_trip_time_s",
-        "mean_waiting_time_s",
-        "mean_time_loss_s",
-        "mean_delay_arrived_s",
-        "arrived",
-        "teleports",
-        "mean_queue",
-        "departed",
-        "vehicle_steps",
-        "wall_s",
-    ] {
-        assert!(v[k].is_number(), "{k}: {v}");
-    }
-    assert!(v["arrived"].as_f64().unwrap() > 100.0, "{v}");
-    // Vehicle-steps count the running vehicles every second: each runs for ~a minute.
-    assert!(
-        v["vehicle_steps"].as_f64().unwrap() > 30.0 * v["departed"].as_f64().unwrap(),
-        "{v}"
-    );
-    assert_eq!(v["guard"]["max_red_s"], 120.0);
-    assert!(
-        v["junctions"]["C"]["throughput"].as_f64().unwrap() > 100.0,
-        "{v}"
-    );
-    for (args, want) in [
-        (
-            vec!["--backend", "native"],
-            "native backend runs only the testbed",
-        ),
-        (
-            vec!["--backend", "sumo", "--tls", "Q"],
-            "--tls Q: no such traffic light",
-        ),
-        (
-            vec!["--backend", "sumo", "--begin", "700", "--end", "600"],
-            "before --end",
-        ),
-    ] {
-        let mut a = vec!["simulate", "--scenario", &t];
-        a.extend(args);
-        let out = vclight(&a);
-        assert_eq!(out.status.code(), Some(2));
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(want), "{err}");
-    }
-}
-
-/// `scenario site` writes one light's layout as JSON (atomically with `--out`); an
-/// unknown light is a clear error naming the ones there are.
-#[test]
-fn scenario_site_file() {
-    let tmp = tempfile::tempdir().unwrap();
-    let f = tmp.path().join("site.json");
-    let t = scenario_file("tjunction");
-    let out = vclight(&[
-        "scenario",
-        "site",
-        &t,
-        "--tls",
-        "C",
-        "--out",
-        f.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&f).unwrap()).unwrap();
-    assert_eq!(v["layout"]["id"], "C");
-    assert_eq!(v["layout"]["rows"][0]["lane"], "EC_1");
-    assert_eq!(v["layout"]["actions"].as_array().unwrap().len(), 2);
-    assert_eq!(v["detection"], "upstream");
-    let out = vclight(&["scenario", "site", "testbed", "--tls", "5"]);
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("no traffic light \"5\" (it has 9)"), "{err}");
 }

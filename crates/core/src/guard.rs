@@ -23,8 +23,9 @@
 //! movements and 8 phases.
 
 mod links;
+pub(crate) use links::green;
 pub use links::{
-    loses_green, ActionSet, Forced, LinkInterval, LinkPlan, LinkRunning, LinkSchedule,
+    clearance, loses_green, ActionSet, Forced, LinkInterval, LinkPlan, LinkRunning, LinkSchedule,
 };
 
 use crate::junction::{MovementSignals, Phase, SignalState, N_MOVEMENTS};
@@ -98,6 +99,19 @@ impl GuardConfig {
         Self {
             max_green_s: Some(120.0),
             ..Self::default()
+        }
+    }
+
+    /// The comparison guard every controller runs under when controllers are compared
+    /// on a scenario: minimum green 5 s, yellow 3 s, no all-red, maximum green 60 s,
+    /// maximum red 120 s.
+    pub fn comparison() -> Self {
+        Self {
+            yellow_s: 3.0,
+            all_red_s: 0.0,
+            min_green_s: 5.0,
+            max_green_s: Some(60.0),
+            max_red_s: Some(120.0),
         }
     }
 

@@ -162,14 +162,6 @@ pub struct JunctionLayout {
     pub tls: TlsIdx,
 }
 
-fn is_green(c: char) -> bool {
-    matches!(c, 'G' | 'g')
-}
-
-fn is_red(c: char) -> bool {
-    matches!(c, 'r' | 's')
-}
-
 /// Checks a state string against a traffic light's link count.
 fn check_state(s: &str, links: usize) -> Result<(), String> {
     if let Some(c) = s.chars().find(|c| !"GgyursoO".contains(*c)) {
@@ -300,7 +292,7 @@ impl JunctionLayout {
         let always_green = |k: usize| {
             phases
                 .iter()
-                .all(|p| p.get(k).copied().is_some_and(is_green))
+                .all(|p| p.get(k).copied().is_some_and(crate::guard::green))
         };
         let mut rows: Vec<Row> = lanes
             .into_iter()
@@ -349,7 +341,7 @@ impl JunctionLayout {
         });
         let mut stages: Vec<String> = Vec::new();
         for p in &prog.phases {
-            let green = p.state.chars().any(is_green);
+            let green = p.state.chars().any(crate::guard::green);
             let transit = p.state.chars().any(|c| matches!(c, 'y' | 'u'));
             if green && !transit && !stages.contains(&p.state) {
                 stages.push(p.state.clone());
@@ -424,27 +416,10 @@ impl JunctionLayout {
     /// green, then all-red (when `all_red_s` > 0); empty when no link loses green.
     pub fn transition(from: &str, to: &str, yellow_s: f64, all_red_s: f64) -> Vec<(f64, String)> {
         let (a, b): (Vec<char>, Vec<char>) = (from.chars().collect(), to.chars().collect());
-        let loses = a.iter().zip(&b).any(|(&x, &y)| is_green(x) && is_red(y));
-        if !loses {
-            return Vec::new();
-        }
-        let clear = |lost: char| -> String {
-            a.iter()
-                .zip(&b)
-                .map(|(&x, &y)| match (is_green(x), is_green(y)) {
-                    (true, true) => x,
-                    (true, false) if is_red(y) => lost,
-                    (true, false) => y,
-                    _ if is_red(x) || is_red(y) => 'r',
-                    _ => x,
-                })
-                .collect()
-        };
-        let mut out = vec![(yellow_s, clear('y'))];
-        if all_red_s > 0.0 {
-            out.push((all_red_s, clear('r')));
-        }
-        out
+        crate::guard::clearance(&a, &b, yellow_s, all_red_s)
+            .into_iter()
+            .map(|iv| (iv.duration_s, iv.state))
+            .collect()
     }
 }
 

@@ -51,8 +51,7 @@ fn run_dir(base: &std::path::Path, seed: u64) -> PathBuf {
     base.join(format!("run-{}-{n:05}-seed{seed}", std::process::id()))
 }
 
-/// Petrol density (mg/mL), as the native backend.
-const PETROL_MG_PER_ML: f64 = 742.0;
+use crate::PETROL_MG_PER_ML;
 
 /// How SUMO is run.
 #[derive(Debug, Clone, PartialEq)]

@@ -23,8 +23,7 @@ use vclight_core::rewards::{ScoredVehicle, HALTING_MPS};
 use vclight_core::state::Detection;
 use vclight_net::Scenario;
 
-/// Petrol density (mg/mL), as the testbed backends.
-const PETROL_MG_PER_ML: f64 = 742.0;
+use crate::PETROL_MG_PER_ML;
 
 /// One vehicle on a subscribed lane.
 #[derive(Debug, Clone, PartialEq)]

@@ -24,6 +24,10 @@ pub mod traci;
 
 use thiserror::Error;
 
+/// Petrol density (mg/mL): SUMO reports fuel in mg/s, vclight in mL (as the native
+/// backend).
+pub(crate) const PETROL_MG_PER_ML: f64 = 742.0;
+
 /// Everything that can go wrong talking to SUMO.
 #[derive(Debug, Error)]
 pub enum SumoError {

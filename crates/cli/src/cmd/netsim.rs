@@ -34,18 +34,6 @@ pub struct ScenarioArgs {
     pub sumo_seed: Option<u64>,
 }
 
-/// The guard a scenario run uses: minimum green 5 s, yellow 3 s, no all-red, maximum
-/// green 60 s, maximum red 120 s (the comparison guard).
-pub fn comparison_guard() -> GuardConfig {
-    GuardConfig {
-        yellow_s: 3.0,
-        all_red_s: 0.0,
-        min_green_s: 5.0,
-        max_green_s: Some(60.0),
-        max_red_s: Some(120.0),
-    }
-}
-
 /// Loads the scenario and the layouts of the lights asked for.
 pub fn layouts(a: &ScenarioArgs) -> anyhow::Result<(Scenario, Vec<JunctionLayout>, f64, f64)> {
     let mut s =
@@ -125,7 +113,7 @@ pub fn run(a: &ScenarioArgs, backend: &str, controller: &str, json: bool) -> any
         return Err(InputError(format!("unknown backend {backend:?} (native or sumo)")).into());
     }
     let (s, layouts, begin, end) = layouts(a)?;
-    let guard = PhaseGuard::new(comparison_guard())?;
+    let guard = PhaseGuard::new(GuardConfig::comparison())?;
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| InputError(e.to_string()))?;
     let dir = std::env::temp_dir().join(format!("vclight-scenario-{}", std::process::id()));
     let out = vclight_sumo::simulate::simulate_scenario(

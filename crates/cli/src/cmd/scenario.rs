@@ -21,34 +21,9 @@ enum Sub {
     Site(SiteArgs),
 }
 
-/// Arguments of `vclight scenario site`.
+/// How the layouts are derived: shared by `info` and `site`.
 #[derive(clap::Args, Debug)]
-struct SiteArgs {
-    /// A `.sumocfg`, a `.net.xml`, or `testbed`.
-    path: String,
-    /// The traffic light.
-    #[arg(long)]
-    tls: String,
-    /// A phase-set file replacing the stages as the actions.
-    #[arg(long)]
-    phases: Option<PathBuf>,
-    /// Detection: `lane` or `upstream` (default: `lane` on the testbed, `upstream`
-    /// elsewhere).
-    #[arg(long)]
-    detection: Option<String>,
-    /// Sensor range (m).
-    #[arg(long, default_value_t = 500.0)]
-    range: f64,
-    /// Write the site file here (atomically) instead of standard output.
-    #[arg(long)]
-    out: Option<PathBuf>,
-}
-
-/// Arguments of `vclight scenario info`.
-#[derive(clap::Args, Debug)]
-struct InfoArgs {
-    /// A `.sumocfg`, a `.net.xml`, or `testbed`.
-    path: String,
+struct LayoutArgs {
     /// A phase-set file (JSON: traffic-light id → phase states) replacing the stages
     /// as the actions.
     #[arg(long)]
@@ -60,14 +35,39 @@ struct InfoArgs {
     /// Sensor range (m).
     #[arg(long, default_value_t = 500.0)]
     range: f64,
+}
+
+/// Arguments of `vclight scenario site`.
+#[derive(clap::Args, Debug)]
+struct SiteArgs {
+    /// A `.sumocfg`, a `.net.xml`, or `testbed`.
+    path: String,
+    /// The traffic light.
+    #[arg(long)]
+    tls: String,
+    #[command(flatten)]
+    layout: LayoutArgs,
+    /// Write the site file here (atomically) instead of standard output.
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+/// Arguments of `vclight scenario info`.
+#[derive(clap::Args, Debug)]
+struct InfoArgs {
+    /// A `.sumocfg`, a `.net.xml`, or `testbed`.
+    path: String,
+    #[command(flatten)]
+    layout: LayoutArgs,
     /// Machine-readable output.
     #[arg(long)]
     json: bool,
 }
 
 /// The layout settings from `--detection` and `--range`.
-fn layout_config(path: &str, detection: Option<&str>, range: f64) -> anyhow::Result<LayoutConfig> {
-    let detection = match detection {
+fn layout_config(path: &str, a: &LayoutArgs) -> anyhow::Result<LayoutConfig> {
+    let range = a.range;
+    let detection = match a.detection.as_deref() {
         None if path == "testbed" => Detection::Lane,
         None | Some("upstream") => Detection::Upstream,
         Some("lane") => Detection::Lane,
@@ -88,9 +88,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         Sub::Info(a) => a,
         Sub::Site(s) => return site(s),
     };
-    let cfg = layout_config(&a.path, a.detection.as_deref(), a.range)?;
-    let info =
-        netinfo::info(&a.path, &cfg, a.phases.as_deref()).map_err(|e| InputError(e.to_string()))?;
+    let cfg = layout_config(&a.path, &a.layout)?;
+    let info = netinfo::info(&a.path, &cfg, a.layout.phases.as_deref())
+        .map_err(|e| InputError(e.to_string()))?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&info)?);
     } else {
@@ -101,8 +101,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
 
 /// Runs `vclight scenario site`.
 fn site(a: SiteArgs) -> anyhow::Result<()> {
-    let cfg = layout_config(&a.path, a.detection.as_deref(), a.range)?;
-    let site = netinfo::site(&a.path, &a.tls, &cfg, a.phases.as_deref())
+    let cfg = layout_config(&a.path, &a.layout)?;
+    let site = netinfo::site(&a.path, &a.tls, &cfg, a.layout.phases.as_deref())
         .map_err(|e| InputError(e.to_string()))?;
     let text = serde_json::to_string_pretty(&site)? + "\n";
     match &a.out {

@@ -21,11 +21,13 @@ pub struct ActionSet {
     states: Vec<Vec<char>>,
 }
 
-fn green(c: char) -> bool {
+/// Whether a link state lets vehicles in (`G`, `g`).
+pub(crate) fn green(c: char) -> bool {
     matches!(c, 'G' | 'g')
 }
 
-fn red(c: char) -> bool {
+/// Whether a link state is red (`r`, `s`).
+pub(crate) fn red(c: char) -> bool {
     matches!(c, 'r' | 's')
 }
 
@@ -251,6 +253,28 @@ pub fn loses_green(a: &[char], b: &[char]) -> bool {
     a.iter().zip(b).any(|(&x, &y)| green(x) && red(y))
 }
 
+/// The clearance intervals from state `a` to state `b`: yellow for the links losing
+/// green for `yellow_s`, then all-red for them for `all_red_s` (when positive); none
+/// when no link loses green.
+pub fn clearance(a: &[char], b: &[char], yellow_s: f64, all_red_s: f64) -> Vec<LinkInterval> {
+    let mut out = Vec::with_capacity(2);
+    if loses_green(a, b) {
+        out.push(LinkInterval {
+            kind: IntervalKind::Yellow,
+            duration_s: yellow_s,
+            state: clearing(a, b, 'y'),
+        });
+        if all_red_s > 0.0 {
+            out.push(LinkInterval {
+                kind: IntervalKind::AllRed,
+                duration_s: all_red_s,
+                state: clearing(a, b, 'r'),
+            });
+        }
+    }
+    out
+}
+
 impl PhaseGuard {
     /// The plan serving action `requested` of `actions` for `green_s` seconds, from
     /// `running` (`None` at start-up, every link red). See the module doc.
@@ -344,20 +368,7 @@ impl PhaseGuard {
                 state: state(run.action),
             });
         }
-        if loses_green(old, new) {
-            intervals.push(LinkInterval {
-                kind: IntervalKind::Yellow,
-                duration_s: c.yellow_s,
-                state: clearing(old, new, 'y'),
-            });
-            if c.all_red_s > 0.0 {
-                intervals.push(LinkInterval {
-                    kind: IntervalKind::AllRed,
-                    duration_s: c.all_red_s,
-                    state: clearing(old, new, 'r'),
-                });
-            }
-        }
+        intervals.extend(clearance(old, new, c.yellow_s, c.all_red_s));
         intervals.push(green_iv(target, self.clamp_green(green_s)));
         Ok(LinkPlan {
             action: target,
