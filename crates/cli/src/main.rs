@@ -74,36 +74,6 @@ pub fn warn_pedestrian(green_s: f64) {
     }
 }
 
-/// Keeps freed tensor buffers in the heap instead of returning them to the kernel:
-/// candle allocates and frees many buffers of a few hundred KiB per training step, and
-/// glibc's defaults turn each into fresh mmaps and page faults (measured: the PPO step
-/// takes 71 ms with the defaults, 49 ms with these settings, before other changes).
-#[cfg(all(target_os = "linux", target_env = "gnu"))]
-fn tune_allocator() {
-    // SAFETY: mallopt only changes allocator parameters; called before any thread starts.
-    unsafe {
-        libc::mallopt(libc::M_MMAP_THRESHOLD, 64 << 20);
-        libc::mallopt(libc::M_TRIM_THRESHOLD, 128 << 20);
-        libc::mallopt(libc::M_TOP_PAD, 64 << 20);
-    }
-}
-
-#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
-fn tune_allocator() {}
-
-/// candle's elementwise kernels hand large tensors to a pool of spinning worker threads
-/// (`CANDLE_NUM_THREADS`, default: all cores). vclight already keeps every core busy
-/// with its own parallelism (actor beside critic, DQN batch halves, environments on
-/// worker threads), and on 2 cores the spinning workers only steal time from it
-/// (measured: PPO step 24–26 ms with the pool, 21.9 ms without). So the pool is off
-/// unless the user asks for it.
-fn quiet_candle_pool() {
-    if std::env::var_os("CANDLE_NUM_THREADS").is_none() {
-        // SAFETY: called first thing in main, before any thread exists.
-        unsafe { std::env::set_var("CANDLE_NUM_THREADS", "1") };
-    }
-}
-
 /// `vclight … | head` should end quietly when `head` has read enough, as Unix tools
 /// do, instead of panicking on the closed pipe: restore SIGPIPE's default action
 /// (Rust ignores it so that writes fail with EPIPE).
@@ -120,8 +90,8 @@ fn default_sigpipe() {}
 
 fn main() -> ExitCode {
     default_sigpipe();
-    quiet_candle_pool();
-    tune_allocator();
+    // SAFETY: first thing in main, before any thread exists.
+    unsafe { vclight_rl::process::tune_for_networks() };
     tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_env("VCLIGHT_LOG")

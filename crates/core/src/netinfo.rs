@@ -218,6 +218,71 @@ pub fn site(
     })
 }
 
+/// The readable form `vclight scenario info` prints.
+impl std::fmt::Display for ScenarioInfo {
+    fn fmt(&self, s: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let i = self;
+        let end = i.end.map_or("none".to_string(), |e| format!("{e} s"));
+        writeln!(
+            s,
+            "{}: {} junctions, {} edges, {} lanes; begin {} s, end {end}",
+            i.path, i.junctions, i.edges, i.lanes, i.begin
+        )?;
+        if i.path == "testbed" {
+            writeln!(s, "demand: generated per run (vclight demand)")?;
+        } else {
+            writeln!(
+                s,
+                "demand: {} vehicles, {} of them trips routed by vclight",
+                i.vehicles, i.routed_trips
+            )
+            .unwrap();
+        }
+        if !i.ignored.is_empty() {
+            writeln!(s, "ignored: {}", i.ignored.join("; "))?;
+        }
+        let agents = i.traffic_lights.iter().filter(|t| t.controllable).count();
+        writeln!(
+            s,
+            "{} traffic lights, {agents} controllable (agents):",
+            i.traffic_lights.len()
+        )?;
+        for t in &i.traffic_lights {
+            writeln!(
+                s,
+                "  {}: {}; {} links, {} rows, {} stages, {} actions; program {}",
+                t.id,
+                if t.controllable {
+                    "agent"
+                } else {
+                    "not controllable (replays its program)"
+                },
+                t.links,
+                t.rows.len(),
+                t.stages.len(),
+                t.phases.len(),
+                t.program
+            )
+            .unwrap();
+            for r in &t.rows {
+                writeln!(
+                    s,
+                    "    row {:<24} {:>5.1}°  {:<6} sensor on {} lane(s)",
+                    r.lane,
+                    r.bearing_deg,
+                    r.movements.join(","),
+                    r.detection_lanes
+                )
+                .unwrap();
+            }
+            for (k, p) in t.phases.iter().enumerate() {
+                writeln!(s, "    action {k}: {p}")?;
+            }
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

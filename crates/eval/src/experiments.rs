@@ -5,7 +5,7 @@
 
 use crate::EvalConfig;
 use serde::{Deserialize, Serialize};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use vclight_core::env::EnvConfig;
 use vclight_core::partition::{PartitionSpec, Scheme};
 use vclight_rl::checkpoint::Algo;
@@ -292,6 +292,54 @@ pub fn episodes_done(dir: &Path) -> usize {
     vclight_rl::checkpoint::load(&dir.join("checkpoint"))
         .map(|(_, meta)| meta.episode)
         .unwrap_or(0)
+}
+
+/// Trains, on the native backend, each model of `models` (name, configuration,
+/// output folder) that its folder does not already hold with all its episodes; a
+/// half-trained one resumes. `notice` hears what is done, `observer` makes each
+/// training run's observer (a progress bar, say).
+pub fn train_missing(
+    models: &[(String, TrainConfig, PathBuf)],
+    notice: &mut dyn FnMut(&str),
+    observer: &mut dyn FnMut() -> Box<dyn vclight_train::Observer>,
+) -> crate::Result<()> {
+    for (name, tc, dir) in models {
+        let done = episodes_done(dir);
+        if done >= tc.episodes {
+            notice(&format!("{name}: already trained ({done} episodes)"));
+            continue;
+        }
+        let resuming = if done > 0 {
+            format!(", resuming at {done}")
+        } else {
+            String::new()
+        };
+        notice(&format!(
+            "training {name} ({} episodes{resuming})",
+            tc.episodes
+        ));
+        vclight_train::Trainer::new(tc, dir)
+            .resume(done > 0)
+            .run(
+                &|_| Ok(vclight_sim::NativeBackend::default()),
+                observer().as_mut(),
+            )
+            .map_err(|e| e.context(format!("training {name}")))?;
+    }
+    Ok(())
+}
+
+/// A TOML configuration file read into `T`; an unreadable or malformed file is an
+/// [`crate::Error::Input`] naming it.
+pub fn read_toml<T: serde::de::DeserializeOwned>(p: &Path) -> crate::Result<T> {
+    let bad = |e: &dyn std::fmt::Display| crate::Error::Input(format!("{}: {e}", p.display()));
+    let t = std::fs::read_to_string(p).map_err(|e| bad(&e))?;
+    toml::from_str(&t).map_err(|e| bad(&e))
+}
+
+/// The evaluation workers: `jobs` when given, else every core.
+pub fn workers(jobs: Option<usize>) -> usize {
+    jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
 #[cfg(test)]

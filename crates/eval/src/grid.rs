@@ -56,6 +56,57 @@ pub struct EvalConfig {
     pub models: BTreeMap<String, String>,
 }
 
+impl EvalConfig {
+    /// Checks what the grid will run before any run starts: known classical
+    /// controllers, flows within the demand's bounds, a heavy share in [0, 1], at least
+    /// one run, a valid environment, and every trained model loadable at the range
+    /// evaluated (its partition must exist there). Each is an [`Error::Input`] naming
+    /// the flag.
+    pub fn validate(&self) -> Result<()> {
+        let names = vclight_core::controllers::NAMES;
+        let bad = |m: String| Err(crate::Error::Input(m));
+        if self.controllers.is_empty() {
+            return bad("nothing to evaluate".into());
+        }
+        for c in &self.controllers {
+            match c.strip_prefix("model:") {
+                Some(m) => {
+                    // Loaded once here so a bad model is refused before any run starts.
+                    let dir = Path::new(m.split_once('=').map_or(m, |(_, d)| d));
+                    crate::ModelController::load(&display_name(c), dir)
+                        .and_then(|m| m.check_range(self.env.range_m))
+                        .map_err(|e| crate::Error::Input(crate::chain(&e)))?;
+                }
+                None if !names.contains(&c.as_str()) => {
+                    return bad(format!(
+                        "unknown controller {c:?} (one of {})",
+                        names.join(", ")
+                    ))
+                }
+                None => {}
+            }
+        }
+        let max_flow = vclight_core::demand::MAX_FLOW_VEH_H;
+        let flow_ok = |f: &f64| f.is_finite() && (0.0..=max_flow).contains(f);
+        if self.flows.is_empty() || !self.flows.iter().all(flow_ok) {
+            return bad(format!(
+                "--flows must be numbers within [0, {max_flow}] veh/h"
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.heavy_share) {
+            let h = vclight_core::Num(self.heavy_share);
+            return bad(format!("--heavy-share must be within [0, 1], got {h}"));
+        }
+        if self.runs == 0 {
+            return bad("--runs must be at least 1".into());
+        }
+        self.env
+            .validate()
+            .map(drop)
+            .map_err(|e| crate::Error::Input(e.to_string()))
+    }
+}
+
 /// One cell of the grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Job {
@@ -370,40 +421,7 @@ pub fn model_fingerprint(dir: &Path) -> Result<String> {
     Ok(format!("{h:016x}"))
 }
 
-/// Every leaf of a JSON value as `(dotted.path, value)`.
-fn leaves(prefix: &str, v: &serde_json::Value, out: &mut BTreeMap<String, String>) {
-    match v {
-        serde_json::Value::Object(m) => {
-            for (k, x) in m {
-                let p = if prefix.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{prefix}.{k}")
-                };
-                leaves(&p, x, out);
-            }
-        }
-        other => {
-            out.insert(prefix.to_string(), other.to_string());
-        }
-    }
-}
-
-/// The fields that differ between two configurations, as `field: saved X, now Y`.
-pub fn differing_fields<T: Serialize>(saved: &T, now: &T) -> Result<Vec<String>> {
-    let (mut a, mut b) = (BTreeMap::new(), BTreeMap::new());
-    leaves("", &serde_json::to_value(saved)?, &mut a);
-    leaves("", &serde_json::to_value(now)?, &mut b);
-    let keys: std::collections::BTreeSet<&String> = a.keys().chain(b.keys()).collect();
-    Ok(keys
-        .into_iter()
-        .filter(|k| a.get(*k) != b.get(*k))
-        .map(|k| {
-            let show = |m: &BTreeMap<String, String>| m.get(k).cloned().unwrap_or("-".into());
-            format!("{k}: saved {}, now {}", show(&a), show(&b))
-        })
-        .collect())
-}
+pub use vclight_train::setup::differing_fields;
 
 /// Refuses to run into `out` when it holds results of a configuration that differs
 /// in anything but the grid (see the module docs).

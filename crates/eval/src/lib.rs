@@ -4,6 +4,9 @@
 //!   parallel runs, crash-safe per-run results and stale-result refusal;
 //! - [`summary`]: reading results, summaries (`runs.csv`, `summary.csv`,
 //!   `summary.md`) and merging shards;
+//! - [`simulate`]: one run under a classical controller (the testbed, or any SUMO
+//!   scenario), as `vclight simulate` reports it;
+//! - [`bench`]: the speed measurements behind `vclight bench`;
 //! - [`experiments`]: the paper's experiments (compare, transfer, sumo-check): their
 //!   configurations and what they train and evaluate.
 //!
@@ -12,8 +15,10 @@
 
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod experiments;
 pub mod grid;
+pub mod simulate;
 pub mod summary;
 
 pub use grid::{
@@ -21,7 +26,8 @@ pub use grid::{
     BackendFactory, ControllerFactory, EvalConfig, GridObserver, Job, Quiet, RunResult, Shard,
 };
 pub use summary::{
-    mean_std, merge, read_results, summarise, summary_series, write_outputs, Series, Summary,
+    compare, mean_std, merge, read_results, summarise, summary_series, write_outputs,
+    ComparisonRow, Series, Summary,
 };
 /// A trained model as a signal controller (the one policy-as-controller, `vclight-rl`'s).
 pub use vclight_rl::policy::ModelController;

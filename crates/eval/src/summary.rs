@@ -82,6 +82,72 @@ pub fn summarise(order: &[String], results: &[RunResult]) -> Summary {
     out
 }
 
+/// One flow of a comparison on one metric (lower is better).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComparisonRow {
+    /// Flow (veh/h).
+    pub flow: f64,
+    /// Mean and std of each controller, in the order asked for (`None`: not run).
+    pub cells: Vec<Option<(f64, f64)>>,
+    /// The controller with the lowest mean.
+    pub best: Option<String>,
+    /// Per learned method: its change against fixed time (%).
+    pub vs_fixed: Vec<Option<f64>>,
+    /// Per learned method: its change against the best classical controller (%), and
+    /// that controller.
+    pub vs_best_classical: Vec<Option<(f64, String)>>,
+}
+
+/// Per flow, metric `k` of every controller of `order`, the best one, and each of
+/// `methods` against fixed time and against the best of `classical` — the numbers of
+/// a comparison report (lower is better: queue, waiting).
+pub fn compare(
+    summary: &Summary,
+    order: &[String],
+    classical: &[String],
+    methods: &[String],
+    flows: &[f64],
+    k: usize,
+) -> Vec<ComparisonRow> {
+    let rel = |v: f64, b: f64| (b > 0.0).then(|| 100.0 * (v - b) / b);
+    flows
+        .iter()
+        .map(|&flow| {
+            let cell = |c: &str| {
+                summary
+                    .iter()
+                    .find(|(n, f, _)| n == c && *f == flow)
+                    .map(|(_, _, s)| s[k])
+            };
+            let lowest = |among: &[String]| {
+                among
+                    .iter()
+                    .filter_map(|c| cell(c).map(|v| (c.clone(), v.0)))
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+            };
+            let fixed = cell("fixed").map(|v| v.0);
+            let best_classical = lowest(classical);
+            let of = |m: &String| cell(m).map(|x| x.0);
+            ComparisonRow {
+                flow,
+                cells: order.iter().map(|c| cell(c)).collect(),
+                best: lowest(order).map(|b| b.0),
+                vs_fixed: methods
+                    .iter()
+                    .map(|m| of(m).zip(fixed).and_then(|(v, b)| rel(v, b)))
+                    .collect(),
+                vs_best_classical: methods
+                    .iter()
+                    .map(|m| {
+                        let (n, b) = best_classical.clone()?;
+                        Some((rel(of(m)?, b)?, n))
+                    })
+                    .collect(),
+            }
+        })
+        .collect()
+}
+
 /// Writes `runs.csv`, `summary.csv` and `summary.md`; returns the summary (for the
 /// caller's plots).
 pub fn write_outputs(out: &Path, order: &[String], results: &[RunResult]) -> Result<Summary> {

@@ -15,4 +15,5 @@ pub mod ops;
 pub mod optim;
 pub mod policy;
 pub mod ppo;
+pub mod process;
 pub mod settings;

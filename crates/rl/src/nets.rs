@@ -282,16 +282,192 @@ fn flatten_nchw(x: &Tensor) -> Result<Tensor> {
     x.permute((0, 3, 1, 2))?.contiguous()?.flatten_from(1)
 }
 
+/// One stage of a network: an architecture is a list of these, from which both the
+/// candle network (training) and its frozen copy (inference, [`crate::infer`]) are
+/// built, so the two cannot drift apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// A `k×k` convolution to `out` channels with zero padding `pad`, then ReLU and a
+    /// 2×2 max pool.
+    ConvReluPool {
+        /// Output channels.
+        out: usize,
+        /// Kernel size.
+        k: usize,
+        /// Zero padding.
+        pad: usize,
+    },
+    /// Channels-last activations to PyTorch's `(c, h, w)` flatten order.
+    Flatten,
+    /// A fully connected layer to `out` features, then ReLU.
+    LinearRelu {
+        /// Output features.
+        out: usize,
+    },
+    /// Dropout, in training only (the caller supplies the mask).
+    Dropout,
+    /// The last layer: fully connected to the network's outputs, no activation.
+    Output,
+}
+
 /// The PPO actor or critic (Table 5): Conv2×2(32)–Pool–Conv2×2(64)–Pool–Flatten–FC128–
 /// FC256–out, ReLU, padding 1.
+pub const PPO_ARCH: [Stage; 6] = [
+    Stage::ConvReluPool {
+        out: 32,
+        k: 2,
+        pad: 1,
+    },
+    Stage::ConvReluPool {
+        out: 64,
+        k: 2,
+        pad: 1,
+    },
+    Stage::Flatten,
+    Stage::LinearRelu { out: 128 },
+    Stage::LinearRelu { out: 256 },
+    Stage::Output,
+];
+
+/// The DQN (Table 4): three Conv3×3 (32, 64, 128) each with a 2×2 pool, Flatten,
+/// FC128, dropout, the Q-values.
+pub const DQN_ARCH: [Stage; 7] = [
+    Stage::ConvReluPool {
+        out: 32,
+        k: 3,
+        pad: 1,
+    },
+    Stage::ConvReluPool {
+        out: 64,
+        k: 3,
+        pad: 1,
+    },
+    Stage::ConvReluPool {
+        out: 128,
+        k: 3,
+        pad: 1,
+    },
+    Stage::Flatten,
+    Stage::LinearRelu { out: 128 },
+    Stage::Dropout,
+    Stage::Output,
+];
+
+/// A built stage.
 #[derive(Debug, Clone)]
-pub struct PpoNet {
-    c1: Conv,
-    c2: Conv,
-    l1: Linear,
-    l2: Linear,
-    l3: Linear,
+enum Built {
+    ConvReluPool(Conv),
+    Flatten,
+    Linear(Linear, bool),
+    Dropout,
 }
+
+/// A network built from an architecture ([`Stage`]s) for `[3, lanes, cells]` inputs:
+/// convolutions named `c1, c2, …` and linear layers `l1, l2, …` in order, initialised
+/// in that order from the seeded RNG (PyTorch's names and draw order).
+#[derive(Debug, Clone)]
+pub struct Net {
+    stages: Vec<Built>,
+    out: usize,
+}
+
+impl Net {
+    /// Builds `arch` for `[3, lanes, cells]` inputs with `out` outputs, parameters named
+    /// `{prefix}.c1.weight`, ….
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        arch: &[Stage],
+        p: &mut Params,
+        prefix: &str,
+        lanes: usize,
+        cells: usize,
+        out: usize,
+        rng: &mut ChaCha8Rng,
+        dev: &Device,
+    ) -> Result<Self> {
+        let (mut c, mut h, mut w, mut feat) = (3, lanes, cells, 0);
+        let (mut convs, mut linears) = (0, 0);
+        let mut stages = Vec::with_capacity(arch.len());
+        for st in arch {
+            let mut linear = |p: &mut Params, inp: usize, to: usize, rng: &mut ChaCha8Rng| {
+                linears += 1;
+                Linear::new(p, &format!("{prefix}.l{linears}"), inp, to, rng, dev)
+            };
+            stages.push(match *st {
+                Stage::ConvReluPool { out, k, pad } => {
+                    convs += 1;
+                    let conv =
+                        Conv::new(p, &format!("{prefix}.c{convs}"), c, out, k, pad, rng, dev)?;
+                    let (ho, wo) = conv.out_size(h, w);
+                    (c, h, w) = (out, pool_size(ho, wo).0, pool_size(ho, wo).1);
+                    Built::ConvReluPool(conv)
+                }
+                Stage::Flatten => {
+                    feat = c * h * w;
+                    Built::Flatten
+                }
+                Stage::LinearRelu { out } => {
+                    let l = linear(p, feat, out, rng)?;
+                    feat = out;
+                    Built::Linear(l, true)
+                }
+                Stage::Dropout => Built::Dropout,
+                Stage::Output => Built::Linear(linear(p, feat, out, rng)?, false),
+            });
+        }
+        Ok(Self { stages, out })
+    }
+
+    /// The outputs; with `mask` (0 or 1/(1−p) per feature, drawn by the caller from a
+    /// seeded host RNG) the dropout stages apply it, without they pass through.
+    ///
+    /// # Shapes
+    /// `[b, 3, lanes, cells]` → `[b, out]`; `mask` `[b, features at the dropout]`.
+    pub fn forward_masked(&self, x: &Tensor, mask: Option<&Tensor>) -> Result<Tensor> {
+        let mut x = to_nhwc(x)?;
+        for st in &self.stages {
+            x = match st {
+                Built::ConvReluPool(c) => max_pool2_nhwc(&crate::ops::relu(&c.forward_nhwc(&x)?)?)?,
+                Built::Flatten => flatten_nchw(&x)?,
+                Built::Linear(l, true) => crate::ops::relu(&l.forward(&x)?)?,
+                Built::Linear(l, false) => l.forward(&x)?,
+                Built::Dropout => match mask {
+                    Some(m) => x.mul(m)?,
+                    None => x,
+                },
+            };
+        }
+        Ok(x)
+    }
+
+    /// A frozen copy of the current weights for fast inference ([`crate::infer`]; no
+    /// dropout).
+    pub fn freeze(&self, lanes: usize, cells: usize) -> Result<crate::infer::Frozen> {
+        use crate::infer::Layer;
+        let mut layers = Vec::with_capacity(self.stages.len());
+        for st in &self.stages {
+            match st {
+                Built::ConvReluPool(c) => layers.push(Layer::ConvReluPool(c.freeze()?)),
+                Built::Flatten => layers.push(Layer::Flatten),
+                Built::Linear(l, relu) => layers.push(Layer::Linear(l.freeze()?, *relu)),
+                Built::Dropout => {}
+            }
+        }
+        Ok(crate::infer::Frozen::new(layers, lanes, cells, self.out))
+    }
+}
+
+impl Module for Net {
+    /// # Shapes
+    /// `[b, 3, lanes, cells]` → `[b, out]` (no dropout).
+    fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        self.forward_masked(x, None)
+    }
+}
+
+/// The PPO actor or critic ([`PPO_ARCH`]).
+#[derive(Debug, Clone)]
+pub struct PpoNet(Net);
 
 impl PpoNet {
     /// A network for `[3, lanes, cells]` inputs with `out` outputs, parameters named
@@ -305,37 +481,12 @@ impl PpoNet {
         rng: &mut ChaCha8Rng,
         dev: &Device,
     ) -> Result<Self> {
-        let c1 = Conv::new(p, &format!("{prefix}.c1"), 3, 32, 2, 1, rng, dev)?;
-        let c2 = Conv::new(p, &format!("{prefix}.c2"), 32, 64, 2, 1, rng, dev)?;
-        let (h, w) = c1.out_size(lanes, cells);
-        let (h, w) = pool_size(h, w);
-        let (h, w) = c2.out_size(h, w);
-        let (h, w) = pool_size(h, w);
-        let flat = 64 * h * w;
-        let l1 = Linear::new(p, &format!("{prefix}.l1"), flat, 128, rng, dev)?;
-        let l2 = Linear::new(p, &format!("{prefix}.l2"), 128, 256, rng, dev)?;
-        let l3 = Linear::new(p, &format!("{prefix}.l3"), 256, out, rng, dev)?;
-        Ok(Self { c1, c2, l1, l2, l3 })
+        Net::new(&PPO_ARCH, p, prefix, lanes, cells, out, rng, dev).map(Self)
     }
-}
 
-impl PpoNet {
     /// A frozen copy of the current weights for fast inference ([`crate::infer`]).
     pub fn freeze(&self, lanes: usize, cells: usize) -> Result<crate::infer::Frozen> {
-        use crate::infer::Layer;
-        Ok(crate::infer::Frozen::new(
-            vec![
-                Layer::ConvReluPool(self.c1.freeze()?),
-                Layer::ConvReluPool(self.c2.freeze()?),
-                Layer::Flatten,
-                Layer::Linear(self.l1.freeze()?, true),
-                Layer::Linear(self.l2.freeze()?, true),
-                Layer::Linear(self.l3.freeze()?, false),
-            ],
-            lanes,
-            cells,
-            self.l3.bias.elem_count(),
-        ))
+        self.0.freeze(lanes, cells)
     }
 }
 
@@ -343,24 +494,14 @@ impl Module for PpoNet {
     /// # Shapes
     /// `[b, 3, lanes, cells]` → `[b, out]` (logits for the actor, value for the critic).
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        let x = max_pool2_nhwc(&crate::ops::relu(&self.c1.forward_nhwc(&to_nhwc(x)?)?)?)?;
-        let x = max_pool2_nhwc(&crate::ops::relu(&self.c2.forward_nhwc(&x)?)?)?;
-        let x = flatten_nchw(&x)?;
-        let x = crate::ops::relu(&self.l1.forward(&x)?)?;
-        let x = crate::ops::relu(&self.l2.forward(&x)?)?;
-        self.l3.forward(&x)
+        self.0.forward(x)
     }
 }
 
-/// The DQN (Table 4): three Conv3×3 (32, 64, 128) each with a 2×2 pool, Flatten, FC128,
-/// dropout, 8 linear outputs.
+/// The DQN ([`DQN_ARCH`]) with its 8 Q-values.
 #[derive(Debug, Clone)]
 pub struct DqnNet {
-    c1: Conv,
-    c2: Conv,
-    c3: Conv,
-    l1: Linear,
-    l2: Linear,
+    net: Net,
     /// Dropout probability before the last layer (applied only in training).
     pub dropout: f64,
 }
@@ -376,24 +517,8 @@ impl DqnNet {
         rng: &mut ChaCha8Rng,
         dev: &Device,
     ) -> Result<Self> {
-        let c1 = Conv::new(p, &format!("{prefix}.c1"), 3, 32, 3, 1, rng, dev)?;
-        let c2 = Conv::new(p, &format!("{prefix}.c2"), 32, 64, 3, 1, rng, dev)?;
-        let c3 = Conv::new(p, &format!("{prefix}.c3"), 64, 128, 3, 1, rng, dev)?;
-        let (mut h, mut w) = (lanes, cells);
-        for c in [&c1, &c2, &c3] {
-            let s = c.out_size(h, w);
-            (h, w) = pool_size(s.0, s.1);
-        }
-        let l1 = Linear::new(p, &format!("{prefix}.l1"), 128 * h * w, 128, rng, dev)?;
-        let l2 = Linear::new(p, &format!("{prefix}.l2"), 128, 8, rng, dev)?;
-        Ok(Self {
-            c1,
-            c2,
-            c3,
-            l1,
-            l2,
-            dropout,
-        })
+        let net = Net::new(&DQN_ARCH, p, prefix, lanes, cells, 8, rng, dev)?;
+        Ok(Self { net, dropout })
     }
 
     /// Q-values; with `mask` (a `[b, 128]` tensor of 0 or 1/(1−p), drawn by the caller
@@ -402,36 +527,12 @@ impl DqnNet {
     /// # Shapes
     /// `[b, 3, lanes, cells]` → `[b, 8]`.
     pub fn forward_masked(&self, x: &Tensor, mask: Option<&Tensor>) -> Result<Tensor> {
-        let mut x = to_nhwc(x)?;
-        for c in [&self.c1, &self.c2, &self.c3] {
-            x = max_pool2_nhwc(&crate::ops::relu(&c.forward_nhwc(&x)?)?)?;
-        }
-        let x = flatten_nchw(&x)?;
-        let mut x = crate::ops::relu(&self.l1.forward(&x)?)?;
-        if let Some(m) = mask {
-            x = x.mul(m)?;
-        }
-        self.l2.forward(&x)
+        self.net.forward_masked(x, mask)
     }
-}
 
-impl DqnNet {
     /// A frozen copy of the current weights for fast inference (no dropout).
     pub fn freeze(&self, lanes: usize, cells: usize) -> Result<crate::infer::Frozen> {
-        use crate::infer::Layer;
-        Ok(crate::infer::Frozen::new(
-            vec![
-                Layer::ConvReluPool(self.c1.freeze()?),
-                Layer::ConvReluPool(self.c2.freeze()?),
-                Layer::ConvReluPool(self.c3.freeze()?),
-                Layer::Flatten,
-                Layer::Linear(self.l1.freeze()?, true),
-                Layer::Linear(self.l2.freeze()?, false),
-            ],
-            lanes,
-            cells,
-            self.l2.bias.elem_count(),
-        ))
+        self.net.freeze(lanes, cells)
     }
 }
 
@@ -439,7 +540,7 @@ impl Module for DqnNet {
     /// # Shapes
     /// `[b, 3, lanes, cells]` → `[b, 8]` (no dropout).
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        self.forward_masked(x, None)
+        self.net.forward(x)
     }
 }
 
@@ -468,209 +569,4 @@ pub fn states_tensor(data: &[f32], lanes: usize, cells: usize, dev: &Device) -> 
 pub const DTYPE: DType = DType::F32;
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn dev() -> Device {
-        Device::Cpu
-    }
-
-    #[test]
-    fn output_shapes_for_any_partition() {
-        for (lanes, cells) in [(12, 10), (12, 1), (12, 16)] {
-            let mut p = Params::default();
-            let mut rng = init_rng(1);
-            let a = PpoNet::new(&mut p, "actor", lanes, cells, 8, &mut rng, &dev()).unwrap();
-            let c = PpoNet::new(&mut p, "critic", lanes, cells, 1, &mut rng, &dev()).unwrap();
-            let q = DqnNet::new(&mut p, "q", lanes, cells, 0.1, &mut rng, &dev()).unwrap();
-            let x = Tensor::ones((4, 3, lanes, cells), DType::F32, &dev()).unwrap();
-            assert_eq!(a.forward(&x).unwrap().dims(), &[4, 8]);
-            assert_eq!(c.forward(&x).unwrap().dims(), &[4, 1]);
-            assert_eq!(q.forward(&x).unwrap().dims(), &[4, 8]);
-        }
-        // Flatten sizes at 12×10 as in PyTorch: 576 (PPO) and 128 (DQN).
-        let mut p = Params::default();
-        let mut rng = init_rng(1);
-        PpoNet::new(&mut p, "a", 12, 10, 8, &mut rng, &dev()).unwrap();
-        DqnNet::new(&mut p, "q", 12, 10, 0.1, &mut rng, &dev()).unwrap();
-        assert_eq!(p.get("a.l1.weight").unwrap().dims(), &[128, 576]);
-        assert_eq!(p.get("q.l1.weight").unwrap().dims(), &[128, 128]);
-    }
-
-    #[test]
-    fn conv_matches_direct_sum() {
-        // A 2×2 conv, padding 1, on a 1×1×2×3 input, against the definition.
-        let mut p = Params::default();
-        let mut rng = init_rng(3);
-        let conv = Conv::new(&mut p, "c", 1, 2, 2, 1, &mut rng, &dev()).unwrap();
-        let xs = [1.0f32, 2.0, 3.0, 4.0, 5.0, 6.0];
-        let x = Tensor::from_slice(&xs, (1, 1, 2, 3), &dev()).unwrap();
-        let y = conv.forward(&x).unwrap();
-        assert_eq!(y.dims(), &[1, 2, 3, 4]);
-        let w: Vec<f32> = conv.weight.flatten_all().unwrap().to_vec1().unwrap();
-        let b: Vec<f32> = conv.bias.to_vec1().unwrap();
-        let y: Vec<f32> = y.flatten_all().unwrap().to_vec1().unwrap();
-        let at = |r: i64, c: i64| {
-            if (0..2).contains(&r) && (0..3).contains(&c) {
-                xs[(r * 3 + c) as usize]
-            } else {
-                0.0
-            }
-        };
-        for o in 0..2 {
-            for i in 0..3i64 {
-                for j in 0..4i64 {
-                    let mut s = b[o];
-                    for ky in 0..2i64 {
-                        for kx in 0..2i64 {
-                            s += w[o * 4 + (ky * 2 + kx) as usize] * at(i - 1 + ky, j - 1 + kx);
-                        }
-                    }
-                    let got = y[o * 12 + (i * 4 + j) as usize];
-                    assert!((got - s).abs() < 1e-5, "o{o} ({i},{j}): {got} vs {s}");
-                }
-            }
-        }
-    }
-
-    /// Finite-difference gradient check of every layer we wrote, on odd sizes.
-    #[test]
-    fn gradients_match_finite_differences() {
-        let d = dev();
-        let mut p = Params::default();
-        let mut rng = init_rng(5);
-        let conv = Conv::new(&mut p, "c", 2, 3, 3, 1, &mut rng, &d).unwrap();
-        let lin = Linear::new(&mut p, "l", 6, 2, &mut rng, &d).unwrap(); // 3 channels × 2 × 1
-        let xs: Vec<f32> = (0..2 * 5 * 3).map(|i| ((i as f32) * 0.37).sin()).collect();
-        let x = Var::from_tensor(&Tensor::from_slice(&xs, (1, 2, 5, 3), &d).unwrap()).unwrap();
-        let f = |x: &Tensor| -> Tensor {
-            let y = max_pool2(&conv.forward(x).unwrap().relu().unwrap()).unwrap(); // [1,3,2,1]
-            let y = lin.forward(&y.flatten_from(1).unwrap()).unwrap();
-            (y.sqr().unwrap().sum_all().unwrap() * 0.5).unwrap()
-        };
-        let loss = f(x.as_tensor());
-        let grads = loss.backward().unwrap();
-        let check = |v: &Var, name: &str| {
-            let g: Vec<f32> = grads
-                .get(v.as_tensor())
-                .unwrap()
-                .flatten_all()
-                .unwrap()
-                .to_vec1()
-                .unwrap();
-            let base: Vec<f32> = v.flatten_all().unwrap().to_vec1().unwrap();
-            let shape = v.shape().clone();
-            for k in (0..base.len()).step_by(base.len().div_ceil(12)) {
-                let eps = 1e-2f32;
-                let mut up = base.clone();
-                up[k] += eps;
-                let mut dn = base.clone();
-                dn[k] -= eps;
-                v.set(&Tensor::from_vec(up, shape.clone(), &d).unwrap())
-                    .unwrap();
-                let lu: f32 = f(x.as_tensor()).to_scalar().unwrap();
-                v.set(&Tensor::from_vec(dn, shape.clone(), &d).unwrap())
-                    .unwrap();
-                let ld: f32 = f(x.as_tensor()).to_scalar().unwrap();
-                v.set(&Tensor::from_vec(base.clone(), shape.clone(), &d).unwrap())
-                    .unwrap();
-                let fd = (lu - ld) / (2.0 * eps);
-                assert!(
-                    (fd - g[k]).abs() <= 2e-2 * (1.0 + fd.abs()),
-                    "{name}[{k}]: analytic {} vs numeric {fd}",
-                    g[k]
-                );
-            }
-        };
-        check(&conv.weight, "conv.weight");
-        check(&conv.bias, "conv.bias");
-        check(&lin.weight, "lin.weight");
-        check(&x, "input");
-    }
-
-    /// The hand-written im2col and pool kernels equal the composite-op versions, values
-    /// and gradients, on odd and sub-2 sizes.
-    #[test]
-    fn kernels_equal_composite_ops() {
-        let d = dev();
-        for (h, w, c, k, pad) in [
-            (5usize, 3usize, 2usize, 3usize, 1usize),
-            (4, 1, 3, 2, 1),
-            (1, 1, 2, 3, 1),
-            (7, 6, 4, 2, 1),
-        ] {
-            let mut p = Params::default();
-            let mut rng = init_rng(h as u64 * 31 + w as u64);
-            let conv = Conv::new(&mut p, "c", c, 5, k, pad, &mut rng, &d).unwrap();
-            let xs: Vec<f32> = (0..2 * h * w * c)
-                .map(|i| ((i as f32) * 0.61).sin())
-                .collect();
-            let x = Var::from_tensor(&Tensor::from_slice(&xs, (2, h, w, c), &d).unwrap()).unwrap();
-            let run = |fast: bool| {
-                let y = if fast {
-                    conv.forward_nhwc(x.as_tensor())
-                } else {
-                    conv.forward_nhwc_composite(x.as_tensor())
-                }
-                .unwrap();
-                let y = y.relu().unwrap();
-                let z = if fast {
-                    max_pool2_nhwc(&y)
-                } else {
-                    max_pool2_nhwc_composite(&y)
-                }
-                .unwrap();
-                let loss = (z.sqr().unwrap().sum_all().unwrap() * 0.5).unwrap();
-                let g = loss.backward().unwrap();
-                let flat = |t: &Tensor| t.flatten_all().unwrap().to_vec1::<f32>().unwrap();
-                (
-                    flat(&z),
-                    flat(g.get(x.as_tensor()).unwrap()),
-                    flat(g.get(conv.weight.as_tensor()).unwrap()),
-                    flat(g.get(conv.bias.as_tensor()).unwrap()),
-                )
-            };
-            let (a, b) = (run(true), run(false));
-            let close = |u: &[f32], v: &[f32], what: &str| {
-                assert_eq!(u.len(), v.len(), "{what}");
-                for (x, y) in u.iter().zip(v) {
-                    assert!(
-                        (x - y).abs() <= 1e-5 * (1.0 + y.abs()),
-                        "{what} ({h}x{w}x{c} k{k}): {x} vs {y}"
-                    );
-                }
-            };
-            close(&a.0, &b.0, "output");
-            close(&a.1, &b.1, "input grad");
-            close(&a.2, &b.2, "weight grad");
-            close(&a.3, &b.3, "bias grad");
-        }
-    }
-
-    #[test]
-    fn pool_routes_gradient_like_pytorch() {
-        // 3×3 input, floor mode: one 2×2 window over rows/cols 0–1; its max (value 5 at
-        // (1,1)) gets gradient 1, everything else 0 (candle's max_pool2d would give 0.25).
-        let d = dev();
-        let x = Var::from_tensor(
-            &Tensor::from_slice(
-                &[1.0f32, 2.0, 9.0, 3.0, 5.0, 9.0, 9.0, 9.0, 9.0],
-                (1, 1, 3, 3),
-                &d,
-            )
-            .unwrap(),
-        )
-        .unwrap();
-        let y = max_pool2(x.as_tensor()).unwrap();
-        assert_eq!(y.dims(), &[1, 1, 1, 1]);
-        let g = y.sum_all().unwrap().backward().unwrap();
-        let g: Vec<f32> = g
-            .get(x.as_tensor())
-            .unwrap()
-            .flatten_all()
-            .unwrap()
-            .to_vec1()
-            .unwrap();
-        assert_eq!(g, vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
-    }
-}
+mod tests;

@@ -6,6 +6,8 @@
 //!   [`Observer`] and draws nothing;
 //! - [`backend`]: the simulation backend by name (`native` | `sumo`), shared by
 //!   training, evaluation and the command line;
+//! - [`setup`]: a run's configuration from file, saved run and flags; its output
+//!   folder readied;
 //! - [`seeds`]: the derivation of training and evaluation seeds.
 //!
 //! Errors are [`Error`]s: [`Error::Input`] for what the user asked wrongly, the other
@@ -16,6 +18,7 @@
 pub mod backend;
 pub mod config;
 pub mod seeds;
+pub mod setup;
 pub mod trainer;
 
 pub use vclight_rl::checkpoint::checkpoint_dir;
@@ -25,6 +28,7 @@ pub use config::{
     block_demand, has_checkpoint, read_curve, CurveRow, DemandSchedule, Timing, TrainConfig,
 };
 pub use seeds::{eval_seed, mix, train_seed, EVAL_SEED_BIT};
+pub use setup::{moving_average, Overrides};
 pub use trainer::{check_loss, Observer, Progress, Quiet, Saving, Trainer};
 
 /// Every error of training (and, re-exported, of evaluation).
@@ -76,6 +80,7 @@ other_from!(
     std::io::Error,
     vclight_core::Error,
     vclight_core::BackendError,
+    vclight_core::guard::GuardError,
     vclight_core::demand::DemandError,
     vclight_core::PartitionError,
     vclight_core::fsio::IoError,

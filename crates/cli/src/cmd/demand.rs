@@ -3,6 +3,7 @@
 use crate::InputError;
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::testbed::Testbed;
+use vclight_core::Num;
 
 /// The demand flags `demand`, `export` and `simulate` share.
 #[derive(clap::Args, Debug, Clone)]
@@ -22,30 +23,21 @@ pub struct DemandArgs {
 }
 
 impl DemandArgs {
-    /// Refuses out-of-range flags up front (exit 2), naming the flag and its bounds.
+    /// Refuses out-of-range flags up front (exit 2), naming the flag and its bounds
+    /// (the demand's own checks, `DemandConfig::validate`).
     pub fn check(&self) -> Result<(), InputError> {
-        use vclight_core::demand::{MAX_DURATION_S, MAX_FLOW_VEH_H};
-        use vclight_core::Num;
-        if !(self.flow.is_finite() && (0.0..=MAX_FLOW_VEH_H).contains(&self.flow)) {
-            return Err(InputError(format!(
-                "--flow must be within [0, {MAX_FLOW_VEH_H}] veh/h (several times what the \
-                 testbed's entries can carry), got {}",
-                Num(self.flow)
-            )));
-        }
-        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= MAX_DURATION_S) {
-            return Err(InputError(format!(
-                "--duration must be positive and at most {MAX_DURATION_S} s (7 days), got {}",
-                Num(self.duration)
-            )));
-        }
-        if !(0.0..=1.0).contains(&self.heavy_share) {
-            return Err(InputError(format!(
-                "--heavy-share must be within [0, 1], got {}",
-                Num(self.heavy_share)
-            )));
-        }
-        Ok(())
+        self.config().validate().map_err(|e| match e {
+            vclight_core::demand::DemandError::BadConfig {
+                field,
+                expect,
+                value,
+            } => {
+                let flag = field.trim_end_matches("_veh_h").trim_end_matches("_s");
+                let flag = flag.replace('_', "-");
+                InputError(format!("--{flag} must be {expect}, got {}", Num(value)))
+            }
+            e => InputError(e.to_string()),
+        })
     }
 
     /// The demand configuration these flags give.
@@ -102,8 +94,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     println!(
         "{} trips, Q = {} veh/h over {} s, seed {}",
         s.trips,
-        vclight_core::Num(a.demand.flow),
-        vclight_core::Num(a.demand.duration),
+        Num(a.demand.flow),
+        Num(a.demand.duration),
         a.demand.seed
     );
     println!("per source: {}", fmt_map(&s.per_source));

@@ -79,65 +79,23 @@ pub struct MergeArgs {
 
 /// Runs `vclight evaluate`.
 pub fn run(a: Args) -> anyhow::Result<()> {
-    for c in &a.controller {
-        if !vclight_core::controllers::NAMES.contains(&c.as_str()) {
-            return Err(InputError(format!(
-                "unknown controller {c:?} (one of {})",
-                vclight_core::controllers::NAMES.join(", ")
-            ))
-            .into());
-        }
-    }
-    let max_flow = vclight_core::demand::MAX_FLOW_VEH_H;
-    if a.flows.is_empty()
-        || a.flows
-            .iter()
-            .any(|f| !(f.is_finite() && (0.0..=max_flow).contains(f)))
-    {
-        return Err(InputError(format!(
-            "--flows must be numbers within [0, {max_flow}] veh/h"
-        ))
-        .into());
-    }
-    if !(0.0..=1.0).contains(&a.heavy_share) {
-        return Err(InputError(format!(
-            "--heavy-share must be within [0, 1], got {}",
-            vclight_core::Num(a.heavy_share)
-        ))
-        .into());
-    }
-    if a.runs == 0 {
-        return Err(InputError("--runs must be at least 1".into()).into());
-    }
-    let env = EnvConfig {
+    let mut env = EnvConfig {
         partition: PartitionSpec::default(),
         range_m: a.range,
         horizon_s: a.duration,
         warmup_s: a.warmup,
         ..EnvConfig::default()
     };
-    let mut env = env;
     if let Some(n) = &a.sensor_noise {
         env.sensor_noise = vclight_core::env::SensorNoise::parse(n)
             .map_err(|e| InputError(format!("--sensor-noise: {e}")))?;
     }
-    env.validate().map_err(|e| InputError(e.to_string()))?;
-    let mut controllers: Vec<String> = if a.models_only {
+    let mut controllers = if a.models_only {
         Vec::new()
     } else {
         a.controller.clone()
     };
-    for m in &a.model {
-        // Load once here so a bad model is refused before any run starts.
-        vclight_eval::ModelController::load(&m.display().to_string(), m)
-            .map_err(|e| InputError(vclight_eval::chain(&e)))?
-            .check_range(env.range_m)
-            .map_err(|e| InputError(vclight_eval::chain(&e)))?;
-        controllers.push(format!("model:{}", m.display()));
-    }
-    if controllers.is_empty() {
-        return Err(InputError("nothing to evaluate".into()).into());
-    }
+    controllers.extend(a.model.iter().map(|m| format!("model:{}", m.display())));
     let cfg = EvalConfig {
         controllers,
         flows: a.flows.clone(),
@@ -148,11 +106,14 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         env,
         models: Default::default(),
     };
-    let workers = a
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    cfg.validate()?;
     let t = std::time::Instant::now();
-    evaluate(&cfg, &a.out, a.shard, workers)?;
+    evaluate(
+        &cfg,
+        &a.out,
+        a.shard,
+        vclight_eval::experiments::workers(a.jobs),
+    )?;
     eprintln!(
         "evaluated {} runs in {:.1} s; outputs in {}",
         cfg.jobs().len(),

@@ -6,11 +6,12 @@
 //! checkpoint has all its episodes is not retrained, a half-trained one resumes, and
 //! finished evaluation runs are not redone. `--shard i/N` splits the evaluation stage.
 
+use crate::cmd::train::Bar;
 use crate::InputError;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use std::path::{Path, PathBuf};
 use vclight_core::metrics::Metrics;
-use vclight_eval::experiments::{episodes_done, slug, CompareConfig};
+use vclight_eval::experiments::{read_toml, slug, train_missing, workers, CompareConfig};
 use vclight_eval::{self as eval, Shard};
 use vclight_rl::checkpoint::Algo;
 
@@ -78,11 +79,7 @@ pub fn run(a: Args) -> Result<()> {
 /// controllers on the SUMO backend, into `sumo-eval/` and `report-sumo.md`.
 fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
     let mut cfg: CompareConfig = match &a.config {
-        Some(p) => {
-            let t = std::fs::read_to_string(p)
-                .map_err(|e| InputError(format!("{}: {e}", p.display())))?;
-            toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?
-        }
+        Some(p) => read_toml(p)?,
         None if a.quick => CompareConfig::quick(),
         None => CompareConfig::paper(),
     };
@@ -105,42 +102,27 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
         }
     }
     if !sumo && a.models.is_none() && (a.stage == "train" || a.stage == "all") {
-        for m in &cfg.methods {
-            let dir = models_dir.join(slug(&m.name));
-            let tc = m.train_config(&cfg.train);
-            let done = episodes_done(&dir);
-            if done >= tc.episodes {
-                eprintln!("{}: already trained ({} episodes)", m.name, done);
-                continue;
-            }
-            eprintln!(
-                "training {} ({} episodes{})",
-                m.name,
-                tc.episodes,
-                if done > 0 {
-                    format!(", resuming at {done}")
-                } else {
-                    String::new()
-                }
-            );
-            vclight_train::Trainer::new(&tc, &dir)
-                .resume(done > 0)
-                .run(
-                    &|_| Ok(vclight_sim::NativeBackend::default()),
-                    &mut crate::cmd::train::Bar::new(false),
+        let models: Vec<_> = cfg
+            .methods
+            .iter()
+            .map(|m| {
+                (
+                    m.name.clone(),
+                    m.train_config(&cfg.train),
+                    models_dir.join(slug(&m.name)),
                 )
-                .with_context(|| format!("training {}", m.name))?;
-        }
+            })
+            .collect();
+        train_missing(&models, &mut |m| eprintln!("{m}"), &mut || {
+            Box::new(Bar::new(false))
+        })?;
     }
     if a.stage == "train" {
         return Ok(());
     }
     let ec = cfg.eval_config(&models_dir);
     let eval_dir = out.join(if sumo { "sumo-eval" } else { "eval" });
-    let workers = a
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    crate::cmd::evaluate::evaluate(&ec, &eval_dir, a.shard, workers)?;
+    crate::cmd::evaluate::evaluate(&ec, &eval_dir, a.shard, workers(a.jobs))?;
     if a.shard.is_none() {
         report(
             out,
@@ -194,45 +176,22 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
         md.push_str("\n|---|");
         md.push_str(&"---|".repeat(order.len() + 1 + 2 * cfg.methods.len()));
         md.push('\n');
-        for &f in &cfg.flows {
-            let cell = |c: &str| {
-                summary
-                    .iter()
-                    .find(|(n, fl, _)| n == c && *fl == f)
-                    .map(|(_, _, s)| s[k])
-            };
-            md.push_str(&format!("| {f} |"));
-            for c in &order {
-                match cell(c) {
+        let methods: Vec<String> = cfg.methods.iter().map(|m| m.name.clone()).collect();
+        let pct = |x: Option<f64>| x.map_or("–".to_string(), |p| format!("{p:+.1} %"));
+        for row in eval::compare(&summary, &order, &cfg.classical, &methods, &cfg.flows, k) {
+            md.push_str(&format!("| {} |", row.flow));
+            for c in &row.cells {
+                match c {
                     Some((m, s)) => md.push_str(&format!(" {m:.0} ± {s:.0} |")),
                     None => md.push_str(" – |"),
                 }
             }
-            let best = order
-                .iter()
-                .filter_map(|c| cell(c).map(|v| (c.clone(), v.0)))
-                .min_by(|a, b| a.1.total_cmp(&b.1));
-            md.push_str(&format!(" {} |", best.map_or("–".to_string(), |b| b.0)));
-            let fixed = cell("fixed").map(|v| v.0);
-            let best_classical = cfg
-                .classical
-                .iter()
-                .filter_map(|c| cell(c).map(|v| (c.clone(), v.0)))
-                .min_by(|a, b| a.1.total_cmp(&b.1));
-            for m in &cfg.methods {
-                let v = cell(&m.name).map(|x| x.0);
-                let rel = |b: f64| {
-                    v.filter(|_| b > 0.0).map_or("–".to_string(), |v| {
-                        format!("{:+.1} %", 100.0 * (v - b) / b)
-                    })
-                };
-                md.push_str(&format!(
-                    " {} | {} |",
-                    fixed.map_or("–".into(), rel),
-                    best_classical
-                        .as_ref()
-                        .map_or("–".into(), |(n, b)| format!("{} ({n})", rel(*b)))
-                ));
+            md.push_str(&format!(" {} |", row.best.as_deref().unwrap_or("–")));
+            for (f, b) in row.vs_fixed.iter().zip(&row.vs_best_classical) {
+                let b = b
+                    .as_ref()
+                    .map_or("–".into(), |(p, n)| format!("{} ({n})", pct(Some(*p))));
+                md.push_str(&format!(" {} | {b} |", pct(*f)));
             }
             md.push('\n');
         }

@@ -1,11 +1,7 @@
 //! `--scenario PATH` for `simulate`: any SUMO scenario, every traffic light under one
 //! classical controller, through the one guard (NETWORKS.md §8).
 
-use crate::InputError;
 use std::fmt::Write as _;
-use vclight_core::guard::{GuardConfig, PhaseGuard};
-use vclight_core::layout::{JunctionLayout, LayoutConfig};
-use vclight_net::Scenario;
 
 /// The scenario flags shared by the commands that take `--scenario`.
 #[derive(clap::Args, Debug, Clone)]
@@ -34,93 +30,26 @@ pub struct ScenarioArgs {
     pub sumo_seed: Option<u64>,
 }
 
-/// Loads the scenario and the layouts of the lights asked for.
-pub fn layouts(a: &ScenarioArgs) -> anyhow::Result<(Scenario, Vec<JunctionLayout>, f64, f64)> {
-    let mut s =
-        Scenario::load(std::path::Path::new(&a.scenario)).map_err(|e| InputError(e.to_string()))?;
-    if let Some(seed) = a.sumo_seed {
-        s.seed = seed;
-    }
-    if a.scale != 1.0 {
-        s = s
-            .scaled(a.scale, s.seed)
-            .map_err(|e| InputError(format!("--scale: {e}")))?;
-    }
-    let begin = a.begin.unwrap_or(s.begin);
-    let end = match a.end.or(s.end) {
-        Some(e) => e,
-        None => {
-            return Err(InputError(format!(
-                "{}: no end time in the file; give --end",
-                a.scenario
-            ))
-            .into())
-        }
-    };
-    if !(begin.is_finite() && end.is_finite() && begin >= 0.0 && end > begin) {
-        return Err(InputError(format!("--begin {begin} must be before --end {end}")).into());
-    }
-    if !(a.warmup >= 0.0 && a.warmup < end - begin) {
-        return Err(InputError(format!(
-            "--warmup {} must be shorter than the run ({} s)",
-            a.warmup,
-            end - begin
-        ))
-        .into());
-    }
-    let mut all = JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default())
-        .map_err(|e| InputError(e.to_string()))?;
-    if !a.tls.is_empty() {
-        for id in &a.tls {
-            match all.iter().find(|l| &l.id == id) {
-                None => {
-                    let known: Vec<&str> = all.iter().map(|l| l.id.as_str()).take(8).collect();
-                    return Err(InputError(format!(
-                        "--tls {id}: no such traffic light (it has {})",
-                        known.join(", ")
-                    ))
-                    .into());
-                }
-                Some(l) if !l.controllable => {
-                    return Err(InputError(format!(
-                        "--tls {id}: not controllable (fewer than two green stages)"
-                    ))
-                    .into())
-                }
-                _ => {}
-            }
-        }
-        // The others keep their programs.
-        for l in &mut all {
-            if !a.tls.contains(&l.id) {
-                l.controllable = false;
-            }
+impl ScenarioArgs {
+    /// The run these flags ask for.
+    pub fn run(&self) -> vclight_eval::simulate::ScenarioRun {
+        vclight_eval::simulate::ScenarioRun {
+            path: self.scenario.clone().into(),
+            tls: self.tls.clone(),
+            begin: self.begin,
+            end: self.end,
+            warmup: self.warmup,
+            scale: self.scale,
+            sumo_seed: self.sumo_seed,
         }
     }
-    Ok((s, all, begin, end))
 }
 
 /// Runs `simulate --scenario`.
 pub fn run(a: &ScenarioArgs, backend: &str, controller: &str, json: bool) -> anyhow::Result<()> {
-    if backend == "native" {
-        return Err(InputError(format!(
-            "--scenario {}: the native backend runs only the testbed so far (until the native simulator imports SUMO networks); use --backend sumo",
-            a.scenario
-        ))
-        .into());
-    }
-    if backend != "sumo" {
-        return Err(InputError(format!("unknown backend {backend:?} (native or sumo)")).into());
-    }
-    let (s, layouts, begin, end) = layouts(a)?;
-    let guard = PhaseGuard::new(GuardConfig::comparison())?;
-    let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| InputError(e.to_string()))?;
-    let dir = std::env::temp_dir().join(format!("vclight-scenario-{}", std::process::id()));
-    let out = vclight_sumo::simulate::simulate_scenario(
-        &tools, &s, &layouts, controller, &guard, begin, end, a.warmup, &dir,
-    );
-    let _ = std::fs::remove_dir_all(&dir);
-    let out = out.map_err(|e| InputError(e.to_string()))?;
+    let run = a.run();
+    let out = vclight_eval::simulate::simulate_scenario(&run, backend, controller)?;
+    let (begin, end) = (out.begin_s, out.end_s);
     if json {
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());

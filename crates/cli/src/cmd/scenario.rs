@@ -1,10 +1,9 @@
 //! `vclight scenario info`: what vclight makes of a SUMO scenario.
 
 use crate::InputError;
-use std::fmt::Write as _;
 use std::path::PathBuf;
 use vclight_core::layout::{Detection, LayoutConfig};
-use vclight_core::netinfo::{self, ScenarioInfo};
+use vclight_core::netinfo;
 
 /// Arguments of `vclight scenario`.
 #[derive(clap::Args, Debug)]
@@ -94,7 +93,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if a.json {
         println!("{}", serde_json::to_string_pretty(&info)?);
     } else {
-        print!("{}", text(&info));
+        print!("{info}");
     }
     Ok(())
 }
@@ -111,69 +110,4 @@ fn site(a: SiteArgs) -> anyhow::Result<()> {
         None => print!("{text}"),
     }
     Ok(())
-}
-
-/// The readable form.
-fn text(i: &ScenarioInfo) -> String {
-    let mut s = String::new();
-    let end = i.end.map_or("none".to_string(), |e| format!("{e} s"));
-    writeln!(
-        s,
-        "{}: {} junctions, {} edges, {} lanes; begin {} s, end {end}",
-        i.path, i.junctions, i.edges, i.lanes, i.begin
-    )
-    .unwrap();
-    if i.path == "testbed" {
-        writeln!(s, "demand: generated per run (vclight demand)").unwrap();
-    } else {
-        writeln!(
-            s,
-            "demand: {} vehicles, {} of them trips routed by vclight",
-            i.vehicles, i.routed_trips
-        )
-        .unwrap();
-    }
-    if !i.ignored.is_empty() {
-        writeln!(s, "ignored: {}", i.ignored.join("; ")).unwrap();
-    }
-    let agents = i.traffic_lights.iter().filter(|t| t.controllable).count();
-    writeln!(
-        s,
-        "{} traffic lights, {agents} controllable (agents):",
-        i.traffic_lights.len()
-    )
-    .unwrap();
-    for t in &i.traffic_lights {
-        writeln!(
-            s,
-            "  {}: {}; {} links, {} rows, {} stages, {} actions; program {}",
-            t.id,
-            if t.controllable {
-                "agent"
-            } else {
-                "not controllable (replays its program)"
-            },
-            t.links,
-            t.rows.len(),
-            t.stages.len(),
-            t.phases.len(),
-            t.program
-        )
-        .unwrap();
-        for r in &t.rows {
-            writeln!(
-                s,
-                "    row {:<24} {:>5.1}°  {:<6} sensor on {} lane(s)",
-                r.lane,
-                r.bearing_deg,
-                r.movements.join(","),
-                r.detection_lanes
-            )
-            .unwrap();
-        }
-        for (k, p) in t.phases.iter().enumerate() {
-            writeln!(s, "    action {k}: {p}").unwrap();
-        }
-    }
-    s
 }

@@ -143,30 +143,24 @@ fn control_loop<B: vclight_core::backend::Backend>(
     a: &ControlArgs,
 ) -> anyhow::Result<()> {
     let mut d = decider(&a.model, DeployConfig::default())?;
-    let sc = crate::cmd::simulate::scenario(a.flow, a.duration, a.seed, 0.1)?;
-    b.load(&sc)?;
-    let mut acc = vclight_core::metrics::MetricsAccumulator::new(0.0);
-    let mut decisions = 0usize;
-    let mut modes = std::collections::BTreeMap::new();
-    while b.time_s() < a.duration {
-        let frame = Frame::from_observation(b.observation(), "n9", b.time_s(), a.range);
-        let out = d
-            .decide(&frame)
-            .map_err(|e| anyhow::anyhow!("decision at {} s: {e}", b.time_s()))?;
-        *modes.entry(out.mode.clone()).or_insert(0usize) += 1;
-        decisions += 1;
-        let plan = d.last_plan("n9").cloned().expect("a decision has a plan");
-        vclight_core::signals::run_plan(b, &plan, a.duration, |o| acc.observe(o))?;
-    }
-    let m = acc.metrics();
+    let demand = vclight_core::demand::DemandConfig {
+        flow_veh_h: a.flow,
+        duration_s: a.duration,
+        ..Default::default()
+    };
+    let sc = vclight_eval::simulate::testbed_scenario(&demand, a.seed)?;
+    let r = vclight_deploy::control::drive(b, &mut d, &sc, a.duration, a.range)?;
+    let m = &r.metrics;
     println!(
-        "{} s on {}: {decisions} decisions {modes:?}; node 9 throughput {}, cumulative queue {:.0} veh·s, mean waiting {:.1} s, teleports {}",
+        "{} s on {}: {} decisions {:?}; node 9 throughput {}, cumulative queue {:.0} veh·s, mean waiting {:.1} s, teleports {}",
         a.duration,
         b.name(),
+        r.decisions,
+        r.modes,
         m.throughput,
         m.cumulative_queue_veh_s,
         m.mean_waiting_per_vehicle_s,
-        acc.teleports
+        r.teleports
     );
     Ok(())
 }

@@ -6,7 +6,8 @@ use crate::InputError;
 use std::path::PathBuf;
 use vclight_core::partition::Scheme;
 use vclight_rl::checkpoint::Algo;
-use vclight_train::{has_checkpoint, DemandSchedule, Observer, Progress, Saving, TrainConfig};
+use vclight_train::setup::{prepare_out, resolve_config};
+use vclight_train::{moving_average, Observer, Overrides, Progress, Saving, TrainConfig};
 
 /// Arguments of `vclight train`. Settings left out come from `--config` (or, with
 /// `--resume`, from the run's saved config.toml), else from the defaults shown.
@@ -75,132 +76,30 @@ fn parse_algo(s: &str) -> Result<Algo, String> {
     }
 }
 
-fn read_config(p: &std::path::Path) -> anyhow::Result<TrainConfig> {
-    let t = std::fs::read_to_string(p).map_err(|e| InputError(format!("{}: {e}", p.display())))?;
-    Ok(toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?)
-}
-
-/// Applies the flags that were given (and only those) over `cfg`.
-fn apply_flags(cfg: &mut TrainConfig, a: &Args) {
-    if let Some(x) = a.algo {
-        cfg.algo = x;
-    }
-    if let Some(x) = a.state {
-        cfg.env.partition.scheme = x;
-    }
-    if let Some(x) = a.cells {
-        cfg.env.partition.cells = x;
-    }
-    if let Some(x) = a.first {
-        cfg.env.partition.first_cell_m = x;
-    }
-    if let Some(x) = a.range {
-        cfg.env.range_m = x;
-    }
-    if let Some(e) = a.episodes {
-        cfg.episodes = e;
-    }
-    if let Some(s) = a.seed {
-        cfg.seed = s;
-    }
-    if let Some(f) = a.flow {
-        cfg.demand = DemandSchedule::Fixed { flow: f };
-    }
-    if a.stochastic {
-        cfg.demand = DemandSchedule::Stochastic;
-    }
-    if let Some(n) = a.envs {
-        cfg.envs = n;
-    }
-    if let Some(h) = a.horizon {
-        cfg.env.horizon_s = h;
-    }
-    if let Some(b) = &a.backend {
-        cfg.backend = b.clone();
-    }
-}
-
-/// Builds the configuration: the flags given, over `--config` (or the defaults), or
-/// when resuming over the saved config.toml — refusing flags that differ from it.
-pub fn config_from(a: &Args) -> anyhow::Result<TrainConfig> {
-    let saved_path = a.out.join("config.toml");
-    let saved = if a.resume && saved_path.is_file() {
-        Some(read_config(&saved_path).map_err(|e| InputError(format!("--resume: {e:#}")))?)
-    } else if a.resume && has_checkpoint(&a.out) {
-        return Err(InputError(format!(
-            "--resume: {} has a checkpoint but no config.toml",
-            a.out.display()
-        ))
-        .into());
-    } else {
-        None
-    };
-    let mut cfg = match (&a.config, &saved) {
-        (Some(p), _) => read_config(p)?,
-        (None, Some(s)) => s.clone(),
-        (None, None) => TrainConfig::default(),
-    };
-    apply_flags(&mut cfg, a);
-    if let Some(c) = a.cells {
-        if cfg.env.partition.scheme == Scheme::Lane && c != 1 {
-            return Err(InputError(format!(
-                "--cells {c} does not apply to the lane state (one cell per lane): drop --cells \
-                 or use --state vcl or fcl"
-            ))
-            .into());
+impl Args {
+    /// The settings these flags give.
+    fn overrides(&self) -> Overrides {
+        Overrides {
+            algo: self.algo,
+            scheme: self.state,
+            range_m: self.range,
+            cells: self.cells,
+            first_cell_m: self.first,
+            episodes: self.episodes,
+            seed: self.seed,
+            flow: self.flow,
+            stochastic: self.stochastic,
+            envs: self.envs,
+            horizon_s: self.horizon,
+            backend: self.backend.clone(),
         }
     }
-    if let Some(saved) = saved {
-        // --episodes may extend a run; anything else must be the run's own.
-        let asked = TrainConfig {
-            episodes: saved.episodes,
-            ..cfg.clone()
-        };
-        let diff = vclight_eval::differing_fields(&saved, &asked)?;
-        if !diff.is_empty() {
-            return Err(InputError(format!(
-                "--resume: the settings given differ from the run saved in {} ({}); drop them \
-                 to resume it as it was, or train into another --out",
-                a.out.display(),
-                diff.join("; ")
-            ))
-            .into());
-        }
-    }
-    Ok(cfg)
 }
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
-    let cfg = config_from(&a)?;
+    let cfg = resolve_config(&a.out, a.resume, a.config.as_deref(), &a.overrides())?;
     cfg.validate()?;
-    if !a.resume && has_checkpoint(&a.out) {
-        if !a.force {
-            return Err(InputError(format!(
-                "{} already holds a trained model: --resume to continue it, --force to train \
-                 a new one in its place, or choose another --out",
-                a.out.display()
-            ))
-            .into());
-        }
-        // The old run's files go first, so a kill cannot leave them beside the new config.
-        for f in ["checkpoint", "checkpoint.old", "checkpoint.new"] {
-            let d = a.out.join(f);
-            if d.is_dir() {
-                std::fs::remove_dir_all(&d)?;
-            }
-        }
-        for f in ["learning_curve.csv", "learning_curve.png", "summary.json"] {
-            let p = a.out.join(f);
-            if p.is_file() {
-                std::fs::remove_file(&p)?;
-            }
-        }
-    }
-    let t = std::time::Instant::now();
-    let settings = vclight_train::BackendSettings {
-        sumo_work_dir: Some(a.out.join("sumo-runs")),
-    };
     // An unknown backend is refused before anything is written.
     if !vclight_train::backend::NAMES.contains(&cfg.backend.as_str()) {
         return Err(InputError(format!(
@@ -209,6 +108,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         ))
         .into());
     }
+    prepare_out(&a.out, a.resume, a.force)?;
+    let t = std::time::Instant::now();
+    let settings = vclight_train::BackendSettings {
+        sumo_work_dir: Some(a.out.join("sumo-runs")),
+    };
     let curve = vclight_train::Trainer::new(&cfg, &a.out)
         .resume(a.resume)
         .run(
@@ -288,16 +192,11 @@ fn plot_curve(s: &Saving<'_>) -> anyhow::Result<()> {
         .map(|r| (r.episode as f64, r.reward_mean, 0.0))
         .collect();
     let w = 25usize;
-    let ma: Vec<(f64, f64, f64)> = (0..curve.len())
-        .map(|i| {
-            let lo = i.saturating_sub(w - 1);
-            let s = &curve[lo..=i];
-            (
-                i as f64,
-                s.iter().map(|r| r.reward_mean).sum::<f64>() / s.len() as f64,
-                0.0,
-            )
-        })
+    let means: Vec<f64> = curve.iter().map(|r| r.reward_mean).collect();
+    let ma = moving_average(&means, w)
+        .into_iter()
+        .enumerate()
+        .map(|(i, m)| (i as f64, m, 0.0))
         .collect();
     crate::plot::lines(
         &s.out.join("learning_curve.png"),

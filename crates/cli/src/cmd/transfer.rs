@@ -7,10 +7,11 @@
 //! 400·U{2..7}). Outputs: the learning curves (Figs. 7, 8, 10), the comparison table and
 //! plot (Fig. 9), `report.md`.
 
+use crate::cmd::train::Bar;
 use crate::{plot, InputError};
-use anyhow::{Context, Result};
+use anyhow::Result;
 use std::path::Path;
-use vclight_eval::experiments::{episodes_done, model_name, TransferConfig};
+use vclight_eval::experiments::{model_name, read_toml, train_missing, workers, TransferConfig};
 use vclight_eval::{self as eval, Shard};
 use vclight_train::read_curve;
 
@@ -25,11 +26,7 @@ pub fn run(
     jobs: Option<usize>,
 ) -> Result<()> {
     let cfg = match config {
-        Some(p) => {
-            let t = std::fs::read_to_string(p)
-                .map_err(|e| InputError(format!("{}: {e}", p.display())))?;
-            toml::from_str(&t).map_err(|e| InputError(format!("{}: {e}", p.display())))?
-        }
+        Some(p) => read_toml(p)?,
         None if quick => TransferConfig::quick(),
         None => TransferConfig::paper(),
     };
@@ -45,22 +42,16 @@ pub fn run(
     let deploy = *cfg.ranges.last().expect("a range");
     let models = cfg.models();
     if stage == "train" || stage == "all" {
-        for (name, tc) in &models {
-            let dir = out.join("models").join(name.to_lowercase());
-            let done = episodes_done(&dir);
-            if done >= tc.episodes {
-                eprintln!("{name}: already trained ({done} episodes)");
-                continue;
-            }
-            eprintln!("training {name} ({} episodes)", tc.episodes);
-            vclight_train::Trainer::new(tc, &dir)
-                .resume(done > 0)
-                .run(
-                    &|_| Ok(vclight_sim::NativeBackend::default()),
-                    &mut crate::cmd::train::Bar::new(false),
-                )
-                .with_context(|| format!("training {name}"))?;
-        }
+        let models: Vec<_> = models
+            .into_iter()
+            .map(|(name, tc)| {
+                let dir = out.join("models").join(name.to_lowercase());
+                (name, tc, dir)
+            })
+            .collect();
+        train_missing(&models, &mut |m| eprintln!("{m}"), &mut || {
+            Box::new(Bar::new(false))
+        })?;
     }
     if stage == "train" {
         return Ok(());
@@ -72,15 +63,11 @@ pub fn run(
                 .join(name.to_lowercase())
                 .join("learning_curve.csv"),
         )?;
-        let pts = (0..rows.len())
-            .map(|i| {
-                let s = &rows[i.saturating_sub(24)..=i];
-                (
-                    i as f64,
-                    s.iter().map(|r| r.reward_mean).sum::<f64>() / s.len() as f64,
-                    0.0,
-                )
-            })
+        let means: Vec<f64> = rows.iter().map(|r| r.reward_mean).collect();
+        let pts = vclight_train::moving_average(&means, 25)
+            .into_iter()
+            .enumerate()
+            .map(|(i, m)| (i as f64, m, 0.0))
             .collect();
         Ok((format!("{name} (moving average 25)"), pts))
     };
@@ -127,9 +114,7 @@ pub fn run(
     }
     let ec = cfg.eval_config(out);
     let eval_dir = out.join("eval");
-    let workers =
-        jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    crate::cmd::evaluate::evaluate(&ec, &eval_dir, shard, workers)?;
+    crate::cmd::evaluate::evaluate(&ec, &eval_dir, shard, workers(jobs))?;
     if shard.is_some() {
         eprintln!("shard done; `vclight merge` the shards' eval folders, then run without --shard for the report");
         return Ok(());
