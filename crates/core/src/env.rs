@@ -16,7 +16,7 @@
 
 use crate::backend::{Backend, BackendError, Observation, Scenario, N_EXIT_LANES};
 use crate::guard::{GuardConfig, IntervalKind, PhaseGuard, Running};
-use crate::junction::{controlled_lane, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES};
+use crate::junction::{controlled_lane, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES, N_MOVEMENTS};
 use crate::metrics::MetricsAccumulator;
 use crate::partition::{Partition, PartitionSpec};
 use crate::reward::{reward, RewardConfig, RewardInputs};
@@ -223,6 +223,8 @@ pub struct Env<B: Backend> {
     fuel_ml: f64,
     crossing_m: f64,
     noise_rng: ChaCha8Rng,
+    /// Per movement, seconds since it was last green (the guard's maximum red).
+    red_s: [f64; N_MOVEMENTS],
 }
 
 impl<B: Backend> Env<B> {
@@ -242,6 +244,7 @@ impl<B: Backend> Env<B> {
             fuel_ml: 0.0,
             crossing_m: 21.0,
             noise_rng: noise_rng(0),
+            red_s: [0.0; N_MOVEMENTS],
         })
     }
 
@@ -295,6 +298,7 @@ impl<B: Backend> Env<B> {
         self.metrics = MetricsAccumulator::new(self.cfg.warmup_s);
         self.timeline.clear();
         self.noise_rng = noise_rng(scenario.seed);
+        self.red_s = [0.0; N_MOVEMENTS];
         Ok(self.state())
     }
 
@@ -389,15 +393,18 @@ impl<B: Backend> Env<B> {
     /// Phase `action` for `green_s` seconds (yellow first when it changes), through
     /// the guard. Stops early at the horizon.
     pub fn step_for(&mut self, action: Phase, green_s: f64) -> Result<Transition, crate::Error> {
-        let plan = self.guard.plan(self.running, action, green_s)?;
+        let plan = self
+            .guard
+            .plan_tracked(self.running, action, green_s, &self.red_s)?;
         let start = self.backend.time_s();
         self.seen.clear();
         self.fuel_ml = 0.0;
-        let (metrics, fuel, seen, timeline) = (
+        let (metrics, fuel, seen, timeline, red) = (
             &mut self.metrics,
             &mut self.fuel_ml,
             &mut self.seen,
             &mut self.timeline,
+            &mut self.red_s,
         );
         // Up to the horizon as `done` reads it.
         crate::signals::apply_plan(
@@ -414,7 +421,17 @@ impl<B: Backend> Env<B> {
                     }
                 }
             },
-            |b, iv, t0| push_timeline(timeline, plan.phase, iv.kind, t0, b.time_s()),
+            |b, iv, t0| {
+                push_timeline(timeline, plan.phase, iv.kind, t0, b.time_s());
+                // Seconds since each movement was last green, for the maximum red.
+                for (r, s) in red.iter_mut().zip(&iv.signals) {
+                    *r = if s.is_green() {
+                        0.0
+                    } else {
+                        *r + (b.time_s() - t0)
+                    };
+                }
+            },
         )?;
         // Track the running phase and its green time.
         let elapsed = match self.running {

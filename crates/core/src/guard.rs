@@ -115,6 +115,20 @@ impl GuardConfig {
         }
     }
 
+    /// The settings in words, as reports state them (`min green 5 s, yellow 3 s,
+    /// all-red 0 s, max green 60 s, max red 120 s`).
+    pub fn describe(&self) -> String {
+        let opt = |x: Option<f64>| x.map_or("none".to_string(), |m| format!("{} s", crate::Num(m)));
+        format!(
+            "min green {} s, yellow {} s, all-red {} s, max green {}, max red {}",
+            crate::Num(self.min_green_s),
+            crate::Num(self.yellow_s),
+            crate::Num(self.all_red_s),
+            opt(self.max_green_s),
+            opt(self.max_red_s)
+        )
+    }
+
     /// Checks every duration's domain.
     pub fn validate(&self) -> Result<(), GuardError> {
         let bad = |field, expect, value| {
@@ -237,11 +251,24 @@ impl PhaseGuard {
         requested: Phase,
         green_s: f64,
     ) -> Result<SignalPlan, GuardError> {
+        self.plan_tracked(running, requested, green_s, &[])
+    }
+
+    /// [`PhaseGuard::plan`] knowing each movement's seconds since it was last green
+    /// (`red_s`, in movement order; empty: not tracked), so that the maximum red
+    /// (`max_red_s`) serves a movement red that long whatever was requested.
+    pub fn plan_tracked(
+        &self,
+        running: Option<Running>,
+        requested: Phase,
+        green_s: f64,
+        red_s: &[f64],
+    ) -> Result<SignalPlan, GuardError> {
         let actions = testbed_actions();
         let run = running.map(|r| LinkRunning {
             action: r.phase.index(),
             green_elapsed_s: r.green_elapsed_s,
-            red_s: Vec::new(),
+            red_s: red_s.to_vec(),
         });
         let p = self.plan_links(actions, run.as_ref(), requested.index(), green_s)?;
         let signals = |state: &str| -> MovementSignals {

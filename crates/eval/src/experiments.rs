@@ -7,9 +7,10 @@ use crate::EvalConfig;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use vclight_core::env::EnvConfig;
+use vclight_core::guard::GuardConfig;
 use vclight_core::partition::{PartitionSpec, Scheme};
 use vclight_rl::checkpoint::Algo;
-use vclight_train::{DemandSchedule, TrainConfig};
+use vclight_train::{DemandSchedule, Preset, TrainConfig};
 
 /// One learned method of the comparison.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -25,12 +26,30 @@ pub struct Method {
     /// budget for the DQN, whose 100 minibatches per episode make it the slowest).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub episodes: Option<usize>,
+    /// A preset this method trains with instead of the shared settings' (which then
+    /// give only the run's seed, environments, backend, checkpointing, horizon and
+    /// range); its episodes are the preset's unless `episodes` says otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<Preset>,
 }
 
 impl Method {
     /// The training configuration of this method.
     pub fn train_config(&self, shared: &TrainConfig) -> TrainConfig {
-        let mut tc = shared.clone();
+        let mut tc = match self.preset {
+            None => shared.clone(),
+            Some(p) => {
+                let mut tc = TrainConfig::for_preset(p);
+                tc.seed = shared.seed;
+                tc.envs = shared.envs;
+                tc.backend = shared.backend.clone();
+                tc.checkpoint_every = shared.checkpoint_every;
+                tc.checkpoint_every_s = shared.checkpoint_every_s;
+                tc.env.horizon_s = shared.env.horizon_s;
+                tc.env.range_m = shared.env.range_m;
+                tc
+            }
+        };
         tc.algo = self.algo;
         tc.env.partition = self.partition;
         if let Some(e) = self.episodes {
@@ -62,6 +81,10 @@ pub struct CompareConfig {
     pub seed: u64,
     /// Backend of the evaluation.
     pub backend: String,
+    /// The guard every controller, learned or classical, is evaluated under
+    /// (experiment files saved before it existed get the comparison guard).
+    #[serde(default = "GuardConfig::comparison")]
+    pub guard: GuardConfig,
 }
 
 impl CompareConfig {
@@ -75,12 +98,21 @@ impl CompareConfig {
                     algo: Algo::Ppo,
                     partition: vcl,
                     episodes: None,
+                    preset: None,
+                },
+                Method {
+                    name: "VCL-PPO (vclight)".into(),
+                    algo: Algo::Ppo,
+                    partition: vcl,
+                    episodes: None,
+                    preset: Some(Preset::Vclight),
                 },
                 Method {
                     name: "VCL-DQN".into(),
                     algo: Algo::Dqn,
                     partition: vcl,
                     episodes: None,
+                    preset: None,
                 },
                 Method {
                     name: "FCL-PPO".into(),
@@ -90,6 +122,7 @@ impl CompareConfig {
                         ..vcl
                     },
                     episodes: None,
+                    preset: None,
                 },
                 Method {
                     name: "PPO (no cells)".into(),
@@ -99,6 +132,7 @@ impl CompareConfig {
                         ..vcl
                     },
                     episodes: None,
+                    preset: None,
                 },
             ],
             classical: vec![
@@ -114,14 +148,16 @@ impl CompareConfig {
             warmup_s: 1800.0,
             seed: 0,
             backend: "native".into(),
+            guard: GuardConfig::comparison(),
         }
     }
 
-    /// A few minutes' budget: VCL-PPO only, 150 one-hour episodes, 2 flows × 2 runs of
-    /// one hour.
+    /// A few minutes' budget: VCL-PPO with the paper's preset and with vclight's, 150
+    /// one-hour episodes each, 2 flows × 2 runs of one hour.
     pub fn quick() -> Self {
         let mut c = Self::paper();
-        c.methods.truncate(1);
+        c.methods.truncate(2);
+        c.methods[1].episodes = Some(150);
         c.train.episodes = 150;
         c.train.checkpoint_every = 25;
         c.flows = vec![1000.0, 2000.0];
@@ -278,6 +314,7 @@ impl CompareConfig {
             env: EnvConfig {
                 horizon_s: cfg.duration_s,
                 warmup_s: cfg.warmup_s,
+                guard: cfg.guard,
                 ..cfg.train.env
             },
             models: Default::default(),

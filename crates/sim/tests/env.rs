@@ -213,3 +213,60 @@ fn a_failing_controller_stops_the_run() {
         .to_string();
     assert!(e.contains("broken") && e.contains("no network"), "{e}");
 }
+
+/// The maximum red on the testbed: an agent that only ever asks for phase 0 (5 s
+/// steps) still has every movement a phase serves turned green within `max_red_s`
+/// plus one step and a yellow; without the maximum it never leaves phase 0.
+#[test]
+fn maximum_red_serves_every_movement_whatever_is_asked() {
+    use vclight_core::guard::GuardConfig;
+    use vclight_core::junction::N_MOVEMENTS;
+    let sc = scenario(1200.0, 5);
+    for max_red in [None, Some(40.0)] {
+        let cfg = EnvConfig {
+            horizon_s: 600.0,
+            green_s: 5.0,
+            guard: GuardConfig {
+                max_red_s: max_red,
+                max_green_s: None,
+                ..GuardConfig::comparison()
+            },
+            ..Default::default()
+        };
+        let mut env = Env::new(NativeBackend::default(), cfg).unwrap();
+        env.reset(&sc).unwrap();
+        // Per movement: when it was last green, and its longest red.
+        let mut last_green = [0.0f64; N_MOVEMENTS];
+        let mut longest = [0.0f64; N_MOVEMENTS];
+        let mut phases = std::collections::BTreeSet::new();
+        while !env.done() {
+            let tr = env.step(Phase::new(0).unwrap()).unwrap();
+            phases.insert(tr.info.phase);
+            let p = Phase::new(tr.info.phase as usize).unwrap();
+            for (k, s) in p.signals().iter().enumerate() {
+                if s.is_green() {
+                    last_green[k] = tr.info.time_s;
+                } else {
+                    longest[k] = longest[k].max(tr.info.time_s - last_green[k]);
+                }
+            }
+        }
+        match max_red {
+            None => assert_eq!(phases.len(), 1, "no maximum red: phase 0 only"),
+            Some(m) => {
+                assert!(phases.len() > 1, "the maximum red forced other phases");
+                // Every movement but phase 0's starves at about the same time; the guard
+                // serves them in turn, each phase a yellow (3 s) and a minimum green
+                // (5 s). Four phases cover the 12 movements, so a movement waits at most
+                // one decision step (5 s) past m, three other phases (3 × 8 s), and its
+                // own yellow and green step (measured at the step's end, 8 s).
+                for (k, &l) in longest.iter().enumerate() {
+                    assert!(l <= m + 5.0 + 24.0 + 8.0 + 1e-6, "movement {k} red {l} s");
+                }
+                // And it does bind: the worst red is well below what phase 0 alone gives.
+                let worst = longest.iter().cloned().fold(0.0, f64::max);
+                assert!(worst > m, "a movement reached the maximum red: {worst}");
+            }
+        }
+    }
+}

@@ -28,12 +28,24 @@ pub enum DemandSchedule {
     /// The paper's stochastic-demand study: 400·U{3..5} for 30 episodes, then
     /// 400·U{2..7}.
     Stochastic,
+    /// A flow drawn uniformly from `[min_flow, max_flow]` veh/h (and a heavy share
+    /// from U[0, 0.2]) every `regenerate_every` episodes: the vclight preset's
+    /// 500–3000, the whole range the evaluation asks about.
+    Range {
+        /// Lowest flow (veh/h).
+        min_flow: f64,
+        /// Highest flow (veh/h).
+        max_flow: f64,
+    },
 }
 
 /// Everything a training run is (saved as `config.toml` beside its results).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TrainConfig {
+    /// The preset this configuration started from (`paper` or `vclight`; see
+    /// [`crate::preset`]).
+    pub preset: crate::Preset,
     /// PPO or DQN.
     pub algo: Algo,
     /// Episodes (one simulated horizon each).
@@ -64,6 +76,7 @@ pub struct TrainConfig {
 impl Default for TrainConfig {
     fn default() -> Self {
         Self {
+            preset: crate::Preset::Paper,
             algo: Algo::Ppo,
             episodes: 3000,
             seed: 0,
@@ -96,9 +109,18 @@ impl TrainConfig {
         if self.regenerate_every == 0 || self.checkpoint_every == 0 {
             return bad("regenerate_every and checkpoint_every must be at least 1");
         }
+        let flow_ok =
+            |f: f64| f.is_finite() && f > 0.0 && f <= vclight_core::demand::MAX_FLOW_VEH_H;
         if let DemandSchedule::Fixed { flow } = self.demand {
-            if !(flow.is_finite() && flow > 0.0 && flow <= vclight_core::demand::MAX_FLOW_VEH_H) {
+            if !flow_ok(flow) {
                 return bad("demand flow must be positive and at most 20000 veh/h");
+            }
+        }
+        if let DemandSchedule::Range { min_flow, max_flow } = self.demand {
+            if !(flow_ok(min_flow) && flow_ok(max_flow) && min_flow <= max_flow) {
+                return bad(
+                    "demand min_flow and max_flow must be positive, at most 20000 veh/h, min_flow <= max_flow",
+                );
             }
         }
         if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {
@@ -144,6 +166,12 @@ pub fn block_demand(cfg: &TrainConfig, block: usize) -> DemandConfig {
         DemandSchedule::Paper => DemandConfig::sample_training(&mut rng, duration),
         DemandSchedule::Fixed { flow } => DemandConfig {
             flow_veh_h: flow,
+            duration_s: duration,
+            heavy_share: rng.random_range(0.0..0.2),
+            ..Default::default()
+        },
+        DemandSchedule::Range { min_flow, max_flow } => DemandConfig {
+            flow_veh_h: rng.random_range(min_flow..=max_flow),
             duration_s: duration,
             heavy_share: rng.random_range(0.0..0.2),
             ..Default::default()

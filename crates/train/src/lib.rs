@@ -8,6 +8,7 @@
 //!   training, evaluation and the command line;
 //! - [`setup`]: a run's configuration from file, saved run and flags; its output
 //!   folder readied;
+//! - [`preset`]: the `paper` and `vclight` starting points of a configuration;
 //! - [`seeds`]: the derivation of training and evaluation seeds.
 //!
 //! Errors are [`Error`]s: [`Error::Input`] for what the user asked wrongly, the other
@@ -17,6 +18,7 @@
 
 pub mod backend;
 pub mod config;
+pub mod preset;
 pub mod seeds;
 pub mod setup;
 pub mod trainer;
@@ -27,6 +29,7 @@ pub use backend::{make_backend, BackendSettings, BoxedBackend};
 pub use config::{
     block_demand, has_checkpoint, read_curve, CurveRow, DemandSchedule, Timing, TrainConfig,
 };
+pub use preset::Preset;
 pub use seeds::{eval_seed, mix, train_seed, EVAL_SEED_BIT};
 pub use setup::{moving_average, Overrides};
 pub use trainer::{check_loss, Observer, Progress, Quiet, Saving, Trainer};

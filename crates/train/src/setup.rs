@@ -3,7 +3,8 @@
 //! refusal of a resume whose settings differ from the saved run's; and clearing an old
 //! run's outputs for a new one (`--force`).
 
-use crate::{has_checkpoint, DemandSchedule, Error, Result, TrainConfig};
+use crate::preset::read_config;
+use crate::{has_checkpoint, DemandSchedule, Error, Preset, Result, TrainConfig};
 use std::collections::BTreeMap;
 use std::path::Path;
 use vclight_core::partition::Scheme;
@@ -13,6 +14,8 @@ use vclight_rl::checkpoint::Algo;
 /// replaces the configuration's value, each `None` leaves it.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Overrides {
+    /// The preset to start from (`None`: a file's own, else `vclight`).
+    pub preset: Option<Preset>,
     /// PPO or DQN.
     pub algo: Option<Algo>,
     /// State partition scheme.
@@ -68,15 +71,9 @@ fn set<T>(slot: &mut T, v: Option<T>) {
     }
 }
 
-/// A TOML training configuration (any field of the saved `config.toml`).
-pub fn read_config(p: &Path) -> Result<TrainConfig> {
-    let bad = |e: &dyn std::fmt::Display| Error::Input(format!("{}: {e}", p.display()));
-    let t = std::fs::read_to_string(p).map_err(|e| bad(&e))?;
-    toml::from_str(&t).map_err(|e| bad(&e))
-}
-
-/// The configuration of a run into `out`: `overrides` over the file `config` (or the
-/// defaults), or when resuming over the run's saved `config.toml` — refusing, then,
+/// The configuration of a run into `out`: `overrides` over the file `config` (read
+/// over its preset, or `overrides.preset`), or over `overrides.preset` alone (default
+/// `vclight`), or when resuming over the run's saved `config.toml` — refusing, then,
 /// settings that differ from it (`episodes` may extend a run). Not validated: call
 /// [`TrainConfig::validate`].
 pub fn resolve_config(
@@ -87,7 +84,7 @@ pub fn resolve_config(
 ) -> Result<TrainConfig> {
     let saved_path = out.join("config.toml");
     let saved = if resume && saved_path.is_file() {
-        Some(read_config(&saved_path).map_err(|e| e.context("--resume"))?)
+        Some(read_config(&saved_path, None).map_err(|e| e.context("--resume"))?)
     } else if resume && has_checkpoint(out) {
         return Err(Error::Input(format!(
             "--resume: {} has a checkpoint but no config.toml",
@@ -97,10 +94,13 @@ pub fn resolve_config(
         None
     };
     let mut cfg = match (config, &saved) {
-        (Some(p), _) => read_config(p)?,
+        (Some(p), _) => read_config(p, overrides.preset)?,
         (None, Some(s)) => s.clone(),
-        (None, None) => TrainConfig::default(),
+        (None, None) => TrainConfig::for_preset(overrides.preset.unwrap_or(Preset::Vclight)),
     };
+    if let (Some(p), Some(_)) = (overrides.preset, &saved) {
+        cfg.preset = p;
+    }
     overrides.apply(&mut cfg);
     if let Some(c) = overrides.cells {
         if cfg.env.partition.scheme == Scheme::Lane && c != 1 {

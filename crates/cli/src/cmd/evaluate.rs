@@ -45,6 +45,11 @@ pub struct Args {
     /// Detection range (m) of what the controllers see.
     #[arg(long, default_value_t = 500.0)]
     range: f64,
+    /// The guard every controller runs under: comparison (minimum green 5 s, yellow
+    /// 3 s, no all-red, maximum green 60 s, maximum red 120 s) or paper (minimum green
+    /// 5 s, yellow 3 s, no maximum).
+    #[arg(long, default_value = "comparison")]
+    guard: String,
     /// Simulation backend: native or sumo.
     #[arg(long, default_value = "native")]
     backend: String,
@@ -79,8 +84,14 @@ pub struct MergeArgs {
 
 /// Runs `vclight evaluate`.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    let guard = match a.guard.as_str() {
+        "comparison" => vclight_core::guard::GuardConfig::comparison(),
+        "paper" => vclight_core::guard::GuardConfig::default(),
+        o => return Err(InputError(format!("--guard {o:?}: comparison or paper")).into()),
+    };
     let mut env = EnvConfig {
         partition: PartitionSpec::default(),
+        guard,
         range_m: a.range,
         horizon_s: a.duration,
         warmup_s: a.warmup,
@@ -115,9 +126,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         vclight_eval::experiments::workers(a.jobs),
     )?;
     eprintln!(
-        "evaluated {} runs in {:.1} s; outputs in {}",
+        "evaluated {} runs in {:.1} s under the {} guard ({}); outputs in {}",
         cfg.jobs().len(),
         t.elapsed().as_secs_f64(),
+        a.guard,
+        guard.describe(),
         a.out.display()
     );
     Ok(())

@@ -148,12 +148,13 @@ pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> R
     let summary = eval::summarise(&order, &results);
     let mut md = String::from("# Comparison of signal controllers\n\n");
     md.push_str(&format!(
-        "Testbed of the paper, {} backend; {} flows × {} runs × {} s ({} s warm-up). Mean ± std over runs.\n\nTraining budgets (1-hour episodes, native backend): {}.\n\n",
+        "Testbed of the paper, {} backend; {} flows × {} runs × {} s ({} s warm-up). Mean ± std over runs. Every controller, learned or classical, under one guard: {}.\n\nTraining budgets (1-hour episodes, native backend): {}.\n\n",
         cfg.backend,
         cfg.flows.len(),
         cfg.runs,
         cfg.duration_s,
         cfg.warmup_s,
+        cfg.guard.describe(),
         cfg.methods
             .iter()
             .map(|m| format!("{} {}", m.name, m.train_config(&cfg.train).episodes))

@@ -67,8 +67,12 @@ pub fn run(a: &ScenarioArgs, backend: &str, controller: &str, json: bool) -> any
         m.scheduled, m.arrived, m.never_inserted, m.teleports
     )?;
     writeln!(t, "  mean delay {:.1} s (arrived only {:.1} s), trip time {:.1} s, waiting {:.1} s, time loss {:.1} s, queue {:.2} veh per light", m.mean_delay_s, m.mean_delay_arrived_s, m.mean_trip_time_s, m.mean_waiting_time_s, m.mean_time_loss_s, out.mean_queue)?;
-    let g = &out.guard;
-    writeln!(t, "  guard: min green {} s, yellow {} s, all-red {} s, max green {:?} s, max red {:?} s ({} s wall)", g.min_green_s, g.yellow_s, g.all_red_s, g.max_green_s, g.max_red_s, out.wall_s as u64)?;
+    writeln!(
+        t,
+        "  guard: {} ({} s wall)",
+        out.guard.describe(),
+        out.wall_s as u64
+    )?;
     for (id, j) in &out.junctions {
         writeln!(
             t,

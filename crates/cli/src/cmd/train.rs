@@ -13,6 +13,12 @@ use vclight_train::{moving_average, Observer, Overrides, Progress, Saving, Train
 /// `--resume`, from the run's saved config.toml), else from the defaults shown.
 #[derive(clap::Args, Debug)]
 pub struct Args {
+    /// Preset the configuration starts from: vclight (a 5 s green step under the
+    /// comparison guard, demand over 500–3000 veh/h, 400 episodes) or paper (the
+    /// paper's setup exactly: 15 s green, 3000 episodes) [default: vclight, or the
+    /// --config file's own]
+    #[arg(long)]
+    preset: Option<vclight_train::Preset>,
     /// Algorithm: ppo or dqn [default: ppo]
     #[arg(long, value_parser = parse_algo)]
     algo: Option<Algo>,
@@ -28,13 +34,13 @@ pub struct Args {
     /// First-cell length (m, VCL) [default: 7]
     #[arg(long)]
     first: Option<f64>,
-    /// Episodes, one simulated horizon each [default: 3000]
+    /// Episodes, one simulated horizon each [default: the preset's, 400 or 3000]
     #[arg(long)]
     episodes: Option<usize>,
     /// Seed [default: 0]
     #[arg(long)]
     seed: Option<u64>,
-    /// A fixed demand (veh/h) instead of the paper's 400·U{3..6} [default: the paper's]
+    /// A fixed demand (veh/h) instead of the preset's schedule (paper: 400·U{3..6}; vclight: U[500, 3000])
     #[arg(long, conflicts_with = "stochastic")]
     flow: Option<f64>,
     /// Use the paper's stochastic-demand schedule.
@@ -80,6 +86,7 @@ impl Args {
     /// The settings these flags give.
     fn overrides(&self) -> Overrides {
         Overrides {
+            preset: self.preset,
             algo: self.algo,
             scheme: self.state,
             range_m: self.range,
@@ -119,6 +126,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             &|_| vclight_train::make_backend(&cfg.backend, &settings),
             &mut Bar::new(a.quiet),
         )?;
+    eprintln!(
+        "preset {}: {} s green step; guard: {}",
+        cfg.preset,
+        cfg.env.green_s,
+        cfg.env.guard.describe()
+    );
     let last = &curve[curve.len().saturating_sub(25)..];
     let mean = last.iter().map(|r| r.reward_mean).sum::<f64>() / last.len().max(1) as f64;
     eprintln!(
