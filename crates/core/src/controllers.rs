@@ -226,13 +226,13 @@ impl Default for WebsterConfig {
 }
 
 /// Webster's cycle and stage greens for `flows`: critical ratio of a stage = largest
-/// `q / (s · lanes)` of its movements (through movements have two lanes, left turns
-/// one); `L` = lost time × 4 stages; `C0 = (1.5L + 5)/(1 − Y)`; greens `(C0 − L)·y/Y`.
+/// `q / (s · lanes)` of its movements (lanes from the testbed layout: through movements
+/// have two, left turns one); `L` = lost time × 4 stages; `C0 = (1.5L + 5)/(1 − Y)`; greens `(C0 − L)·y/Y`.
 pub fn webster_timing(flows: &MovementFlows, cfg: &WebsterConfig) -> (f64, [f64; 4]) {
     let mut y = [0.0f64; 4];
     for (k, yk) in y.iter_mut().enumerate() {
         for m in stage_phase(k).green_movements() {
-            let lanes = if m.turn == Turn::Through { 2.0 } else { 1.0 };
+            let lanes = movement_lanes(m).len() as f64;
             *yk = yk.max(flows[m.index()] / (cfg.saturation_veh_h * lanes));
         }
     }
@@ -257,21 +257,10 @@ pub fn webster(flows: &MovementFlows, cfg: &WebsterConfig) -> FixedTimeControlle
     FixedTimeController::new("webster", greens)
 }
 
-/// Incoming lanes serving a movement.
-fn movement_lanes(m: Movement) -> &'static [u8] {
-    match m.turn {
-        Turn::Right => &[0],
-        Turn::Through => &[1, 2],
-        Turn::Left => &[3],
-    }
-}
-
-fn lane_index(a: Approach, sumo: u8) -> usize {
-    IncomingLane {
-        approach: a,
-        sumo_index: sumo,
-    }
-    .index()
+/// The incoming lanes ([`IncomingLane::index`]) serving a movement, from the testbed
+/// layout.
+fn movement_lanes(m: Movement) -> &'static [usize] {
+    crate::testbed_layout::testbed_layout().movement_lanes(m)
 }
 
 /// Queue-proportional green, stages in cycle order.
@@ -306,7 +295,7 @@ impl Actuated {
         let mut queue = 0u32;
         for m in stage_phase(k).green_movements() {
             for &l in movement_lanes(m) {
-                queue = queue.max(view.halting[lane_index(m.approach, l)]);
+                queue = queue.max(view.halting[l]);
             }
         }
         (self.startup_s + self.headway_s * queue as f64).clamp(self.min_green_s, self.max_green_s)
@@ -363,10 +352,7 @@ impl MaxPressure {
             .green_movements()
             .iter()
             .map(|&m| {
-                let up: u32 = movement_lanes(m)
-                    .iter()
-                    .map(|&l| view.halting[lane_index(m.approach, l)])
-                    .sum();
+                let up: u32 = movement_lanes(m).iter().map(|&l| view.halting[l]).sum();
                 let e = exit_side(m).index();
                 let down = view.exit_vehicles[2 * e] + view.exit_vehicles[2 * e + 1];
                 up as f64 - down as f64
@@ -439,11 +425,7 @@ impl Sotl {
         stage_phase(k)
             .green_movements()
             .iter()
-            .flat_map(|&m| {
-                movement_lanes(m)
-                    .iter()
-                    .map(move |&l| lane_index(m.approach, l))
-            })
+            .flat_map(|&m| movement_lanes(m).iter().copied())
             .collect()
     }
 
@@ -549,6 +531,14 @@ pub fn run_controller<B: crate::backend::Backend>(
 mod tests {
     use super::*;
     use crate::state::Detection;
+
+    fn lane_index(approach: Approach, sumo_index: u8) -> usize {
+        IncomingLane {
+            approach,
+            sumo_index,
+        }
+        .index()
+    }
 
     fn view() -> ControllerView {
         ControllerView {

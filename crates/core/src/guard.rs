@@ -19,8 +19,9 @@
 //! next, whatever was asked.
 //!
 //! The logic lives once, on per-link state vectors of any length ([`links`]:
-//! [`PhaseGuard::plan_links`]); [`PhaseGuard::plan`] is that logic on the testbed's 12
-//! movements and 8 phases.
+//! [`PhaseGuard::plan_links`]); [`PhaseGuard::plan`] is that logic on node 9's 16 links
+//! and the testbed layout's 8 phases ([`crate::testbed_layout`]), read back as the 12
+//! movements' signals.
 
 mod links;
 pub(crate) use links::green;
@@ -230,7 +231,8 @@ impl PhaseGuard {
 
     /// The timed signal sequence serving `requested` for `green_s` seconds, given the
     /// running phase (`None` at start-up, when every controlled movement is red): the
-    /// per-link guard ([`PhaseGuard::plan_links`]) on the 12 movements' signals.
+    /// per-link guard ([`PhaseGuard::plan_links`]) on the testbed layout's link states,
+    /// answered as the 12 movements' signals.
     pub fn plan(
         &self,
         running: Option<Running>,
@@ -244,17 +246,11 @@ impl PhaseGuard {
             red_s: Vec::new(),
         });
         let p = self.plan_links(actions, run.as_ref(), requested.index(), green_s)?;
+        let layout = crate::testbed_layout::testbed_layout();
         let signals = |state: &str| -> MovementSignals {
-            let mut m = [SignalState::Red; N_MOVEMENTS];
-            for (k, c) in state.chars().enumerate() {
-                m[k] = match c {
-                    'G' => SignalState::Green,
-                    'g' => SignalState::GreenYield,
-                    'y' => SignalState::Yellow,
-                    _ => SignalState::Red,
-                };
-            }
-            m
+            layout
+                .movement_signals(state)
+                .unwrap_or_else(|e| panic!("the guard's plan of the testbed's phases: {e}"))
         };
         Ok(SignalPlan {
             phase: Phase::new(p.action).expect("one of the 8 phases"),
@@ -281,15 +277,12 @@ impl PhaseGuard {
     }
 }
 
-/// The 8 phases as 12-movement link states (movement order), built once.
+/// The 8 phases as node 9's link states: the testbed layout's actions, built once.
 fn testbed_actions() -> &'static ActionSet {
     static SET: std::sync::OnceLock<ActionSet> = std::sync::OnceLock::new();
     SET.get_or_init(|| {
-        let states: Vec<String> = Phase::ALL
-            .iter()
-            .map(|p| p.signals().iter().map(|s| s.sumo_char()).collect())
-            .collect();
-        ActionSet::new(&states).expect("the 8 phases are distinct 12-link states")
+        let layout = crate::testbed_layout::testbed_layout();
+        ActionSet::new(&layout.layout.actions).expect("the 8 phases are distinct link states")
     })
 }
 

@@ -11,7 +11,12 @@
 //! The eight phases (paper Fig. 2, SPEC §4): 0 E–W through, 1 E–W left, 2 N–S through,
 //! 3 N–S left, 4 East through+left, 5 South through+left, 6 West through+left,
 //! 7 North through+left.
+//!
+//! These types are the contract; their data — which lane is which row, each lane's
+//! movement and link, each phase's green movements and link states — is derived from
+//! the testbed's network and phase set ([`crate::testbed_layout`]).
 
+use crate::testbed_layout::testbed_layout;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -151,13 +156,9 @@ impl IncomingLane {
         self.approach.index() * 4 + self.sumo_index as usize
     }
 
-    /// The movement this lane serves.
+    /// The movement this lane serves (its link's direction in the testbed's net).
     pub fn turn(self) -> Turn {
-        match self.sumo_index {
-            0 => Turn::Right,
-            1 | 2 => Turn::Through,
-            _ => Turn::Left,
-        }
+        testbed_layout().turn(self)
     }
 
     /// The movement (approach × turn) this lane serves.
@@ -170,10 +171,7 @@ impl IncomingLane {
 
     /// The state-tensor row of this lane, or `None` for the right-turn lane.
     pub fn controlled_row(self) -> Option<usize> {
-        let k = APPROACH_ROWS
-            .iter()
-            .position(|r| r.sumo_index == self.sumo_index)?;
-        Some(self.approach.index() * 3 + k)
+        testbed_layout().row_of(self)
     }
 }
 
@@ -188,38 +186,24 @@ pub struct RowLane {
     pub index: u8,
 }
 
-/// The one lane-row order: the controlled lanes of an approach in state-tensor row
-/// order (row = approach · 3 + position here): left (SUMO 3), through 0 (SUMO 2),
-/// through 1 (SUMO 1).
-pub const APPROACH_ROWS: [RowLane; 3] = [
-    RowLane {
-        sumo_index: 3,
-        movement: "left",
-        index: 0,
-    },
-    RowLane {
-        sumo_index: 2,
-        movement: "through",
-        index: 0,
-    },
-    RowLane {
-        sumo_index: 1,
-        movement: "through",
-        index: 1,
-    },
-];
-
-/// The incoming lane of state-tensor row `row` (0..12): approach `row / 3`, and within
-/// it left (SUMO 3), through 0 (SUMO 2), through 1 (SUMO 1).
+/// The incoming lane of state-tensor row `row` (0..12): approach `row / 3` (N, E, S,
+/// W), and within it left (SUMO 3), through 0 (SUMO 2), through 1 (SUMO 1) — the
+/// derived layout's row order (SPEC §3, NETWORKS §3).
 pub fn controlled_lane(row: usize) -> IncomingLane {
     assert!(
         row < N_CONTROLLED_LANES,
         "controlled row {row} out of range"
     );
-    IncomingLane {
-        approach: Approach::ALL[row / 3],
-        sumo_index: APPROACH_ROWS[row % 3].sumo_index,
-    }
+    testbed_layout().row(row)
+}
+
+/// State-tensor row `row` as a deployment frame names it (its movement and index).
+pub fn row_lane(row: usize) -> RowLane {
+    assert!(
+        row < N_CONTROLLED_LANES,
+        "controlled row {row} out of range"
+    );
+    testbed_layout().row_lane(row)
 }
 
 /// A movement's signal, as SUMO's `r`, `y`, `G`, `g`.
@@ -327,45 +311,30 @@ impl Phase {
         ][self.index()]
     }
 
-    /// The signal-controlled movements this phase gives a protected green.
+    /// The signal-controlled movements this phase gives a protected green (the
+    /// phase set's `G` links), in movement order.
     pub fn green_movements(self) -> [Movement; 2] {
-        use Approach::*;
-        use Turn::*;
-        let m = |approach, turn| Movement { approach, turn };
-        match self.0 {
-            0 => [m(E, Through), m(W, Through)],
-            1 => [m(E, Left), m(W, Left)],
-            2 => [m(N, Through), m(S, Through)],
-            3 => [m(N, Left), m(S, Left)],
-            4 => [m(E, Through), m(E, Left)],
-            5 => [m(S, Through), m(S, Left)],
-            6 => [m(W, Through), m(W, Left)],
-            _ => [m(N, Through), m(N, Left)],
-        }
+        testbed_layout().phase_greens(self.index())
     }
 
-    /// Each movement's signal while this phase is green: its two movements green,
-    /// right turns green-yield, everything else red.
+    /// Each movement's signal while this phase is green, from the phase set: its two
+    /// movements green, right turns green-yield, everything else red.
     pub fn signals(self) -> MovementSignals {
-        let mut s = [SignalState::Red; N_MOVEMENTS];
-        for m in Movement::all() {
-            if m.turn == Turn::Right {
-                s[m.index()] = SignalState::GreenYield;
-            }
-        }
-        for m in self.green_movements() {
-            s[m.index()] = SignalState::Green;
-        }
-        s
+        testbed_layout().phase_signals(self.index())
     }
 }
 
 /// Expands per-movement signals to the 16 incoming lanes (each lane has exactly one
-/// movement at this junction), in [`IncomingLane::index`] order. This is the order of
-/// the SUMO export's links, so the string of [`SignalState::sumo_char`]s is SUMO's
-/// `setRedYellowGreenState` argument.
+/// movement at this junction), in [`IncomingLane::index`] order; [`link_state`] puts
+/// them in node 9's link order.
 pub fn lane_signals(m: &MovementSignals) -> [SignalState; N_INCOMING_LANES] {
     std::array::from_fn(|i| m[IncomingLane::from_index(i).movement().index()])
+}
+
+/// Per-lane signals ([`lane_signals`]) as node 9's state string, in its link order:
+/// SUMO's `setRedYellowGreenState` argument.
+pub fn link_state(lanes: &[SignalState; N_INCOMING_LANES]) -> String {
+    testbed_layout().link_state(lanes)
 }
 
 /// The pedestrian minimum green (s): the time to walk a crossing of `crossing_m` at

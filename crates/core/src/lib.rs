@@ -5,6 +5,8 @@
 //! - [`state`]: detections → the 3-channel `[3, lanes, cells]` state and its normaliser;
 //! - [`junction`]: approaches, lanes, movements and the 8 phases;
 //! - [`layout`]: any traffic light of a SUMO network as an agent sees it;
+//! - [`testbed_layout`]: node 9's tables (rows, links, the 8 phases) derived from the
+//!   testbed's checked-in network and phase set;
 //! - [`guard`]: the phase guard, the one place signal safety is decided;
 //! - [`reward`]: the paper's weighted reward;
 //! - [`rewards`]: the rewards of NETWORKS §4 (paper, diff-waiting, queue, pressure, delay, sums) on any junction;
@@ -49,6 +51,7 @@ pub mod rewards;
 pub mod signals;
 pub mod state;
 pub mod testbed;
+pub mod testbed_layout;
 
 /// A number as a person reads it: the shortest exact decimal within `[1e-4, 1e9)`
 /// (so `500`, `0.25`), scientific notation outside it (`1e12`, `4e9`, not 309 digits).

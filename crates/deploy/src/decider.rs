@@ -45,7 +45,9 @@ use thiserror::Error;
 use vclight_core::controllers::{Controller, FixedTimeController};
 use vclight_core::env::ControllerView;
 use vclight_core::guard::{GuardConfig, PhaseGuard, Running, SignalPlan};
-use vclight_core::junction::{Approach, Phase, APPROACH_ROWS, N_CONTROLLED_LANES, N_PHASES};
+use vclight_core::junction::{
+    controlled_lane, row_lane, Approach, Phase, N_CONTROLLED_LANES, N_PHASES,
+};
 use vclight_core::partition::Partition;
 use vclight_core::state::Detection;
 use vclight_rl::checkpoint::Meta;
@@ -403,11 +405,12 @@ impl Decider {
                     format!("{:?} is not N, E, S or W", l.approach),
                 )
             })?;
-            let known = APPROACH_ROWS
-                .iter()
-                .position(|r| r.movement == l.movement && r.index == l.index);
-            let k = match (l.movement.as_str(), known) {
-                (_, Some(k)) => k,
+            let known = (0..N_CONTROLLED_LANES).find(|&row| {
+                let r = row_lane(row);
+                controlled_lane(row).approach == a && r.movement == l.movement && r.index == l.index
+            });
+            let row = match (l.movement.as_str(), known) {
+                (_, Some(row)) => row,
                 ("left", _) => return Err(bad(at("index"), "a left lane has index 0")),
                 ("through", _) => return Err(bad(at("index"), "through lanes have index 0 or 1")),
                 (m, _) => {
@@ -417,7 +420,6 @@ impl Decider {
                     ))
                 }
             };
-            let row = a.index() * 3 + k;
             if rows[row].is_some() {
                 return Err(bad(
                     at("approach"),

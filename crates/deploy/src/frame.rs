@@ -60,7 +60,7 @@ impl Frame {
             .enumerate()
             .map(|(row, dets)| {
                 let l = vclight_core::junction::controlled_lane(row);
-                let r = vclight_core::junction::APPROACH_ROWS[row % 3];
+                let r = vclight_core::junction::row_lane(row);
                 let (movement, index) = (r.movement, r.index);
                 let vehicles = dets
                     .into_iter()

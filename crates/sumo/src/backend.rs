@@ -22,8 +22,9 @@ use std::time::Duration;
 use vclight_core::backend::{
     Arrival, Backend, BackendError, Crossing, Observation, Scenario, VehicleObs, HALTING_SPEED_MPS,
 };
-use vclight_core::junction::{IncomingLane, SignalState, N_INCOMING_LANES};
+use vclight_core::junction::{IncomingLane, SignalState, Turn, N_INCOMING_LANES};
 use vclight_core::testbed::{Testbed, CONTROLLED_NODE};
+use vclight_core::testbed_layout::testbed_layout;
 
 const NAME: &str = "sumo";
 /// sumo-gui's view for a demonstration: the real-world scheme, node 9 and its full 500 m
@@ -182,19 +183,19 @@ impl SumoBackend {
         self.run_dir.as_ref()
     }
 
+    /// Node 9's incoming lanes by the testbed layout's SUMO lane ids; its exit lanes
+    /// from the testbed's edges.
     fn lane_roles(tb: &Testbed) -> HashMap<String, LaneRole> {
         let mut m = HashMap::new();
+        let layout = testbed_layout();
+        for k in 0..N_INCOMING_LANES {
+            let id = layout.lane_id(IncomingLane::from_index(k));
+            m.insert(id.to_string(), LaneRole::Incoming(k as u8));
+        }
         for e in &tb.edges {
             for i in 0..e.lanes.len() {
                 let id = format!("{}_{}", e.name, i);
-                if let Some(a) = tb.approach_of(e.id) {
-                    let k = IncomingLane {
-                        approach: a,
-                        sumo_index: i as u8,
-                    }
-                    .index() as u8;
-                    m.insert(id, LaneRole::Incoming(k));
-                } else if e.from == CONTROLLED_NODE {
+                if e.from == CONTROLLED_NODE {
                     let a = tb.side(CONTROLLED_NODE, e.to);
                     m.insert(id, LaneRole::Exit((a.index() * 2 + i) as u8));
                 }
@@ -527,7 +528,7 @@ impl Backend for SumoBackend {
         self.subscribe()?;
         let mut red = [SignalState::Red; N_INCOMING_LANES];
         for (k, s) in red.iter_mut().enumerate() {
-            if k % 4 == 0 {
+            if IncomingLane::from_index(k).turn() == Turn::Right {
                 *s = SignalState::GreenYield;
             }
         }
@@ -543,7 +544,7 @@ impl Backend for SumoBackend {
         if self.run.is_none() {
             return Err(BackendError::NotLoaded { backend: NAME });
         }
-        let s: String = signals.iter().map(|x| x.sumo_char()).collect();
+        let s = testbed_layout().link_state(signals);
         if s != self.last_signals {
             self.pending_signals = Some(s);
         }

@@ -1,11 +1,14 @@
 //! The testbed and its demand as SUMO files.
 //!
-//! Plain XML (nodes, edges with an explicit `length` so both backends share lane
-//! lengths, explicit connections at every junction, node 9's link indices fixed to
-//! vclight's lane order `approach·4 + lane`, and the fixed-time plan as a static
-//! `tlLogic`), built with `netconvert --no-turnarounds`; routes with the vehicle types
-//! of SPEC §6 (`emissionClass="HBEFA3/PC_G_EU4"`, Krauss, no speed-gain or keep-right
-//! lane changes) and SPEC §9's depart rules (`departLane="best"`, `departSpeed="max"`);
+//! Plain XML: nodes, edges with an explicit `length` so both backends share lane
+//! lengths, explicit connections at every junction, and the fixed-time plan as a static
+//! `tlLogic`. Node 9's link indices and state strings are the testbed layout's
+//! ([`vclight_core::testbed_layout`], derived from the checked-in
+//! `scenarios/testbed/testbed.net.xml`: link `approach·4 + lane`), so netconvert's build
+//! of this export is that file again — a SUMO-present test checks it. Built with
+//! `netconvert --no-turnarounds`; routes with the vehicle types of SPEC §6
+//! (`emissionClass="HBEFA3/PC_G_EU4"`, Krauss, no speed-gain or keep-right lane changes)
+//! and SPEC §9's depart rules (`departLane="best"`, `departSpeed="max"`);
 //! and a `.sumocfg` with the step length, teleport time and seed.
 
 use crate::locate::SumoTools;
@@ -16,8 +19,9 @@ use std::process::Command;
 use vclight_core::controllers::FixedTime;
 use vclight_core::demand::{Trip, VehicleClass};
 use vclight_core::guard::{GuardConfig, PhaseGuard};
-use vclight_core::junction::{lane_signals, IncomingLane, MovementSignals};
+use vclight_core::junction::{lane_signals, link_state, IncomingLane, MovementSignals};
 use vclight_core::testbed::{NodeKind, Testbed, CONTROLLED_NODE};
+use vclight_core::testbed_layout::testbed_layout;
 
 /// The traffic-light id of node 9 in the SUMO network.
 pub const TLS_ID: &str = "9";
@@ -49,7 +53,7 @@ fn write(path: &Path, text: &str) -> Result<(), SumoError> {
 }
 
 fn state_string(m: &MovementSignals) -> String {
-    lane_signals(m).iter().map(|s| s.sumo_char()).collect()
+    link_state(&lane_signals(m))
 }
 
 /// The fixed-time cycle as SUMO phases `(duration, state)`: each stage's green followed
@@ -108,11 +112,10 @@ pub fn write_plain(tb: &Testbed, dir: &Path) -> Result<[PathBuf; 4], SumoError> 
         let to = tb.edge(c.to_edge);
         let tl = match tb.approach_of(from.id) {
             Some(a) if from.to == CONTROLLED_NODE => {
-                let idx = IncomingLane {
+                let idx = testbed_layout().link(IncomingLane {
                     approach: a,
                     sumo_index: c.from_lane,
-                }
-                .index();
+                });
                 format!(" tl=\"{TLS_ID}\" linkIndex=\"{idx}\"")
             }
             _ => String::new(),

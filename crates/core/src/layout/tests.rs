@@ -3,9 +3,8 @@
 //! a single stage); phase-set files with errors.
 
 use super::*;
-use crate::guard::{GuardConfig, IntervalKind, PhaseGuard, Running};
-use crate::junction::{controlled_lane, lane_signals, Phase};
 use crate::testbed::{Testbed, CONTROLLED_NODE};
+use crate::testbed_layout::tests::{SPEC_ROWS, SPEC_STATES};
 use std::path::PathBuf;
 use vclight_net::{netxml, Scenario};
 
@@ -13,20 +12,17 @@ fn scenarios() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
 }
 
-fn chars(p: Phase) -> String {
-    lane_signals(&p.signals())
-        .iter()
-        .map(|s| s.sumo_char())
-        .collect()
-}
-
 /// The testbed's phase-set file holds SPEC §4's 8 phases in index order, as link
-/// states of the exported net (link = approach·4 + SUMO lane); regenerate with
-/// `UPDATE_GOLDEN=1`.
+/// states of the exported net (link = approach·4 + SUMO lane), quoted from SPEC in
+/// [`SPEC_STATES`]; regenerate with `UPDATE_GOLDEN=1`.
 #[test]
 fn testbed_phase_set_file_is_spec_4() {
     let path = scenarios().join("testbed/testbed.phases.json");
-    let want: PhaseSets = [("9".to_string(), Phase::ALL.map(chars).to_vec())].into();
+    let want: PhaseSets = [(
+        "9".to_string(),
+        SPEC_STATES.iter().map(|s| s.to_string()).collect(),
+    )]
+    .into();
     if std::env::var("UPDATE_GOLDEN").is_ok() {
         std::fs::write(&path, serde_json::to_string_pretty(&want).unwrap() + "\n").unwrap();
     }
@@ -36,8 +32,9 @@ fn testbed_phase_set_file_is_spec_4() {
 
 /// The testbed's layout, derived from its `.net.xml` and phase set like any other
 /// junction's, is SPEC §3/§4 exactly: 12 rows N, E, S, W × lanes 3, 2, 1 (right-turn
-/// lanes are `g` throughout and drop out), the 8 phases as actions, the fixed-time
-/// plan's four stages, and the guard's yellows as transitions.
+/// lanes are `g` throughout and drop out) on the native builder's approach edges, the
+/// 8 phases as actions, the fixed-time plan's four stages (transitions:
+/// `testbed_layout::tests::transitions_are_spec_4`).
 #[test]
 fn testbed_layout_is_spec_3_and_4() {
     let net = netxml::read(&scenarios().join("testbed/testbed.net.xml")).unwrap();
@@ -63,14 +60,15 @@ fn testbed_layout_is_spec_3_and_4() {
     };
     assert_eq!(l.rows.len(), 12);
     for (row, r) in l.rows.iter().enumerate() {
-        let want = controlled_lane(row);
+        let (id, approach, sumo, movement, _) = SPEC_ROWS[row];
+        assert_eq!(r.lane, id, "row {row}");
+        assert_eq!(r.lane, format!("{}_{sumo}", edge_of(approach)), "row {row}");
         assert_eq!(
-            r.lane,
-            format!("{}_{}", edge_of(want.approach), want.sumo_index),
+            r.links,
+            vec![approach.index() * 4 + sumo as usize],
             "row {row}"
         );
-        assert_eq!(r.links, vec![want.index()], "row {row}");
-        let dir = if want.sumo_index == 3 { "l" } else { "s" };
+        let dir = if movement == "left" { "l" } else { "s" };
         assert_eq!(r.movements, vec![dir.to_string()], "row {row}");
         // Headings 6→9 180°, 10→9 270°, 12→9 0°, 8→9 90° (NETWORKS §3).
         let bearing = [180.0, 270.0, 0.0, 90.0][row / 3];
@@ -82,45 +80,9 @@ fn testbed_layout_is_spec_3_and_4() {
         assert_eq!(l.detection[row].len(), 1);
         assert_eq!(l.detection[row][0].lane, r.lane);
     }
-    assert_eq!(l.actions, Phase::ALL.map(chars).to_vec());
-    let stages: Vec<String> = (0..4).map(|i| chars(Phase::new(i).unwrap())).collect();
-    assert_eq!(l.stages, stages);
+    assert_eq!(l.actions, SPEC_STATES);
+    assert_eq!(l.stages, SPEC_STATES[..4]);
     assert_eq!(l.scoring_lanes.len(), 16);
-    // Every transition is the guard's yellow.
-    let guard = PhaseGuard::new(GuardConfig::default()).unwrap();
-    for a in Phase::ALL {
-        for b in Phase::ALL {
-            let plan = guard
-                .plan(
-                    Some(Running {
-                        phase: a,
-                        green_elapsed_s: 30.0,
-                    }),
-                    b,
-                    15.0,
-                )
-                .unwrap();
-            let want: Vec<(f64, String)> = plan
-                .intervals
-                .iter()
-                .filter(|i| i.kind == IntervalKind::Yellow)
-                .map(|i| {
-                    (
-                        i.duration_s,
-                        lane_signals(&i.signals)
-                            .iter()
-                            .map(|s| s.sumo_char())
-                            .collect(),
-                    )
-                })
-                .collect();
-            assert_eq!(
-                JunctionLayout::transition(&chars(a), &chars(b), 3.0, 0.0),
-                want,
-                "{a:?} -> {b:?}"
-            );
-        }
-    }
 }
 
 /// The T junction: 8 links; WC_0's right turn (link 5) is green in every phase but its
