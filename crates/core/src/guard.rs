@@ -267,13 +267,20 @@ impl PhaseGuard {
         red_s: &[f64],
     ) -> Result<SignalPlan, GuardError> {
         let actions = testbed_actions();
+        let layout = crate::testbed_layout::testbed_layout();
+        // Per link, its movement's red time (the links are the incoming lanes).
+        let mut link_red = vec![0.0; if red_s.is_empty() { 0 } else { actions.links() }];
+        for (m, &r) in red_s.iter().enumerate() {
+            for &lane in layout.movement_lanes(crate::junction::Movement::from_index(m)) {
+                link_red[layout.link(crate::junction::IncomingLane::from_index(lane))] = r;
+            }
+        }
         let run = running.map(|r| LinkRunning {
             action: r.phase.index(),
             green_elapsed_s: r.green_elapsed_s,
-            red_s: red_s.to_vec(),
+            red_s: link_red,
         });
         let p = self.plan_links(actions, run.as_ref(), requested.index(), green_s)?;
-        let layout = crate::testbed_layout::testbed_layout();
         let signals = |state: &str| -> MovementSignals {
             layout
                 .movement_signals(state)

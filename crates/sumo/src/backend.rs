@@ -239,7 +239,10 @@ impl SumoBackend {
     fn start(&mut self, scenario: &Scenario) -> Result<(), BackendError> {
         self.run = None;
         let base = match &self.cfg.work_dir {
-            Some(d) => d.clone(),
+            // Absolute: SUMO runs inside the run folder, so a relative path (an
+            // `--out` given relative to the caller's folder) would not resolve there.
+            Some(d) => std::path::absolute(d)
+                .map_err(|e| failed(format!("work folder {}: {e}", d.display())))?,
             None => {
                 let d = self
                     .temp

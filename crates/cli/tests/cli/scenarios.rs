@@ -115,3 +115,24 @@ fn scenario_site_file() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no traffic light \"5\" (it has 9)"), "{err}");
 }
+
+/// `evaluate --backend sumo` into a relative `--out`: SUMO runs inside each run's
+/// folder, so the folder must not be handed over relative to the caller's (it was:
+/// every run failed with "Could not access configuration").
+#[test]
+fn sumo_evaluation_into_a_relative_folder() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_vclight"))
+        .args(["evaluate", "--backend", "sumo", "--controller", "fixed"])
+        .args(["--flows", "500", "--runs", "1", "--duration", "300"])
+        .args(["--warmup", "0", "--out", "rel/eval", "--jobs", "1"])
+        .current_dir(tmp.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(tmp.path().join("rel/eval/summary.csv").is_file());
+}
