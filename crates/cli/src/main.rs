@@ -50,6 +50,8 @@ enum Command {
     Control(cmd::serve::ControlArgs),
     /// What vclight makes of a SUMO scenario (`scenario info PATH`).
     Scenario(cmd::scenario::Args),
+    /// Tune a classical controller's settings on training seeds under the comparison guard.
+    Tune(cmd::tune::Args),
 }
 
 /// An error caused by the user's input: reported on one line, exit code 2.
@@ -144,6 +146,7 @@ fn main() -> ExitCode {
         Command::Decide(a) => cmd::serve::decide(a),
         Command::Control(a) => cmd::serve::control(a),
         Command::Scenario(a) => cmd::scenario::run(a),
+        Command::Tune(a) => cmd::tune::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -15,9 +15,14 @@
 //!   stage's lanes, bounded to [10, 60] s (the paper's "ratio" read as the product,
 //!   the only reading with units of time);
 //! - `max-pressure` (Varaiya): every 15 s after a 15 s minimum green, the phase of all 8
-//!   maximising Σ over its movements (halting upstream − vehicles on the exit lanes);
+//!   maximising Σ over its movements (halting upstream − vehicles on the exit lanes)
+//!   (a newly chosen phase gets `min_green_s`, keeping one extends it by `interval_s`);
 //! - `sotl` (Gershenson): switch once the red lanes' accumulated demand reaches θ,
 //!   unless a short platoon (fewer than μ vehicles within ω) is about to cross.
+//!
+//! These are SPEC §8's settings (the paper setup, [`ClassicalConfig::default`]); under
+//! the comparison guard the controllers run with the values tuned for it
+//! ([`ClassicalConfig::tuned`], [`ClassicalConfig::for_guard`]).
 
 use crate::demand::Trip;
 use crate::env::{ControllerView, Env};
@@ -25,6 +30,9 @@ use crate::guard::{GuardError, PhaseGuard, Running, SignalPlan};
 use crate::junction::{Approach, IncomingLane, Movement, Phase, Turn};
 use crate::testbed::{Testbed, CONTROLLED_NODE};
 use serde::{Deserialize, Serialize};
+
+mod settings;
+pub use settings::{ActuatedConfig, ClassicalConfig, SotlConfig};
 
 /// What a controller wants next.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -290,17 +298,22 @@ pub struct Actuated {
 
 impl Default for Actuated {
     fn default() -> Self {
-        Self {
-            startup_s: 2.0,
-            headway_s: 2.0,
-            min_green_s: 10.0,
-            max_green_s: 60.0,
-            next: 0,
-        }
+        Self::new(ActuatedConfig::default())
     }
 }
 
 impl Actuated {
+    /// Actuated control with settings `c`.
+    pub fn new(c: ActuatedConfig) -> Self {
+        Self {
+            startup_s: c.startup_s,
+            headway_s: c.headway_s,
+            min_green_s: c.min_green_s,
+            max_green_s: c.max_green_s,
+            next: 0,
+        }
+    }
+
     /// The green for stage `k` given the halting counts.
     pub fn green_for(&self, k: usize, view: &ControllerView) -> f64 {
         let mut queue = 0u32;
@@ -342,16 +355,23 @@ pub fn exit_side(m: Movement) -> Approach {
     Approach::ALL[e]
 }
 
-/// Varaiya's max-pressure over all 8 phases.
-#[derive(Debug, Clone)]
+/// Varaiya's max-pressure over all 8 phases; its settings are the struct itself
+/// (SPEC §8's in [`Default`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct MaxPressure {
-    /// Decision interval = minimum green (s).
+    /// Decision interval (s): keeping the running phase extends it by this much.
     pub interval_s: f64,
+    /// Green of a newly chosen phase (s) before the next decision.
+    pub min_green_s: f64,
 }
 
 impl Default for MaxPressure {
     fn default() -> Self {
-        Self { interval_s: 15.0 }
+        Self {
+            interval_s: 15.0,
+            min_green_s: 15.0,
+        }
     }
 }
 
@@ -391,9 +411,14 @@ impl Controller for MaxPressure {
                 best_p = x;
             }
         }
+        let green_s = if Some(best) == current {
+            self.interval_s
+        } else {
+            self.min_green_s
+        };
         Decision {
             phase: best,
-            green_s: self.interval_s,
+            green_s,
         }
     }
 }
@@ -421,20 +446,25 @@ pub struct Sotl {
 
 impl Default for Sotl {
     fn default() -> Self {
+        Self::new(SotlConfig::default())
+    }
+}
+
+impl Sotl {
+    /// SOTL with settings `c`.
+    pub fn new(c: SotlConfig) -> Self {
         Self {
-            theta: 50.0,
-            mu: 3,
-            omega_m: 25.0,
-            min_green_s: 10.0,
+            theta: c.theta,
+            mu: c.mu,
+            omega_m: c.omega_m,
+            min_green_s: c.min_green_s,
             kappa: 0.0,
             last_s: 0.0,
             stage: 0,
             started: false,
         }
     }
-}
 
-impl Sotl {
     fn lanes_of(k: usize) -> Vec<usize> {
         stage_phase(k)
             .green_movements()
@@ -505,17 +535,28 @@ impl Controller for Sotl {
     }
 }
 
-/// A controller by name; `webster` needs the demand's movement flows.
+/// A controller by name with SPEC §8's settings; `webster` needs the demand's
+/// movement flows.
 pub fn by_name(name: &str, flows: Option<&MovementFlows>) -> Result<Box<dyn Controller>, String> {
+    by_name_with(name, flows, &ClassicalConfig::default())
+}
+
+/// A controller by name with the settings `c`; `webster` needs the demand's movement
+/// flows.
+pub fn by_name_with(
+    name: &str,
+    flows: Option<&MovementFlows>,
+    c: &ClassicalConfig,
+) -> Result<Box<dyn Controller>, String> {
     Ok(match name {
         "fixed" => Box::new(FixedTimeController::paper()),
         "webster" => {
             let f = flows.ok_or("webster needs the demand's flows")?;
-            Box::new(webster(f, &WebsterConfig::default()))
+            Box::new(webster(f, &c.webster))
         }
-        "actuated" => Box::new(Actuated::default()),
-        "max-pressure" => Box::new(MaxPressure::default()),
-        "sotl" => Box::new(Sotl::default()),
+        "actuated" => Box::new(Actuated::new(c.actuated)),
+        "max-pressure" => Box::new(c.max_pressure),
+        "sotl" => Box::new(Sotl::new(c.sotl)),
         other => {
             return Err(format!(
                 "unknown controller {other:?} (one of {})",
@@ -719,6 +760,33 @@ mod tests {
             }
         }
         assert_eq!(switched_after, Some(10));
+    }
+
+    /// A newly chosen phase gets max-pressure's minimum green, keeping the running one
+    /// extends it by the interval; SPEC §8's 15/15 s is the default.
+    #[test]
+    fn max_pressure_minimum_green_and_interval() {
+        let mp = MaxPressure {
+            interval_s: 5.0,
+            min_green_s: 12.0,
+        };
+        let mut v = view();
+        v.halting[lane_index(Approach::S, 1)] = 6;
+        let d = { mp }.decide(&v);
+        let chosen = d.phase;
+        assert_eq!(d.green_s, 12.0);
+        assert!(chosen
+            .green_movements()
+            .iter()
+            .any(|m| m.approach == Approach::S));
+        v.running = Some(Running {
+            phase: chosen,
+            green_elapsed_s: 12.0,
+        });
+        let d = { mp }.decide(&v);
+        assert_eq!((d.phase, d.green_s), (chosen, 5.0));
+        let p = MaxPressure::default();
+        assert_eq!((p.interval_s, p.min_green_s), (15.0, 15.0));
     }
 
     #[test]

@@ -107,7 +107,7 @@ impl CompareConfig {
                 "actuated".into(),
                 "max-pressure".into(),
             ],
-            train: TrainConfig::default(),
+            train: paper_training(),
             flows: vec![500.0, 1000.0, 1500.0, 2000.0, 2500.0, 3000.0],
             runs: 10,
             duration_s: 7200.0,
@@ -169,7 +169,7 @@ impl TransferConfig {
     /// The paper's settings.
     pub fn paper() -> Self {
         Self {
-            train: TrainConfig::default(),
+            train: paper_training(),
             flow: 1600.0,
             ranges: vec![300.0, 500.0],
             stochastic: true,
@@ -282,6 +282,16 @@ impl CompareConfig {
             },
             models: Default::default(),
         }
+    }
+}
+
+/// The training the paper's experiments run: the defaults, with the paper's DQN
+/// settings ([`DqnConfig::paper`]: lr 0.002, plain max target, no clipping, ε to 0),
+/// not vclight's default ones.
+fn paper_training() -> TrainConfig {
+    TrainConfig {
+        dqn: vclight_rl::dqn::DqnConfig::paper(),
+        ..TrainConfig::default()
     }
 }
 

@@ -24,10 +24,13 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use vclight_core::backend::{Backend, Scenario};
-use vclight_core::controllers::{by_name, movement_flows, run_controller, Controller};
+use vclight_core::controllers::{
+    by_name_with, movement_flows, run_controller, ClassicalConfig, Controller,
+};
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::env::{Env, EnvConfig, TimelineEntry};
 use vclight_core::fsio::write_atomic;
+use vclight_core::guard::GuardConfig;
 use vclight_core::metrics::Metrics;
 use vclight_core::testbed::Testbed;
 use vclight_train::{eval_seed, BoxedBackend};
@@ -138,8 +141,10 @@ impl std::str::FromStr for Shard {
     }
 }
 
-/// Builds a controller for a job. Trained models are plugged in by the caller.
-pub type ControllerFactory<'a> = dyn Fn(&str, &Scenario) -> Result<Box<dyn Controller>> + Sync + 'a;
+/// Builds a controller for a job under the run's guard (the classical controllers take
+/// the settings tuned for it). Trained models are plugged in by the caller.
+pub type ControllerFactory<'a> =
+    dyn Fn(&str, &Scenario, &GuardConfig) -> Result<Box<dyn Controller>> + Sync + 'a;
 
 /// A backend factory for the runs of the grid.
 pub type BackendFactory<'a> = dyn Fn(&Job) -> Result<BoxedBackend> + Sync + 'a;
@@ -164,11 +169,27 @@ pub struct Quiet;
 
 impl GridObserver for Quiet {}
 
-/// The classical controllers by name (Webster from the scenario's own demand).
-pub fn classical_factory(name: &str, sc: &Scenario) -> Result<Box<dyn Controller>> {
+/// The classical controllers by name (Webster from the scenario's own demand), with
+/// the settings for `guard` ([`ClassicalConfig::for_guard`]: tuned under the comparison
+/// guard, SPEC §8's otherwise).
+pub fn classical_factory(
+    name: &str,
+    sc: &Scenario,
+    guard: &GuardConfig,
+) -> Result<Box<dyn Controller>> {
+    classical_with(name, sc, &ClassicalConfig::for_guard(guard))
+}
+
+/// The classical controller `name` with the settings `c` (Webster from the scenario's
+/// own demand).
+pub fn classical_with(
+    name: &str,
+    sc: &Scenario,
+    c: &ClassicalConfig,
+) -> Result<Box<dyn Controller>> {
     let horizon = sc.trips.last().map_or(3600.0, |t| t.depart_s).max(1.0);
     let flows = movement_flows(&sc.testbed, &sc.trips, horizon);
-    by_name(name, Some(&flows)).map_err(Error::Input)
+    by_name_with(name, Some(&flows), c).map_err(Error::Input)
 }
 
 /// The name a controller spec is reported under: `model:LABEL=DIR` → `LABEL`.
@@ -215,7 +236,7 @@ pub fn run_job<B: Backend>(
         trips: Arc::new(d.trips),
         seed: job.seed,
     };
-    let mut controller = factory(&job.controller, &sc)?;
+    let mut controller = factory(&job.controller, &sc, &cfg.env.guard)?;
     let mut env = Env::new(backend, cfg.env)?;
     env.reset(&sc)?;
     run_controller(&mut env, controller.as_mut())?;

@@ -5,7 +5,8 @@
 //! - [`summary`]: reading results, summaries (`runs.csv`, `summary.csv`,
 //!   `summary.md`) and merging shards;
 //! - [`experiments`]: the paper's experiments (compare, transfer, sumo-check): their
-//!   configurations and what they train and evaluate.
+//!   configurations and what they train and evaluate;
+//! - [`tune`]: the search of the classical controllers' settings on training seeds.
 //!
 //! Plots and report wording are the caller's (the command line's); this crate writes
 //! data files only. Errors are `vclight_train`'s [`Error`].
@@ -15,6 +16,7 @@
 pub mod experiments;
 pub mod grid;
 pub mod summary;
+pub mod tune;
 
 pub use grid::{
     classical_factory, differing_fields, display_name, evaluate, model_fingerprint, run_job,
@@ -27,16 +29,18 @@ pub use summary::{
 pub use vclight_rl::policy::ModelController;
 pub use vclight_train::{chain, eval_seed, mix, Context, Error, Result, EVAL_SEED_BIT};
 
-/// Classical controllers by name, trained models as `model:DIR` or `model:LABEL=DIR`.
+/// Classical controllers by name (with the settings for `guard`), trained models as
+/// `model:DIR` or `model:LABEL=DIR`.
 pub fn factory(
     name: &str,
     sc: &vclight_core::backend::Scenario,
+    guard: &vclight_core::guard::GuardConfig,
 ) -> Result<Box<dyn vclight_core::controllers::Controller>> {
     match name.strip_prefix("model:") {
         Some(m) => Ok(Box::new(ModelController::load(
             &display_name(name),
             std::path::Path::new(m.split_once('=').map_or(m, |(_, d)| d)),
         )?)),
-        None => classical_factory(name, sc),
+        None => classical_factory(name, sc, guard),
     }
 }

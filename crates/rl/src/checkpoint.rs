@@ -296,7 +296,11 @@ pub fn save(dir: &Path, agent: &Agent, meta: &Meta) -> Result<()> {
         );
         rm.insert(
             "dones".to_string(),
-            Tensor::from_slice(&r.dones, r.cap, &dev)?,
+            Tensor::from_slice(&r.terminal, r.cap, &dev)?,
+        );
+        rm.insert(
+            "truncated".to_string(),
+            Tensor::from_slice(&r.truncated, r.cap, &dev)?,
         );
         save_tensors(&rm, &new.join("replay.safetensors"))?;
     }
@@ -436,7 +440,15 @@ pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
         r.next = vec_f(get("next")?)?;
         r.actions = get("actions")?.to_vec1::<u32>()?;
         r.rewards = get("rewards")?.to_vec1::<f32>()?;
-        r.dones = get("dones")?.to_vec1::<f32>()?;
+        r.terminal = get("dones")?.to_vec1::<f32>()?;
+        // Checkpoints from before truncations were told apart have none marked.
+        r.truncated = match rm.get("truncated") {
+            Some(t) => t.to_vec1::<f32>()?,
+            None => vec![0.0; r.cap],
+        };
+        if r.terminal.len() != r.cap || r.truncated.len() != r.cap {
+            return Err(corrupt(&rp, "replay flags differ from its capacity"));
+        }
         let (len, pos) = meta.replay.unwrap_or((0, 0));
         if len > r.cap || pos >= r.cap.max(1) {
             return Err(corrupt(&mp, "replay cursor out of range"));
@@ -450,6 +462,7 @@ pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dqn::Ending;
     use crate::nets::init_rng;
     use rand::Rng;
 
@@ -516,8 +529,9 @@ mod tests {
             let mut agent = agent;
             if let Agent::Dqn(a) = &mut agent {
                 for k in 0..2 {
+                    let end = [Ending::Continues, Ending::Truncated][k];
                     a.replay
-                        .push(&vec![0.5; 360], 3, 1.0, &vec![0.25 * k as f32; 360], false);
+                        .push(&vec![0.5; 360], 3, 1.0, &vec![0.25 * k as f32; 360], end);
                 }
                 // One step: the online net moves, the target stays behind.
                 a.cfg.batch = 2;

@@ -1,78 +1,26 @@
 //! DQN (paper §3.1, Table 4): ε-greedy over 8 phases, a preallocated replay ring of raw
-//! transitions (normalised when sampled), Huber regression of Q(s, a) on
-//! `r + γ·max_a' Q_target(s', a')` (the network form of the paper's tabular update), a
-//! target network synced after each episode, and dropout before the last layer with
-//! masks drawn from the agent's seeded host RNG.
+//! transitions (normalised when sampled), Huber regression of Q(s, a) on a target
+//! network's estimate (the network form of the paper's tabular update), and dropout
+//! before the last layer with masks drawn from the agent's seeded host RNG.
+//!
+//! Beyond the paper (each a [`DqnConfig`] setting, the paper's value in
+//! [`DqnConfig::paper`]): the Double-DQN target `r + γ·Q_target(s', argmax_a' Q(s', a'))`
+//! (the online net chooses, the target net evaluates: the plain max over the target
+//! net's own estimates is biased upward and fed the divergence measured with the
+//! paper's settings), global gradient-norm clipping, a hard target sync every N
+//! gradient steps instead of after each episode's pass, an ε floor, and the horizon
+//! as a truncation: a transition the horizon cut stores `truncated`, not `terminal`,
+//! and its target bootstraps from s' (the world does not end at the horizon).
 
 use crate::nets::{init_rng, DqnNet, Params, Result};
 use crate::optim::{Adam, AdamConfig};
 use candle_core::{backprop::GradStore, Device, Module, Tensor};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 use vclight_core::state::Normaliser;
 
-/// How ε decays.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum EpsilonSchedule {
-    /// The paper's text: ε = 1 − e/E over all E episodes.
-    Linear,
-    /// The paper's Algorithm 1: ε resets to 1 at each demand regeneration and decays
-    /// over that block of episodes.
-    PerBlock,
-}
-
-/// DQN's hyper-parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct DqnConfig {
-    /// Adam learning rate (the paper's 0.002).
-    pub lr: f64,
-    /// Discount γ.
-    pub gamma: f64,
-    /// Minibatch size.
-    pub batch: usize,
-    /// Replay capacity.
-    pub replay: usize,
-    /// Minibatch steps after each episode.
-    pub train_steps_per_episode: usize,
-    /// Dropout before the last layer.
-    pub dropout: f64,
-    /// Huber loss threshold.
-    pub huber_delta: f64,
-    /// ε decay.
-    pub epsilon: EpsilonSchedule,
-    /// Smallest ε.
-    pub epsilon_min: f64,
-}
-
-impl Default for DqnConfig {
-    fn default() -> Self {
-        Self {
-            lr: 0.002,
-            gamma: 0.99,
-            batch: 64,
-            replay: 10_000,
-            train_steps_per_episode: 100,
-            dropout: 0.1,
-            huber_delta: 1.0,
-            epsilon: EpsilonSchedule::Linear,
-            epsilon_min: 0.0,
-        }
-    }
-}
-
-impl DqnConfig {
-    /// ε for episode `e` (0-based) of `total`, demand blocks of `block` episodes.
-    pub fn epsilon_at(&self, e: usize, total: usize, block: usize) -> f64 {
-        let eps = match self.epsilon {
-            EpsilonSchedule::Linear => 1.0 - e as f64 / total.max(1) as f64,
-            EpsilonSchedule::PerBlock => 1.0 - (e % block.max(1)) as f64 / block.max(1) as f64,
-        };
-        eps.max(self.epsilon_min)
-    }
-}
+mod config;
+pub use config::{td_targets, DqnConfig, Ending, EpsilonSchedule, Truncation};
 
 /// A preallocated ring of transitions with raw state features.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,9 +41,12 @@ pub struct Replay {
     pub actions: Vec<u32>,
     /// Rewards.
     pub rewards: Vec<f32>,
-    /// 1 when the transition is terminal (no bootstrap from its next state). An
-    /// episode cut by the horizon is not terminal: training stores those as 0.
-    pub dones: Vec<f32>,
+    /// 1 when the transition is terminal: no bootstrap from its next state, whatever
+    /// the settings (saved as `dones`, its name before truncations were told apart).
+    pub terminal: Vec<f32>,
+    /// 1 when the horizon cut the episode after this transition: its target
+    /// bootstraps unless [`DqnConfig::truncation`] says otherwise.
+    pub truncated: Vec<f32>,
 }
 
 impl Replay {
@@ -110,18 +61,20 @@ impl Replay {
             next: vec![0.0; cap * per],
             actions: vec![0; cap],
             rewards: vec![0.0; cap],
-            dones: vec![0.0; cap],
+            terminal: vec![0.0; cap],
+            truncated: vec![0.0; cap],
         }
     }
 
     /// Adds a transition, overwriting the oldest when full.
-    pub fn push(&mut self, s: &[f32], a: u32, r: f32, s2: &[f32], done: bool) {
+    pub fn push(&mut self, s: &[f32], a: u32, r: f32, s2: &[f32], end: Ending) {
         let (p, per) = (self.pos, self.per);
         self.states[p * per..(p + 1) * per].copy_from_slice(s);
         self.next[p * per..(p + 1) * per].copy_from_slice(s2);
         self.actions[p] = a;
         self.rewards[p] = r;
-        self.dones[p] = if done { 1.0 } else { 0.0 };
+        self.terminal[p] = f32::from(u8::from(end == Ending::Terminal));
+        self.truncated[p] = f32::from(u8::from(end == Ending::Truncated));
         self.pos = (p + 1) % self.cap;
         self.len = (self.len + 1).min(self.cap);
     }
@@ -149,6 +102,8 @@ pub struct DqnAgent {
     pub lanes: usize,
     /// Input cells.
     pub cells: usize,
+    /// The global gradient norm of the last step, before clipping.
+    pub last_grad_norm: f64,
     dev: Device,
 }
 
@@ -173,7 +128,11 @@ impl DqnAgent {
             &mut rng,
             &dev,
         )?;
-        let opt = Adam::new(&params, AdamConfig::with_lr(cfg.lr))?;
+        let adam = AdamConfig {
+            max_grad_norm: (cfg.max_grad_norm > 0.0).then_some(cfg.max_grad_norm),
+            ..AdamConfig::with_lr(cfg.lr)
+        };
+        let opt = Adam::new(&params, adam)?;
         let per = 3 * lanes * cells;
         let target_frozen = target.freeze(lanes, cells)?;
         let mut a = Self {
@@ -187,6 +146,7 @@ impl DqnAgent {
             cfg,
             lanes,
             cells,
+            last_grad_norm: 0.0,
             dev,
         };
         a.sync_target()?;
@@ -230,7 +190,31 @@ impl DqnAgent {
         Ok(())
     }
 
-    /// The Huber TD loss of a normalised minibatch (dropout `mask` optional).
+    /// The TD targets of a normalised minibatch ([`td_targets`]): `done` is 1 where
+    /// the target must not bootstrap. Both networks run on frozen copies (no graph,
+    /// no gradient), the online one only for Double DQN's argmax.
+    pub fn targets(&self, r: &Tensor, s2: &Tensor, done: &Tensor) -> Result<Tensor> {
+        let next = s2.flatten_all()?.to_vec1::<f32>()?;
+        let q_target = self.target_frozen.forward(&next)?;
+        let q_online = if self.cfg.double {
+            self.freeze()?.forward(&next)?
+        } else {
+            Vec::new()
+        };
+        let bootstrap: Vec<f32> = done.to_vec1::<f32>()?.iter().map(|d| 1.0 - d).collect();
+        let y = td_targets(
+            &r.to_vec1::<f32>()?,
+            &bootstrap,
+            &q_online,
+            &q_target,
+            self.cfg.gamma,
+            self.cfg.double,
+        );
+        Tensor::from_vec(y, s2.dim(0)?, &self.dev)
+    }
+
+    /// The Huber TD loss of a normalised minibatch (dropout `mask` optional); `done`
+    /// is 1 where the target must not bootstrap.
     pub fn loss(
         &self,
         s: &Tensor,
@@ -240,17 +224,11 @@ impl DqnAgent {
         done: &Tensor,
         mask: Option<&Tensor>,
     ) -> Result<Tensor> {
-        // max_a' Q_target(s', a') on the frozen copy: no graph, no candle op per layer.
-        let q2 = self
-            .target_frozen
-            .forward(&s2.flatten_all()?.to_vec1::<f32>()?)?;
-        let q_next: Vec<f32> = q2
-            .chunks(self.target_frozen.outputs())
-            .map(|row| row.iter().copied().fold(f32::NEG_INFINITY, f32::max))
-            .collect();
-        let q_next = Tensor::from_vec(q_next, s2.dim(0)?, &self.dev)?;
-        let not_done = (1.0 - done)?;
-        let y = (r + (q_next * not_done)? * self.cfg.gamma)?;
+        self.loss_on(s, a, &self.targets(r, s2, done)?, mask)
+    }
+
+    /// The Huber loss of Q(s, a) against given targets `y`.
+    fn loss_on(&self, s: &Tensor, a: &Tensor, y: &Tensor, mask: Option<&Tensor>) -> Result<Tensor> {
         let q = self
             .online
             .forward_masked(s, mask)?
@@ -292,7 +270,11 @@ impl DqnAgent {
             );
             a.push(self.replay.actions[i]);
             r.push(self.replay.rewards[i]);
-            d.push(self.replay.dones[i]);
+            let boot = self.cfg.bootstraps(
+                self.replay.terminal[i] > 0.0,
+                self.replay.truncated[i] > 0.0,
+            );
+            d.push(if boot { 0.0f32 } else { 1.0 });
         }
         let keep = 1.0 - self.cfg.dropout;
         let mask = if self.cfg.dropout > 0.0 {
@@ -324,7 +306,8 @@ impl DqnAgent {
     /// One gradient step on a normalised minibatch (arguments as [`DqnAgent::loss`]);
     /// returns the loss. The two halves of the batch run forward and backward on one
     /// core each — the mean over the batch is the sum of each half's sum over the batch
-    /// size — and their gradients are added in order before one Adam step.
+    /// size — and their gradients are added in order before one Adam step (clipped to
+    /// `max_grad_norm`). Every `target_sync_steps` steps the target is synced.
     pub fn train_batch(
         &mut self,
         s: &Tensor,
@@ -336,8 +319,21 @@ impl DqnAgent {
     ) -> Result<f32> {
         let (loss, stores) = self.split_gradients(s, a, r, s2, done, mask)?;
         let stores: Vec<&GradStore> = stores.iter().collect();
-        self.opt.step_sum(&self.params, &stores)?;
+        self.last_grad_norm = self.opt.step_sum(&self.params, &stores)?;
+        let every = self.cfg.target_sync_steps as u64;
+        if every > 0 && self.opt.t.is_multiple_of(every) {
+            self.sync_target()?;
+        }
         Ok(loss)
+    }
+
+    /// After an episode's training pass: syncs the target when it is synced per
+    /// episode (`target_sync_steps = 0`, the paper's).
+    pub fn end_of_episode(&mut self) -> Result<()> {
+        if self.cfg.target_sync_steps == 0 {
+            self.sync_target()?;
+        }
+        Ok(())
     }
 
     /// The loss and the gradients of [`DqnAgent::train_batch`], one store per half.
@@ -351,17 +347,11 @@ impl DqnAgent {
         mask: Option<&Tensor>,
     ) -> Result<(f32, Vec<GradStore>)> {
         let b = a.dim(0)?;
+        let y = self.targets(r, s2, done)?;
         let part = |lo: usize, n: usize| -> Result<(f32, GradStore)> {
             let pick = |t: &Tensor| t.narrow(0, lo, n);
             let m = mask.map(pick).transpose()?;
-            let l = self.loss(
-                &pick(s)?,
-                &pick(a)?,
-                &pick(r)?,
-                &pick(s2)?,
-                &pick(done)?,
-                m.as_ref(),
-            )?;
+            let l = self.loss_on(&pick(s)?, &pick(a)?, &pick(&y)?, m.as_ref())?;
             let l = (l * (n as f64 / b as f64))?;
             Ok((l.to_scalar::<f32>()?, l.backward()?))
         };
@@ -380,24 +370,185 @@ impl DqnAgent {
 mod tests {
     use super::*;
 
+    /// The agent's targets are [`td_targets`] of its two networks' Q-values: after a
+    /// step the online net differs from the target, and Double DQN takes the online
+    /// net's argmax.
     #[test]
-    fn epsilon_schedules() {
-        let c = DqnConfig::default();
-        assert_eq!(c.epsilon_at(0, 100, 25), 1.0);
-        assert!((c.epsilon_at(50, 100, 25) - 0.5).abs() < 1e-12);
-        let b = DqnConfig {
-            epsilon: EpsilonSchedule::PerBlock,
-            ..c
+    fn agent_targets_use_online_argmax_and_target_values() {
+        let mut agent = DqnAgent::new(DqnConfig::default(), 12, 10, 5).unwrap();
+        let d = Device::Cpu;
+        let b = 4;
+        let xs: Vec<f32> = (0..b * 360)
+            .map(|j| (j as f32 * 0.37).cos().abs())
+            .collect();
+        let x = Tensor::from_slice(&xs, (b, 3, 12, 10), &d).unwrap();
+        let a = Tensor::from_vec(vec![0u32, 1, 2, 3], b, &d).unwrap();
+        let r = Tensor::from_vec(vec![5.0f32, -5.0, 3.0, 1.0], b, &d).unwrap();
+        let done = Tensor::from_vec(vec![0f32, 0.0, 1.0, 0.0], b, &d).unwrap();
+        for _ in 0..3 {
+            agent.train_batch(&x, &a, &r, &x, &done, None).unwrap();
+        }
+        let q_online: Vec<f32> = agent.q_values(&xs).unwrap().concat();
+        let q_target = agent.target_frozen.forward(&xs).unwrap();
+        assert_ne!(q_online, q_target);
+        let y = agent
+            .targets(&r, &x, &done)
+            .unwrap()
+            .to_vec1::<f32>()
+            .unwrap();
+        let rs = [5.0, -5.0, 3.0, 1.0];
+        let want = td_targets(&rs, &[1.0, 1.0, 0.0, 1.0], &q_online, &q_target, 0.99, true);
+        for (g, w) in y.iter().zip(&want) {
+            assert!((g - w).abs() < 1e-4, "{y:?} vs {want:?}");
+        }
+        assert_eq!(y[2], 3.0);
+    }
+
+    /// A transition the horizon cut bootstraps from s′ (the loss of the sampled batch
+    /// is the loss with `done` = 0); under `truncation = "terminal"` it does not
+    /// (`done` = 1); a terminal one never does.
+    #[test]
+    fn truncation_bootstraps_and_terminal_does_not() {
+        assert!(DqnConfig::default().bootstraps(false, true));
+        assert!(!DqnConfig::default().bootstraps(true, false));
+        let old = DqnConfig {
+            truncation: Truncation::Terminal,
+            ..Default::default()
         };
-        assert_eq!(b.epsilon_at(25, 100, 25), 1.0);
-        assert!((b.epsilon_at(30, 100, 25) - 0.8).abs() < 1e-12);
+        assert!(!old.bootstraps(false, true) && old.bootstraps(false, false));
+        let norm = Normaliser {
+            maxima: [1.0; 3],
+            frozen: true,
+            clip: true,
+        };
+        let d = Device::Cpu;
+        let s: Vec<f32> = (0..360).map(|j| (j as f32 * 0.21).sin().abs()).collect();
+        let s2: Vec<f32> = s.iter().map(|v| 1.0 - v).collect();
+        let x = Tensor::from_slice(&s, (1, 3, 12, 10), &d).unwrap();
+        let x2 = Tensor::from_slice(&s2, (1, 3, 12, 10), &d).unwrap();
+        let act = Tensor::from_vec(vec![2u32], 1, &d).unwrap();
+        let rew = Tensor::from_vec(vec![0.5f32], 1, &d).unwrap();
+        let flag = |v: f32| Tensor::from_vec(vec![v], 1, &d).unwrap();
+        for (truncation, end, done) in [
+            (Truncation::Bootstrap, Ending::Truncated, 0.0),
+            (Truncation::Terminal, Ending::Truncated, 1.0),
+            (Truncation::Bootstrap, Ending::Terminal, 1.0),
+        ] {
+            let cfg = DqnConfig {
+                truncation,
+                batch: 1,
+                replay: 4,
+                dropout: 0.0,
+                ..Default::default()
+            };
+            let mut agent = DqnAgent::new(cfg, 12, 10, 9).unwrap();
+            agent.replay.push(&s, 2, 0.5, &s2, end);
+            let want = agent
+                .loss(&x, &act, &rew, &x2, &flag(done), None)
+                .unwrap()
+                .to_scalar::<f32>()
+                .unwrap();
+            let other = agent
+                .loss(&x, &act, &rew, &x2, &flag(1.0 - done), None)
+                .unwrap()
+                .to_scalar::<f32>()
+                .unwrap();
+            assert!((want - other).abs() > 1e-6, "the two targets must differ");
+            let got = agent.train_step(&norm, &mut init_rng(1)).unwrap().unwrap();
+            assert!(
+                (got - want).abs() < 1e-6,
+                "{truncation:?} {end:?}: {got} vs {want}"
+            );
+        }
+    }
+
+    /// Clipping bounds the gradient norm that reaches Adam: after one step Adam's
+    /// first moment is (1 − β1)·g, so |m| / 0.1 is the norm of the gradient applied,
+    /// at most `max_grad_norm` while the raw norm is far above it; unclipped it is the
+    /// raw norm.
+    #[test]
+    fn clipping_bounds_the_gradient_norm() {
+        let d = Device::Cpu;
+        let b = 4;
+        let xs: Vec<f32> = (0..b * 360)
+            .map(|j| (j as f32 * 0.13).sin().abs())
+            .collect();
+        let x = Tensor::from_slice(&xs, (b, 3, 12, 10), &d).unwrap();
+        let a = Tensor::from_vec(vec![0u32, 1, 2, 3], b, &d).unwrap();
+        let r = Tensor::from_vec(vec![100.0f32; 4], b, &d).unwrap();
+        let done = Tensor::from_vec(vec![1.0f32; 4], b, &d).unwrap();
+        for max in [1e-3, 0.0] {
+            let cfg = DqnConfig {
+                max_grad_norm: max,
+                ..Default::default()
+            };
+            let mut agent = DqnAgent::new(cfg, 12, 10, 4).unwrap();
+            agent.train_batch(&x, &a, &r, &x, &done, None).unwrap();
+            let m: f64 = agent
+                .opt
+                .m
+                .iter()
+                .flatten()
+                .map(|&v| (v as f64).powi(2))
+                .sum();
+            let applied = m.sqrt() / (1.0 - agent.opt.cfg.beta1);
+            let raw = agent.last_grad_norm;
+            assert!(raw > 0.1, "raw norm {raw}");
+            if max > 0.0 {
+                assert!(applied <= max * 1.001, "applied {applied} > {max}");
+            } else {
+                assert!((applied - raw).abs() <= 1e-3 * raw, "{applied} vs {raw}");
+            }
+        }
+    }
+
+    /// The target follows the online net every `target_sync_steps` gradient steps,
+    /// not before; with 0 it syncs only at the end of an episode's pass.
+    #[test]
+    fn target_syncs_every_n_steps() {
+        let d = Device::Cpu;
+        let b = 2;
+        let xs: Vec<f32> = (0..b * 360)
+            .map(|j| (j as f32 * 0.29).sin().abs())
+            .collect();
+        let x = Tensor::from_slice(&xs, (b, 3, 12, 10), &d).unwrap();
+        let a = Tensor::from_vec(vec![0u32, 5], b, &d).unwrap();
+        let r = Tensor::from_vec(vec![1.0f32, -1.0], b, &d).unwrap();
+        let done = Tensor::from_vec(vec![0.0f32; 2], b, &d).unwrap();
+        let synced = |g: &DqnAgent| {
+            g.target_frozen.forward(&xs).unwrap() == g.freeze().unwrap().forward(&xs).unwrap()
+        };
+        for every in [3usize, 0] {
+            let cfg = DqnConfig {
+                target_sync_steps: every,
+                ..Default::default()
+            };
+            let mut agent = DqnAgent::new(cfg, 12, 10, 2).unwrap();
+            assert!(synced(&agent));
+            for step in 1..=3 {
+                agent.train_batch(&x, &a, &r, &x, &done, None).unwrap();
+                assert_eq!(
+                    synced(&agent),
+                    every == 3 && step == 3,
+                    "every {every} step {step}"
+                );
+            }
+            agent.end_of_episode().unwrap();
+            assert!(synced(&agent));
+        }
     }
 
     #[test]
     fn replay_ring_overwrites_oldest() {
         let mut r = Replay::new(3, 2);
         for i in 0..5 {
-            r.push(&[i as f32, 0.0], i, i as f32, &[0.0, 0.0], false);
+            r.push(
+                &[i as f32, 0.0],
+                i,
+                i as f32,
+                &[0.0, 0.0],
+                Ending::Continues,
+            );
         }
         assert_eq!(r.len, 3);
         assert_eq!(r.actions, vec![3, 4, 2]);
@@ -432,7 +583,9 @@ mod tests {
             let k = rng.random_range(0..2usize);
             let a = rng.random_range(0..2u32) * 3; // actions 0 and 3 only
             let r = if (a == 0) == (k == 0) { 1.0 } else { 0.0 };
-            agent.replay.push(&state(k), a, r, &state(k), true);
+            agent
+                .replay
+                .push(&state(k), a, r, &state(k), Ending::Terminal);
         }
         for _ in 0..300 {
             agent.train_step(&norm, &mut rng).unwrap();

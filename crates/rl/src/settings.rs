@@ -119,7 +119,9 @@ impl DqnConfig {
         count(s, "train_steps_per_episode", self.train_steps_per_episode)?;
         real(s, "dropout", self.dropout, R::UnitOpenHigh)?;
         real(s, "huber_delta", self.huber_delta, R::Positive)?;
-        real(s, "epsilon_min", self.epsilon_min, R::Unit)
+        real(s, "epsilon_min", self.epsilon_min, R::Unit)?;
+        // 0 turns clipping off.
+        real(s, "max_grad_norm", self.max_grad_norm, R::NonNegative)
     }
 }
 
@@ -192,9 +194,48 @@ mod tests {
                 replay: 10,
                 ..Default::default()
             },
+            DqnConfig {
+                epsilon_min: 1.5,
+                ..Default::default()
+            },
+            DqnConfig {
+                epsilon_min: -0.1,
+                ..Default::default()
+            },
+            DqnConfig {
+                max_grad_norm: -1.0,
+                ..Default::default()
+            },
+            DqnConfig {
+                max_grad_norm: f64::NAN,
+                ..Default::default()
+            },
         ];
-        for (c, n) in bad_dqn.iter().zip(["lr", "gamma", "dropout", "replay"]) {
-            assert_eq!(c.validate().unwrap_err().name, n);
+        let names = [
+            "lr",
+            "gamma",
+            "dropout",
+            "replay",
+            "epsilon_min",
+            "epsilon_min",
+            "max_grad_norm",
+            "max_grad_norm",
+        ];
+        for (c, n) in bad_dqn.iter().zip(names) {
+            let e = c.validate().unwrap_err();
+            assert_eq!(e.name, n);
+            assert!(e.to_string().starts_with(&format!("dqn.{n} = ")), "{e}");
         }
+        // The paper's settings and clipping off (0) are in range.
+        assert_eq!(DqnConfig::paper().validate(), Ok(()));
+        assert_eq!(
+            DqnConfig {
+                max_grad_norm: 0.0,
+                target_sync_steps: 0,
+                ..Default::default()
+            }
+            .validate(),
+            Ok(())
+        );
     }
 }

@@ -11,8 +11,8 @@
 //! last good model.
 //!
 //! Episodes end only at the horizon, which truncates them: PPO bootstraps the cut with
-//! the value of the last state, and the DQN stores these transitions as non-terminal
-//! so its target bootstraps from the next state too (`r + γ·max Q(s')`).
+//! the value of the last state, and the DQN stores these transitions as truncated (not
+//! terminal) so its target bootstraps from the next state too.
 //!
 //! Determinism (SPEC §7): the same seed, number of environments and thread count give
 //! the same model. Environments are merged in index order, every random draw comes
@@ -39,7 +39,7 @@ use vclight_core::junction::Phase;
 use vclight_core::state::{Normaliser, StateTensor};
 use vclight_core::testbed::Testbed;
 use vclight_rl::checkpoint::{self, Agent, Algo, Meta, RngState};
-use vclight_rl::dqn::DqnAgent;
+use vclight_rl::dqn::{DqnAgent, Ending};
 use vclight_rl::ppo::{PpoAgent, Step};
 
 /// Where a run stands, after each round of episodes.
@@ -335,14 +335,19 @@ fn run<B: Backend + Send>(
                         reward: t.reward as f32,
                         done: false,
                     }),
-                    // The horizon truncates the episode, it does not end it: the
-                    // transition is not terminal, so the target bootstraps from s'.
+                    // The horizon truncates the episode, it does not end it: the last
+                    // transition is stored as truncated, not terminal, and the target
+                    // bootstraps from s' (unless `dqn.truncation` says otherwise).
                     Agent::Dqn(a) => a.replay.push(
                         &states[k].data,
                         actions[j],
                         t.reward as f32,
                         &t.state.data,
-                        false,
+                        if t.done {
+                            Ending::Truncated
+                        } else {
+                            Ending::Continues
+                        },
                     ),
                 }
                 states[k] = t.state;
@@ -377,7 +382,7 @@ fn run<B: Backend + Send>(
                             timing.gradient_steps += 1;
                         }
                     }
-                    a.sync_target()?;
+                    a.end_of_episode()?;
                 }
             }
         }
@@ -533,8 +538,9 @@ mod tests {
     }
 
     /// The horizon truncates an episode: the DQN's last transition of each episode is
-    /// stored as non-terminal, so its target bootstraps from the next state (it was
-    /// stored as terminal, teaching the network that the world ends at the horizon).
+    /// stored as truncated and non-terminal, so its target bootstraps from the next
+    /// state (it was stored as terminal, teaching the network that the world ends at
+    /// the horizon).
     #[test]
     fn dqn_stores_truncated_episodes_as_non_terminal() {
         let tmp = tempfile::tempdir().unwrap();
@@ -547,7 +553,10 @@ mod tests {
             panic!("a DQN")
         };
         assert!(a.replay.len >= 2 * 8, "{} transitions", a.replay.len);
-        assert!(a.replay.dones[..a.replay.len].iter().all(|&d| d == 0.0));
+        assert!(a.replay.terminal[..a.replay.len].iter().all(|&d| d == 0.0));
+        // Exactly the last transition of each of the two episodes is truncated.
+        let cut: f32 = a.replay.truncated[..a.replay.len].iter().sum();
+        assert_eq!(cut, 2.0);
     }
 
     /// A non-finite loss stops the run with an error naming it, and the checkpoint

@@ -203,7 +203,7 @@ pub fn run_controller_on<B: Backend>(
         horizon_s: duration,
         ..Default::default()
     };
-    let mut ctl = vclight_eval::classical_factory(controller, scenario)?;
+    let mut ctl = vclight_eval::classical_factory(controller, scenario, &cfg.guard)?;
     let mut env = vclight_core::env::Env::new(counting, cfg)?;
     env.reset(scenario)?;
     vclight_core::controllers::run_controller(&mut env, ctl.as_mut())?;
