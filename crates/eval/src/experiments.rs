@@ -141,7 +141,7 @@ impl CompareConfig {
                 "actuated".into(),
                 "max-pressure".into(),
             ],
-            train: TrainConfig::default(),
+            train: TrainConfig::for_preset(Preset::Paper),
             flows: vec![500.0, 1000.0, 1500.0, 2000.0, 2500.0, 3000.0],
             runs: 10,
             duration_s: 7200.0,
@@ -205,7 +205,7 @@ impl TransferConfig {
     /// The paper's settings.
     pub fn paper() -> Self {
         Self {
-            train: TrainConfig::default(),
+            train: TrainConfig::for_preset(Preset::Paper),
             flow: 1600.0,
             ranges: vec![300.0, 500.0],
             stochastic: true,

@@ -88,7 +88,7 @@ impl Default for TrainConfig {
             checkpoint_every_s: 60.0,
             env: EnvConfig::default(),
             ppo: PpoConfig::default(),
-            dqn: DqnConfig::default(),
+            dqn: DqnConfig::paper(),
         }
     }
 }

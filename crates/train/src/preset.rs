@@ -1,7 +1,8 @@
 //! Presets: named starting points of a training configuration.
 //!
 //! - `paper` reproduces the paper exactly: a fixed 15 s green per action, its reward
-//!   and state, its hyper-parameters, its demand (400·U{3..6} veh/h), the guard's
+//!   and state, its hyper-parameters (the DQN's included: [`vclight_rl::dqn::DqnConfig::paper`]),
+//!   its demand (400·U{3..6} veh/h), the guard's
 //!   paper settings (5 s minimum green, 3 s yellow, no maximum green or red), 3000
 //!   episodes. It is [`TrainConfig::default`], so every configuration saved before
 //!   presets existed reads as what it was.
@@ -11,7 +12,8 @@
 //!   comparison guard every controller is evaluated under (5 s minimum green, 3 s
 //!   yellow, 60 s maximum green, 120 s maximum red), and demand drawn uniformly over
 //!   the whole evaluated range, 500–3000 veh/h, so the agent sees the saturated node 9
-//!   evaluation will ask about; a budget that trains in minutes on two cores.
+//!   evaluation will ask about; the DQN's stable settings (Double DQN, clipping, ε
+//!   floor: `DqnConfig::default`); a budget that trains in minutes on two cores.
 //!
 //! A configuration file names its preset (`preset = "vclight"`); the fields it leaves
 //! out are that preset's ([`read_config`]).
@@ -79,6 +81,7 @@ impl TrainConfig {
                 };
                 c.env.green_s = VCLIGHT_GREEN_S;
                 c.env.guard = GuardConfig::comparison();
+                c.dqn = vclight_rl::dqn::DqnConfig::default();
                 c
             }
         }
