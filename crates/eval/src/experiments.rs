@@ -390,7 +390,7 @@ mod tests {
         let c: CompareConfig =
             toml::from_str(include_str!("../../../configs/compare-full.toml")).unwrap();
         let mut want = CompareConfig::paper();
-        want.methods[1].episodes = Some(1000);
+        want.methods[2].episodes = Some(1000);
         want.train.checkpoint_every = 100;
         assert_eq!(c, want);
         let s: CompareConfig =

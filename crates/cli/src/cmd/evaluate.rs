@@ -169,8 +169,15 @@ pub struct GridBar {
 
 impl GridObserver for GridBar {
     fn begin(&self, cfg: &EvalConfig) {
-        if !cfg.models.is_empty() {
-            crate::warn_pedestrian(cfg.env.green_s);
+        // Each model runs its own green step (the one it was trained with).
+        for c in &cfg.controllers {
+            let Some(m) = c.strip_prefix("model:") else {
+                continue;
+            };
+            let dir = std::path::Path::new(m.split_once('=').map_or(m, |(_, d)| d));
+            if let Ok(p) = vclight_rl::policy::ModelPolicy::load(dir) {
+                crate::warn_pedestrian(p.meta().green_s);
+            }
         }
     }
     fn start(&self, runs: usize) {
