@@ -71,6 +71,10 @@ pub struct TrainConfig {
     pub ppo: PpoConfig,
     /// DQN settings.
     pub dqn: DqnConfig,
+    /// A trained model to start from instead of fresh weights (fine-tuning, e.g. in
+    /// SUMO from a natively trained model; see [`crate::trainer::initial_agent`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub init: Option<std::path::PathBuf>,
 }
 
 impl Default for TrainConfig {
@@ -89,6 +93,7 @@ impl Default for TrainConfig {
             env: EnvConfig::default(),
             ppo: PpoConfig::default(),
             dqn: DqnConfig::paper(),
+            init: None,
         }
     }
 }

@@ -40,6 +40,8 @@ pub struct Overrides {
     pub horizon_s: Option<f64>,
     /// Backend name.
     pub backend: Option<String>,
+    /// A trained model to start from.
+    pub init: Option<std::path::PathBuf>,
 }
 
 impl Overrides {
@@ -56,6 +58,9 @@ impl Overrides {
         set(&mut cfg.envs, self.envs);
         set(&mut cfg.env.horizon_s, self.horizon_s);
         set(&mut cfg.backend, self.backend.clone());
+        if let Some(d) = &self.init {
+            cfg.init = Some(d.clone());
+        }
         if let Some(flow) = self.flow {
             cfg.demand = DemandSchedule::Fixed { flow };
         }

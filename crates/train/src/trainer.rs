@@ -153,6 +153,44 @@ impl Trainer {
     }
 }
 
+/// The agent and normaliser a fresh run starts from: freshly initialised from the
+/// run's seed, or with `init` the trained model in that folder — its weights, its
+/// optimiser's state (and a DQN's replay) and its normaliser, which keeps adapting —
+/// so a natively trained model can be fine-tuned, in SUMO say. The model must be of
+/// the run's algorithm and state shape (partition); otherwise an [`Error::Input`]
+/// naming the difference.
+pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
+    let lanes = vclight_core::junction::N_CONTROLLED_LANES;
+    let cells = cfg.env.partition.n_cells();
+    let Some(dir) = &cfg.init else {
+        let init = train_seed(cfg.seed, 2, 0);
+        let agent = match cfg.algo {
+            Algo::Ppo => Agent::Ppo(PpoAgent::new(cfg.ppo, lanes, cells, init)?),
+            Algo::Dqn => Agent::Dqn(DqnAgent::new(cfg.dqn, lanes, cells, init)?),
+        };
+        return Ok((agent, Normaliser::default()));
+    };
+    let ck = crate::checkpoint_dir(dir);
+    let (agent, meta) = checkpoint::load(&ck)
+        .map_err(|e| Error::Input(format!("--init {}: {}", dir.display(), crate::chain(&e))))?;
+    let refuse = |what: String| Error::Input(format!("--init {}: {what}", dir.display()));
+    if meta.algo != cfg.algo {
+        return Err(refuse(format!(
+            "the model is {} but this run trains {}",
+            meta.algo, cfg.algo
+        )));
+    }
+    if meta.partition != cfg.env.partition || (meta.lanes, meta.cells) != (lanes, cells) {
+        return Err(refuse(format!(
+            "the model's state is {} lanes × {} cells ({:?}), this run's {lanes} × {cells} ({:?})",
+            meta.lanes, meta.cells, meta.partition, cfg.env.partition
+        )));
+    }
+    let mut norm = meta.normaliser;
+    norm.frozen = false;
+    Ok((agent, norm))
+}
+
 fn run<B: Backend + Send>(
     cfg: &TrainConfig,
     out: &Path,
@@ -202,14 +240,10 @@ fn run<B: Backend + Send>(
             .unwrap_or_default();
         (agent, meta.normaliser, rng, curve, meta.episode)
     } else {
-        let init = train_seed(cfg.seed, 2, 0);
-        let agent = match cfg.algo {
-            Algo::Ppo => Agent::Ppo(PpoAgent::new(cfg.ppo, lanes, cells, init)?),
-            Algo::Dqn => Agent::Dqn(DqnAgent::new(cfg.dqn, lanes, cells, init)?),
-        };
+        let (agent, norm) = initial_agent(cfg)?;
         (
             agent,
-            Normaliser::default(),
+            norm,
             ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 3, 0)),
             Vec::new(),
             0,
@@ -593,5 +627,44 @@ mod tests {
         assert!(check_loss(0.5, 3, d, None).is_ok());
         let e = check_loss(f64::NAN, 3, d, Some(2)).unwrap_err().to_string();
         assert!(e.contains("episode 2") && e.contains("runs/x"), "{e}");
+    }
+
+    /// `init`: a fresh run starts from the trained model's weights (its greedy scores
+    /// on a state are the model's, not a fresh network's); a model of another
+    /// algorithm, or a missing folder, is refused naming it.
+    #[test]
+    fn a_run_can_start_from_a_trained_model() {
+        let tmp = tempfile::tempdir().unwrap();
+        let a = tmp.path().join("a");
+        let mut cfg = tiny(Algo::Ppo);
+        cfg.episodes = 1;
+        Trainer::new(&cfg, &a).run(&native, &mut Quiet).unwrap();
+        let state: Vec<f32> = (0..3 * 12 * 10).map(|i| (i % 7) as f32 / 7.0).collect();
+        let scores = |agent: &Agent| agent.freeze().unwrap().greedy(&state).unwrap();
+        let (trained, _) = checkpoint::load(&a.join("checkpoint")).unwrap();
+        let (fresh, _) = initial_agent(&cfg).unwrap();
+        let with_init = TrainConfig {
+            init: Some(a.clone()),
+            seed: 9,
+            ..cfg.clone()
+        };
+        let (started, norm) = initial_agent(&with_init).unwrap();
+        assert_eq!(scores(&started), scores(&trained));
+        assert_ne!(scores(&started), scores(&fresh));
+        assert!(!norm.frozen, "the normaliser keeps adapting");
+        let dqn = TrainConfig {
+            algo: Algo::Dqn,
+            ..with_init.clone()
+        };
+        let e = initial_agent(&dqn).unwrap_err();
+        assert!(
+            matches!(&e, Error::Input(m) if m.contains("the model is ppo")),
+            "{e}"
+        );
+        let missing = TrainConfig {
+            init: Some(tmp.path().join("nothing")),
+            ..cfg
+        };
+        assert!(matches!(initial_agent(&missing), Err(Error::Input(_))));
     }
 }

@@ -55,6 +55,11 @@ pub struct Args {
     /// Simulation backend: native or sumo [default: native]
     #[arg(long)]
     backend: Option<String>,
+    /// Start from this trained model (a `vclight train` folder) instead of fresh
+    /// weights: fine-tuning, e.g. `--backend sumo --init MODEL` from a natively trained
+    /// one. Same algorithm and state partition required.
+    #[arg(long)]
+    init: Option<PathBuf>,
     /// A TOML configuration (any field of the saved config.toml); flags override it.
     #[arg(long)]
     config: Option<PathBuf>,
@@ -99,6 +104,7 @@ impl Args {
             envs: self.envs,
             horizon_s: self.horizon,
             backend: self.backend.clone(),
+            init: self.init.clone(),
         }
     }
 }
