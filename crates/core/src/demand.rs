@@ -238,6 +238,31 @@ pub struct Demand {
     pub trips: Vec<Trip>,
 }
 
+impl Demand {
+    /// The demand as `vclight demand --json` prints it: its configuration, seed,
+    /// summary, and every trip (id, departure, class, route as node numbers).
+    pub fn to_json(&self) -> serde_json::Value {
+        let trips: Vec<serde_json::Value> = self
+            .trips
+            .iter()
+            .map(|t| {
+                serde_json::json!({
+                    "id": t.id,
+                    "depart_s": t.depart_s,
+                    "class": t.class,
+                    "route": t.route.iter().map(|n| n.0).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        serde_json::json!({
+            "config": self.config,
+            "seed": self.seed,
+            "summary": self.summary(),
+            "trips": trips,
+        })
+    }
+}
+
 /// Draws one random walk from `source`; `None` when it exceeds the cap.
 fn walk(tb: &Testbed, source: NodeId, cap: usize, rng: &mut impl Rng) -> Option<Vec<NodeId>> {
     let mut route = vec![source];

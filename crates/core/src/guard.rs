@@ -116,6 +116,16 @@ impl GuardConfig {
         }
     }
 
+    /// A guard by name: `comparison` ([`GuardConfig::comparison`]) or `paper`
+    /// ([`Default`]: the paper's, no maximum green or red).
+    pub fn by_name(name: &str) -> Option<Self> {
+        match name {
+            "comparison" => Some(Self::comparison()),
+            "paper" => Some(Self::default()),
+            _ => None,
+        }
+    }
+
     /// The settings in words, as reports state them (`min green 5 s, yellow 3 s,
     /// all-red 0 s, max green 60 s, max red 120 s`).
     pub fn describe(&self) -> String {

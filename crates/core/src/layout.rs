@@ -97,6 +97,28 @@ pub struct LayoutConfig {
     pub range_m: f64,
 }
 
+impl LayoutConfig {
+    /// The settings of a detection mode by name (`lane` or `upstream`; `None`: `lane`
+    /// on the testbed, whose rows are its own lanes, `upstream` elsewhere) and a range
+    /// in (0, 10 000] m; a bad name or range is an error saying what is allowed.
+    pub fn from_names(
+        detection: Option<&str>,
+        range_m: f64,
+        testbed: bool,
+    ) -> Result<Self, String> {
+        let detection = match detection {
+            None if testbed => Detection::Lane,
+            None | Some("upstream") => Detection::Upstream,
+            Some("lane") => Detection::Lane,
+            Some(o) => return Err(format!("--detection {o:?}: lane or upstream")),
+        };
+        if !(range_m.is_finite() && range_m > 0.0 && range_m <= 10_000.0) {
+            return Err(format!("--range {range_m}: from 0 to 10000 m"));
+        }
+        Ok(Self { detection, range_m })
+    }
+}
+
 impl Default for LayoutConfig {
     fn default() -> Self {
         Self {

@@ -159,6 +159,30 @@ impl PartitionSpec {
         }
     }
 
+    /// The spec of `scheme` with `cells` as a user gives them: VCL and FCL need a
+    /// count, the one-cell-per-lane scheme takes none (or 1); an error names the flag.
+    pub fn from_flags(
+        scheme: Scheme,
+        cells: Option<usize>,
+        first_cell_m: f64,
+    ) -> Result<Self, String> {
+        let cells = match (scheme, cells) {
+            (Scheme::Lane, None | Some(1)) => 1,
+            (Scheme::Lane, Some(c)) => {
+                return Err(format!(
+                    "--cells {c} does not apply to --scheme lane (one cell per lane): drop --cells or use --scheme vcl or fcl"
+                ))
+            }
+            (_, Some(c)) => c,
+            (s, None) => return Err(format!("--scheme {s} needs --cells")),
+        };
+        Ok(Self {
+            scheme,
+            cells,
+            first_cell_m,
+        })
+    }
+
     /// The exclusive lower bound on the range for this spec (0 for FCL and one cell).
     pub fn min_range(&self) -> f64 {
         match self.scheme {

@@ -28,6 +28,8 @@ fn hour(flow: f64) -> Result<Scenario> {
 /// Wall times of repeated runs and the vehicle-steps of one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Walls {
+    /// The flow simulated (veh/h).
+    pub flow_veh_h: f64,
     /// Seconds per run, sorted.
     pub walls_s: Vec<f64>,
     /// Vehicle-steps of a run.
@@ -55,6 +57,7 @@ pub fn native_sim(flow: f64, runs: usize, progress: &mut dyn FnMut(usize, f64)) 
     }
     walls_s.sort_by(f64::total_cmp);
     Ok(Walls {
+        flow_veh_h: flow,
         walls_s,
         vehicle_steps,
     })
@@ -139,6 +142,7 @@ pub fn sumo_backend(
     Ok(SumoBench {
         version: tools.version().map_err(Error::other)?,
         backend: Walls {
+            flow_veh_h: flow,
             walls_s,
             vehicle_steps,
         },
@@ -172,6 +176,8 @@ pub struct RlBench {
     pub ppo_train_b64_ms: f64,
     /// A batch-64 DQN step: online forward + backward, target forward, Adam.
     pub dqn_train_b64_ms: f64,
+    /// `RAYON_NUM_THREADS` as set (or `default`).
+    pub threads: String,
 }
 
 /// Deterministic inputs in `[0, 1]` (or `[-1, 1]` for `signed`).
@@ -224,6 +230,7 @@ pub fn rl_steps(runs: usize) -> Result<RlBench> {
         iters,
     )?;
     Ok(RlBench {
+        threads: std::env::var("RAYON_NUM_THREADS").unwrap_or_else(|_| "default".into()),
         infer_b1_ms,
         infer_b1_frozen_ms,
         ppo_train_b64_ms,
@@ -333,4 +340,100 @@ pub fn deploy_latency(model: Option<&Path>, frames_out: Option<&Path>) -> Result
         latencies_us: lat,
         vehicles_per_frame: vehicles / frames.len().max(1),
     })
+}
+
+/// The report `vclight bench sim` prints.
+impl std::fmt::Display for Walls {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let med = self.median_s();
+        let flow = self.flow_veh_h;
+        writeln!(
+            f,
+            "native: one simulated hour at {flow} veh/h (fixed time, seed 1)"
+        )?;
+        let (n, min) = (self.walls_s.len(), self.walls_s[0] * 1e3);
+        writeln!(
+            f,
+            "  median wall {:.1} ms over {n} runs (min {min:.1} ms)",
+            med * 1e3
+        )?;
+        let steps = self.vehicle_steps;
+        let rate = steps as f64 / med / 1e6;
+        write!(
+            f,
+            "  {:.0} simulated s per wall s, {rate:.2} M vehicle-updates/s ({steps} vehicle-steps)",
+            3600.0 / med
+        )
+    }
+}
+
+/// The report `vclight bench sumo` prints.
+impl std::fmt::Display for SumoBench {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (w, b) = (self.backend.median_s(), self.bare_s[self.bare_s.len() / 2]);
+        let flow = self.backend.flow_veh_h;
+        writeln!(
+            f,
+            "SUMO backend ({}), one hour at {flow} veh/h, fixed time, full state each step:",
+            self.version
+        )?;
+        writeln!(
+            f,
+            "  backend (load + export + run): {w:.2} s = {:.0} steps/s",
+            3600.0 / w
+        )?;
+        writeln!(
+            f,
+            "  bare sumo on the same files:   {b:.2} s = {:.0} steps/s",
+            3600.0 / b
+        )?;
+        write!(f, "  backend / bare time: {:.2}", w / b)
+    }
+}
+
+/// The report `vclight bench rl` prints.
+impl std::fmt::Display for RlBench {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(f, "candle 0.11 CPU, RAYON_NUM_THREADS={}", self.threads)?;
+        writeln!(
+            f,
+            "  infer_b1 (actor softmax + critic): {:.3} ms",
+            self.infer_b1_ms
+        )?;
+        writeln!(
+            f,
+            "  infer_b1_frozen (actor softmax, vclight_rl::infer, as deployed): {:.3} ms",
+            self.infer_b1_frozen_ms
+        )?;
+        writeln!(
+            f,
+            "  ppo_train_b64 (actor+critic fwd+bwd+Adam): {:.2} ms",
+            self.ppo_train_b64_ms
+        )?;
+        write!(
+            f,
+            "  dqn_train_b64 (online fwd+bwd, target fwd, Adam): {:.2} ms",
+            self.dqn_train_b64_ms
+        )
+    }
+}
+
+/// The report `vclight bench deploy` prints.
+impl std::fmt::Display for DeployBench {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let n = self.latencies_us.len();
+        writeln!(
+            f,
+            "decision latency in-process ({n} decisions, {} vehicles per frame on average):",
+            self.vehicles_per_frame
+        )?;
+        write!(
+            f,
+            "  p50 {:.0} µs  p99 {:.0} µs  max {:.0} µs  ({:.0} decisions/s on one thread)",
+            self.quantile_us(0.5),
+            self.quantile_us(0.99),
+            self.quantile_us(1.0),
+            1e6 / (self.latencies_us.iter().sum::<f64>() / n as f64)
+        )
+    }
 }

@@ -74,20 +74,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let tb = Testbed::paper();
     let d = generate(&tb, &cfg, a.demand.seed).map_err(|e| InputError(e.to_string()))?;
     if a.json {
-        let trips: Vec<serde_json::Value> = d
-            .trips
-            .iter()
-            .map(|t| {
-                serde_json::json!({
-                    "id": t.id,
-                    "depart_s": t.depart_s,
-                    "class": t.class,
-                    "route": t.route.iter().map(|n| n.0).collect::<Vec<_>>(),
-                })
-            })
-            .collect();
-        let v = serde_json::json!({ "config": d.config, "seed": d.seed, "summary": d.summary(), "trips": trips });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        println!("{}", serde_json::to_string_pretty(&d.to_json())?);
         return Ok(());
     }
     let s = d.summary();

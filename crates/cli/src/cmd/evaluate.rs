@@ -84,11 +84,8 @@ pub struct MergeArgs {
 
 /// Runs `vclight evaluate`.
 pub fn run(a: Args) -> anyhow::Result<()> {
-    let guard = match a.guard.as_str() {
-        "comparison" => vclight_core::guard::GuardConfig::comparison(),
-        "paper" => vclight_core::guard::GuardConfig::default(),
-        o => return Err(InputError(format!("--guard {o:?}: comparison or paper")).into()),
-    };
+    let guard = vclight_core::guard::GuardConfig::by_name(&a.guard)
+        .ok_or_else(|| InputError(format!("--guard {:?}: comparison or paper", a.guard)))?;
     let mut env = EnvConfig {
         partition: PartitionSpec::default(),
         guard,

@@ -2,7 +2,7 @@
 
 use crate::InputError;
 use serde_json::json;
-use vclight_core::partition::{Partition, Scheme, DEFAULT_FIRST_CELL_M};
+use vclight_core::partition::{PartitionSpec, Scheme, DEFAULT_FIRST_CELL_M};
 
 /// Arguments of `vclight partition`.
 #[derive(clap::Args, Debug)]
@@ -26,26 +26,10 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
-    let cells = match (a.scheme, a.cells) {
-        (Scheme::Lane, None | Some(1)) => 1,
-        (Scheme::Lane, Some(c)) => {
-            return Err(InputError(format!(
-                "--cells {c} does not apply to --scheme lane (one cell per lane): drop --cells \
-                 or use --scheme vcl or fcl"
-            ))
-            .into())
-        }
-        (_, Some(c)) => c,
-        (s, None) => {
-            return Err(InputError(format!("--scheme {s} needs --cells")).into());
-        }
-    };
-    let p = match a.scheme {
-        Scheme::Vcl => Partition::vcl(a.range, cells, a.first),
-        Scheme::Fcl => Partition::fcl(a.range, cells),
-        Scheme::Lane => Partition::lane(a.range),
-    }
-    .map_err(|e| InputError(e.to_string()))?;
+    let p = PartitionSpec::from_flags(a.scheme, a.cells, a.first)
+        .map_err(InputError)?
+        .build(a.range)
+        .map_err(|e| InputError(e.to_string()))?;
     let computed = p.computed_lengths();
     let (ca, cb) = match p.coefficients() {
         Some((x, y)) => (Some(x), Some(y)),

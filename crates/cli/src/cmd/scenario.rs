@@ -2,7 +2,7 @@
 
 use crate::InputError;
 use std::path::PathBuf;
-use vclight_core::layout::{Detection, LayoutConfig};
+use vclight_core::layout::LayoutConfig;
 use vclight_core::netinfo;
 
 /// Arguments of `vclight scenario`.
@@ -65,20 +65,8 @@ struct InfoArgs {
 
 /// The layout settings from `--detection` and `--range`.
 fn layout_config(path: &str, a: &LayoutArgs) -> anyhow::Result<LayoutConfig> {
-    let range = a.range;
-    let detection = match a.detection.as_deref() {
-        None if path == "testbed" => Detection::Lane,
-        None | Some("upstream") => Detection::Upstream,
-        Some("lane") => Detection::Lane,
-        Some(o) => return Err(InputError(format!("--detection {o:?}: lane or upstream")).into()),
-    };
-    if !(range.is_finite() && range > 0.0 && range <= 10_000.0) {
-        return Err(InputError(format!("--range {range}: from 0 to 10000 m")).into());
-    }
-    Ok(LayoutConfig {
-        detection,
-        range_m: range,
-    })
+    let c = LayoutConfig::from_names(a.detection.as_deref(), a.range, path == "testbed");
+    Ok(c.map_err(InputError)?)
 }
 
 /// Runs `vclight scenario`.
