@@ -581,7 +581,8 @@ mod tests {
         .index()
     }
 
-    fn view() -> ControllerView {
+    /// An empty view of the 12 rows at a 500 m range (also the settings' tests').
+    pub(super) fn view() -> ControllerView {
         ControllerView {
             lanes: vec![Vec::new(); 12],
             range_m: 500.0,

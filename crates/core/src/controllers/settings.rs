@@ -124,16 +124,8 @@ impl ClassicalConfig {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::view;
     use super::super::*;
-    use crate::env::ControllerView;
-
-    fn view() -> ControllerView {
-        ControllerView {
-            lanes: vec![Vec::new(); 12],
-            range_m: 500.0,
-            ..Default::default()
-        }
-    }
 
     /// Under the comparison guard the controllers take the tuned settings, under any
     /// other SPEC §8's; the settings reach the controllers `by_name_with` builds.
