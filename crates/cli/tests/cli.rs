@@ -5,6 +5,8 @@ use std::process::Command;
 // The checks of issue 13 (refusals, stale results, resume, rough edges).
 #[path = "cli/checks.rs"]
 mod checks;
+#[path = "cli/ranges.rs"]
+mod ranges;
 #[path = "cli/scenarios.rs"]
 mod scenarios;
 

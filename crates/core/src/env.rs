@@ -6,8 +6,10 @@
 //! (the RL action, yellow first when the phase changes) and [`Env::step_for`] with a
 //! green the caller chooses (classical controllers). Each returns the next state (the
 //! core encoder's `[3, 12, cells]` raw features for the configured partition and
-//! detection range), the reward (SPEC §5, measured at the end of the interval over all
-//! 16 incoming lanes, full length) and an info record. Plain Rust types only.
+//! detection range), the reward (SPEC §5 by default, or any of [`crate::rewards`]' terms
+//! by `reward_spec`; measured at the end of the interval over all 16 incoming lanes,
+//! full length) and an info record; [`Env::phase_features`] gives the signal's own
+//! state beside it ([`crate::phase_obs`]). Plain Rust types only.
 //!
 //! Reward inputs: W is the mean of vclight's waiting times of the vehicles on the
 //! incoming lanes at the end of the interval, V their mean speed, and F the fuel burnt
@@ -16,10 +18,14 @@
 
 use crate::backend::{Backend, BackendError, Observation, Scenario, N_EXIT_LANES};
 use crate::guard::{GuardConfig, IntervalKind, PhaseGuard, Running};
-use crate::junction::{controlled_lane, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES, N_MOVEMENTS};
+use crate::junction::{
+    controlled_lane, Phase, N_CONTROLLED_LANES, N_INCOMING_LANES, N_MOVEMENTS, N_PHASES,
+};
 use crate::metrics::MetricsAccumulator;
 use crate::partition::{Partition, PartitionSpec};
-use crate::reward::{reward, RewardConfig, RewardInputs};
+use crate::phase_obs::{n_phase_features, phase_features, ServedClock};
+use crate::reward::{RewardConfig, RewardInputs};
+use crate::rewards::{score, JunctionSample, RewardMemory, RewardSpec, ScoredVehicle};
 use crate::state::{encode_lane, Detection, StateTensor};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -43,6 +49,11 @@ pub struct EnvConfig {
     pub guard: GuardConfig,
     /// The reward's constants.
     pub reward: RewardConfig,
+    /// The reward: the paper's (SPEC §5, the default) or another of NETWORKS §4's
+    /// terms or a weighted sum of them, e.g. `diff-waiting` or `0.5*queue+paper`
+    /// (left out of saved files when it is the paper's).
+    #[serde(default, skip_serializing_if = "RewardSpec::is_paper")]
+    pub reward_spec: RewardSpec,
     /// Degradation of the detections controllers see (none by default).
     pub sensor_noise: SensorNoise,
 }
@@ -108,6 +119,7 @@ impl Default for EnvConfig {
             warmup_s: 0.0,
             guard: GuardConfig::default(),
             reward: RewardConfig::default(),
+            reward_spec: RewardSpec::paper(),
             sensor_noise: SensorNoise::default(),
         }
     }
@@ -165,6 +177,8 @@ pub struct ControllerView {
     pub exit_halting: [u32; N_EXIT_LANES],
     /// The phase now green and for how long, if any.
     pub running: Option<Running>,
+    /// Per phase, seconds since it was last green (the controller's own record).
+    pub since_served_s: [f64; crate::junction::N_PHASES],
     /// Detection range (m).
     pub range_m: f64,
 }
@@ -225,6 +239,14 @@ pub struct Env<B: Backend> {
     noise_rng: ChaCha8Rng,
     /// Per movement, seconds since it was last green (the guard's maximum red).
     red_s: [f64; N_MOVEMENTS],
+    /// What the reward remembers between intervals (`diff-waiting`).
+    memory: RewardMemory,
+    /// Speed limit of each incoming lane (`approach·4 + lane`; the `delay` term).
+    lane_speed_mps: [f64; N_INCOMING_LANES],
+    /// Scratch list of the scored vehicles.
+    scored: Vec<ScoredVehicle>,
+    /// Seconds since each phase was last green (the phase features).
+    served: ServedClock,
 }
 
 impl<B: Backend> Env<B> {
@@ -245,7 +267,32 @@ impl<B: Backend> Env<B> {
             crossing_m: 21.0,
             noise_rng: noise_rng(0),
             red_s: [0.0; N_MOVEMENTS],
+            memory: RewardMemory::default(),
+            lane_speed_mps: [0.0; N_INCOMING_LANES],
+            scored: Vec::new(),
+            served: ServedClock::default(),
         })
+    }
+
+    /// The signal's own state as features ([`crate::phase_obs`]): what a model trained
+    /// with them sees beside the state tensor.
+    pub fn phase_features(&self) -> Vec<f32> {
+        let mut out = Vec::with_capacity(n_phase_features(N_PHASES));
+        phase_features(self.running, &self.served.since_s, &mut out);
+        out
+    }
+
+    /// Changes the detection range (the next state is encoded with the partition
+    /// recomputed for it, as a sensor of that range would see): range-randomised
+    /// training draws one per episode. Refuses a range the partition cannot cut.
+    pub fn set_range(&mut self, range_m: f64) -> Result<(), crate::Error> {
+        let cfg = EnvConfig {
+            range_m,
+            ..self.cfg
+        };
+        self.partition = cfg.validate()?;
+        self.cfg = cfg;
+        Ok(())
     }
 
     /// Its configuration.
@@ -299,6 +346,15 @@ impl<B: Backend> Env<B> {
         self.timeline.clear();
         self.noise_rng = noise_rng(scenario.seed);
         self.red_s = [0.0; N_MOVEMENTS];
+        self.memory = RewardMemory::default();
+        self.served = ServedClock::default();
+        for a in crate::junction::Approach::ALL {
+            let speed = scenario
+                .testbed
+                .edge(scenario.testbed.approach_edge(a))
+                .speed_mps;
+            self.lane_speed_mps[a.index() * 4..a.index() * 4 + 4].fill(speed);
+        }
         Ok(self.state())
     }
 
@@ -379,6 +435,7 @@ impl<B: Backend> Env<B> {
             exit_vehicles: ev,
             exit_halting: eh,
             running: self.running,
+            since_served_s: self.served.since_s,
             range_m: range,
         }
     }
@@ -399,13 +456,15 @@ impl<B: Backend> Env<B> {
         let start = self.backend.time_s();
         self.seen.clear();
         self.fuel_ml = 0.0;
-        let (metrics, fuel, seen, timeline, red) = (
+        let (metrics, fuel, seen, timeline, red, served) = (
             &mut self.metrics,
             &mut self.fuel_ml,
             &mut self.seen,
             &mut self.timeline,
             &mut self.red_s,
+            &mut self.served,
         );
+        let before = self.running.map(|r| r.phase.index());
         // Up to the horizon as `done` reads it.
         crate::signals::apply_plan(
             &mut self.backend,
@@ -423,6 +482,12 @@ impl<B: Backend> Env<B> {
             },
             |b, iv, t0| {
                 push_timeline(timeline, plan.phase, iv.kind, t0, b.time_s());
+                let green = match iv.kind {
+                    IntervalKind::Green => Some(plan.phase.index()),
+                    IntervalKind::Hold => before,
+                    IntervalKind::Yellow | IntervalKind::AllRed => None,
+                };
+                served.advance(green, b.time_s() - t0);
                 // Seconds since each movement was last green, for the maximum red.
                 for (r, s) in red.iter_mut().zip(&iv.signals) {
                     *r = if s.is_green() {
@@ -446,8 +511,31 @@ impl<B: Backend> Env<B> {
         });
         self.seen.sort_unstable();
         self.seen.dedup();
-        let inputs = reward_inputs(self.backend.observation(), self.fuel_ml, self.seen.len());
-        let r = reward(&inputs, &self.cfg.reward);
+        let o = self.backend.observation();
+        let inputs = reward_inputs(o, self.fuel_ml, self.seen.len());
+        // The vehicles one by one only where a term other than the paper's needs them.
+        self.scored.clear();
+        if self.cfg.reward_spec != RewardSpec::paper() {
+            for (lane, vs) in o.incoming.iter().enumerate() {
+                self.scored.extend(vs.iter().map(|v| ScoredVehicle {
+                    speed_mps: v.speed_mps,
+                    waiting_s: v.waiting_s,
+                    fuel_ml: v.fuel_ml,
+                    lane_speed_mps: self.lane_speed_mps[lane],
+                }));
+            }
+        }
+        let sample = JunctionSample {
+            incoming: &self.scored,
+            outgoing: o.exit_vehicles.iter().map(|&x| x as usize).sum(),
+            paper: Some(inputs),
+        };
+        let r = score(
+            &self.cfg.reward_spec,
+            &self.cfg.reward,
+            &sample,
+            &mut self.memory,
+        );
         let now = self.backend.time_s();
         Ok(Transition {
             state: self.state(),

@@ -20,6 +20,8 @@
 //! - [`signals`]: running a guard's signal plan on a backend;
 //! - [`random`]: the one standard-normal draw (Box–Muller);
 //! - [`metrics`]: node-9 metrics over a measurement window;
+//! - [`phase_obs`]: the signal's own state (phase one-hot, elapsed green, time since
+//!   each phase was served) as features beside the VCL tensor;
 //! - [`program`]: a traffic light's own program replayed exactly (offsets included);
 //! - [`netbackend`]: the contract of a simulation over any network;
 //! - [`netcontrol`]: the classical controllers on any junction and the loop running them;
@@ -44,6 +46,7 @@ pub mod netenv;
 pub mod netinfo;
 pub mod netmetrics;
 pub mod partition;
+pub mod phase_obs;
 pub mod program;
 pub mod random;
 pub mod reward;

@@ -271,6 +271,7 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
                         let sample = JunctionSample {
                             incoming: &view.scored,
                             outgoing: view.outgoing,
+                            paper: None,
                         };
                         AgentStep {
                             agent: k,

@@ -23,6 +23,7 @@
 //! (a vehicle's distance is its front bumper's), so a distance equal to `end_k` belongs
 //! to cell `k+1`.
 
+use crate::state::Features;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use thiserror::Error;
@@ -129,6 +130,10 @@ pub struct PartitionSpec {
     pub cells: usize,
     /// First-cell length `l1` in metres (used by VCL only).
     pub first_cell_m: f64,
+    /// What the state's channels hold in each cell (left out, as in files saved before
+    /// it existed: the paper's).
+    #[serde(default)]
+    pub features: Features,
 }
 
 impl Default for PartitionSpec {
@@ -137,6 +142,7 @@ impl Default for PartitionSpec {
             scheme: Scheme::Vcl,
             cells: 10,
             first_cell_m: DEFAULT_FIRST_CELL_M,
+            features: Features::Paper,
         }
     }
 }
@@ -152,11 +158,12 @@ impl PartitionSpec {
 
     /// Builds the partition for detection range `range_m`.
     pub fn build(&self, range_m: f64) -> Result<Partition, PartitionError> {
-        match self.scheme {
+        let p = match self.scheme {
             Scheme::Vcl => Partition::vcl(range_m, self.cells, self.first_cell_m),
             Scheme::Fcl => Partition::fcl(range_m, self.cells),
             Scheme::Lane => Partition::lane(range_m),
-        }
+        }?;
+        Ok(p.with_features(self.features))
     }
 
     /// The spec of `scheme` with `cells` as a user gives them: VCL and FCL need a
@@ -180,6 +187,7 @@ impl PartitionSpec {
             scheme,
             cells,
             first_cell_m,
+            features: Features::Paper,
         })
     }
 
@@ -203,6 +211,9 @@ pub struct Partition {
     bounds: Vec<f64>,
     /// Rounded lengths for display; they sum to `range_m` exactly when it is whole.
     rounded: Vec<f64>,
+    /// What the encoder writes into the cells (left out: the paper's).
+    #[serde(default, skip_serializing_if = "Features::is_paper")]
+    features: Features,
 }
 
 fn check_range(range_m: f64) -> Result<(), PartitionError> {
@@ -319,7 +330,19 @@ impl Partition {
             coefficients,
             bounds,
             rounded,
+            features: Features::Paper,
         }
+    }
+
+    /// The same cells, encoded with `features`.
+    pub fn with_features(mut self, features: Features) -> Self {
+        self.features = features;
+        self
+    }
+
+    /// What the encoder writes into the cells.
+    pub fn features(&self) -> Features {
+        self.features
     }
 
     /// The scheme this partition was built with.

@@ -44,6 +44,14 @@ impl RewardKind {
         ("delay", RewardKind::Delay),
     ];
 
+    /// Its position in [`RewardKind::ALL`].
+    pub fn index(self) -> usize {
+        Self::ALL
+            .iter()
+            .position(|(_, k)| *k == self)
+            .expect("listed")
+    }
+
     /// Its name.
     pub fn name(self) -> &'static str {
         Self::ALL
@@ -64,20 +72,47 @@ pub struct RewardSpecError {
     pub message: String,
 }
 
-/// A weighted sum of reward terms (one term of weight 1 for a plain name).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// A weighted sum of reward terms (one term of weight 1 for a plain name): one weight
+/// per [`RewardKind`], in [`RewardKind::ALL`]'s order, so that the spec is `Copy` and
+/// sits in every environment configuration; a term named twice adds its weights.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "String", into = "String")]
 pub struct RewardSpec {
-    /// (weight, term).
-    pub terms: Vec<(f64, RewardKind)>,
+    /// Weight of each kind, in [`RewardKind::ALL`]'s order (0: not used).
+    pub weights: [f64; 5],
+}
+
+impl Default for RewardSpec {
+    fn default() -> Self {
+        Self::paper()
+    }
 }
 
 impl RewardSpec {
     /// The paper's reward alone.
     pub fn paper() -> Self {
-        Self {
-            terms: vec![(1.0, RewardKind::Paper)],
-        }
+        Self::only(RewardKind::Paper)
+    }
+
+    /// One term of weight 1.
+    pub fn only(kind: RewardKind) -> Self {
+        let mut weights = [0.0; 5];
+        weights[kind.index()] = 1.0;
+        Self { weights }
+    }
+
+    /// Whether this is the paper's reward alone (left out of saved files).
+    pub fn is_paper(&self) -> bool {
+        *self == Self::paper()
+    }
+
+    /// The terms used, as (weight, kind), in [`RewardKind::ALL`]'s order.
+    pub fn terms(&self) -> impl Iterator<Item = (f64, RewardKind)> + '_ {
+        RewardKind::ALL
+            .iter()
+            .zip(self.weights)
+            .filter(|(_, w)| *w != 0.0)
+            .map(|((_, k), w)| (w, *k))
     }
 
     /// Parses `name` or `w*name+w*name…`.
@@ -86,7 +121,7 @@ impl RewardSpec {
             spec: s.to_string(),
             message,
         };
-        let mut terms = Vec::new();
+        let mut weights = [0.0; 5];
         for part in s.split('+').map(str::trim) {
             let (w, name) = match part.split_once('*') {
                 Some((w, n)) => (
@@ -105,19 +140,21 @@ impl RewardSpec {
                 .find(|(n, _)| *n == name)
                 .map(|(_, k)| *k)
                 .ok_or_else(|| err(format!("unknown term {name:?}")))?;
-            terms.push((w, kind));
+            weights[kind.index()] += w;
         }
-        Ok(Self { terms })
+        if weights.iter().all(|w| *w == 0.0) {
+            return Err(err("every weight is zero".into()));
+        }
+        Ok(Self { weights })
     }
 }
 
 impl fmt::Display for RewardSpec {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let parts: Vec<String> = self
-            .terms
-            .iter()
+            .terms()
             .map(|(w, k)| {
-                if *w == 1.0 {
+                if w == 1.0 {
                     k.name().to_string()
                 } else {
                     format!("{w}*{}", k.name())
@@ -161,6 +198,10 @@ pub struct JunctionSample<'a> {
     pub incoming: &'a [ScoredVehicle],
     /// Vehicles on the outgoing lanes.
     pub outgoing: usize,
+    /// The paper term's inputs where the caller measures them its own way (the
+    /// testbed's SPEC §5: fuel over the distinct vehicles seen during the interval);
+    /// `None`: from `incoming`.
+    pub paper: Option<RewardInputs>,
 }
 
 /// What a reward remembers between intervals (the previous total waiting).
@@ -181,10 +222,10 @@ pub fn score(
     let total_wait: f64 = s.incoming.iter().map(|v| v.waiting_s).sum();
     let before = memory.total_waiting_s.unwrap_or(0.0);
     memory.total_waiting_s = Some(total_wait);
-    spec.terms
-        .iter()
-        .map(|&(w, k)| {
+    spec.terms()
+        .map(|(w, k)| {
             w * match k {
+                RewardKind::Paper if s.paper.is_some() => reward(&s.paper.expect("checked"), cfg),
                 RewardKind::Paper => {
                     let mean = |f: fn(&ScoredVehicle) -> f64| {
                         if n == 0 {
@@ -250,6 +291,7 @@ mod tests {
         let s = JunctionSample {
             incoming: &cars,
             outgoing: 4,
+            paper: None,
         };
         let cfg = RewardConfig::default();
         let one = |name: &str, before: Option<f64>| {
@@ -274,6 +316,7 @@ mod tests {
         let empty = JunctionSample {
             incoming: &[],
             outgoing: 0,
+            paper: None,
         };
         assert!((score(&RewardSpec::paper(), &cfg, &empty, &mut m) - 0.2).abs() < 1e-12);
     }
@@ -281,7 +324,8 @@ mod tests {
     #[test]
     fn specs_parse_print_and_refuse() {
         let s = RewardSpec::parse("0.5*queue + 0.5*diff-waiting").unwrap();
-        assert_eq!(s.to_string(), "0.5*queue+0.5*diff-waiting");
+        // Printed in the order of RewardKind::ALL.
+        assert_eq!(s.to_string(), "0.5*diff-waiting+0.5*queue");
         assert_eq!(RewardSpec::parse(&s.to_string()).unwrap(), s);
         let e = RewardSpec::parse("speed").unwrap_err().to_string();
         assert!(
@@ -290,6 +334,10 @@ mod tests {
         );
         assert!(RewardSpec::parse("x*queue").is_err());
         let j: RewardSpec = serde_json::from_str("\"pressure\"").unwrap();
-        assert_eq!(j.terms, [(1.0, RewardKind::Pressure)]);
+        assert_eq!(j, RewardSpec::only(RewardKind::Pressure));
+        // A term named twice adds up; all-zero weights are refused.
+        let twice = RewardSpec::parse("queue+0.5*queue").unwrap();
+        assert_eq!(twice.to_string(), "1.5*queue");
+        assert!(RewardSpec::parse("0*queue").is_err());
     }
 }

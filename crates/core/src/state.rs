@@ -20,6 +20,65 @@ use thiserror::Error;
 /// Number of state channels.
 pub const N_CHANNELS: usize = 3;
 
+/// Road length one vehicle takes in a standing queue (m): SUMO's default passenger car,
+/// 5 m long with a 2.5 m minimum gap. A cell of length `L` holds `L / 7.5` vehicles at
+/// jam density.
+pub const JAM_SPACING_M: f64 = 7.5;
+
+/// The speed the physical features divide by (m/s): the testbed's speed limit, and the
+/// paper reward's speed normaliser.
+pub const PHYSICAL_SPEED_MPS: f64 = 20.0;
+
+/// What the three channels hold.
+///
+/// - `paper` (SPEC §3): vehicle count, mean speed (m/s), occupancy, normalised by the
+///   historical maxima of eq. 6 — which are fitted to the range trained at: at a longer
+///   range the last cells are longer, their counts exceed the maxima and clip to 1.
+/// - `physical`: the same three quantities in units that mean the same at any range and
+///   need no fitted maxima: the count as a density relative to jam density
+///   (`count · 7.5 m / cell length`, 1 for a standing queue), the mean speed over 20 m/s,
+///   and the occupancy as it is. A model trained with these carries the fixed normaliser
+///   [`Normaliser::physical`], so the state does not depend on the range trained at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Features {
+    /// Counts, speeds, occupancies; historical-max normaliser (the paper's).
+    #[default]
+    Paper,
+    /// Jam-relative densities, speed / 20 m/s, occupancies; fixed normaliser.
+    Physical,
+}
+
+impl Features {
+    /// Whether these are the paper's features (left out of saved files, which then read
+    /// as the paper's).
+    pub fn is_paper(&self) -> bool {
+        *self == Features::Paper
+    }
+}
+
+impl std::fmt::Display for Features {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Features::Paper => "paper",
+            Features::Physical => "physical",
+        })
+    }
+}
+
+impl std::str::FromStr for Features {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "paper" => Ok(Features::Paper),
+            "physical" => Ok(Features::Physical),
+            other => Err(format!(
+                "unknown state features {other:?} (paper or physical)"
+            )),
+        }
+    }
+}
+
 /// One detected vehicle on one lane (also a deployment frame's vehicle, whose JSON
 /// refuses unknown fields).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -191,6 +250,18 @@ fn encode_row(
             out.data[base_speed + k] /= n;
         }
     }
+    if p.features() == Features::Physical {
+        for k in 0..cells {
+            let (s, e) = p.cell_bounds(k);
+            let road = cover.map_or(e - s, |c| c[k]);
+            if road > 0.0 {
+                out.data[base_count + k] =
+                    (out.data[base_count + k] as f64 * JAM_SPACING_M / road) as f32;
+            }
+            out.data[base_speed + k] =
+                (out.data[base_speed + k] as f64 / PHYSICAL_SPEED_MPS) as f32;
+        }
+    }
 }
 
 /// Encodes a frame (one detection list per tensor row) with one partition for all
@@ -244,6 +315,24 @@ impl Default for Normaliser {
 }
 
 impl Normaliser {
+    /// The fixed normaliser of [`Features::Physical`]: every maximum 1 and frozen, so
+    /// the features pass unchanged (clipped to 1: denser than jam, faster than 20 m/s).
+    pub fn physical() -> Self {
+        Self {
+            maxima: [1.0; N_CHANNELS],
+            frozen: true,
+            clip: true,
+        }
+    }
+
+    /// The normaliser a fresh training run of `features` starts from.
+    pub fn for_features(features: Features) -> Self {
+        match features {
+            Features::Paper => Self::default(),
+            Features::Physical => Self::physical(),
+        }
+    }
+
     /// Raises each channel's maximum to the largest value in `raw` (unless frozen).
     pub fn observe(&mut self, raw: &StateTensor) {
         if self.frozen {
@@ -277,6 +366,14 @@ impl Normaliser {
                 *o = if self.clip { v.min(1.0) } else { v };
             }
         }
+    }
+
+    /// [`Normaliser::normalise_slice`] on an input whose last `extra` values are side
+    /// features (the phase features, already in `[0, 1]`): those are copied unchanged.
+    pub fn normalise_input(&self, raw: &[f32], extra: usize, out: &mut [f32]) {
+        let n = raw.len() - extra;
+        self.normalise_slice(&raw[..n], &mut out[..n]);
+        out[n..].copy_from_slice(&raw[n..]);
     }
 
     /// `raw / maxima` as a new tensor.
@@ -335,6 +432,57 @@ mod tests {
         for (g, w) in t.channel(2).iter().zip(want) {
             assert!((g - w).abs() < 1e-6, "{g} vs {w}");
         }
+    }
+
+    /// The same frame with the physical features: counts × 7.5 m / 25 m = [0.6, 0.3, 0,
+    /// 0.3] (a cell of 25 m holds 25 / 7.5 = 3.33 cars at jam density); speeds / 20 m/s
+    /// = [0.05, 0.5, 0, 0.7]; occupancies unchanged. The physical normaliser passes them
+    /// through, clipping only what exceeds 1.
+    #[test]
+    fn physical_features_by_hand() {
+        let p = Partition::fcl(100.0, 4)
+            .unwrap()
+            .with_features(Features::Physical);
+        let lane = vec![
+            d(3.0, 0.0, 5.0),
+            d(22.0, 2.0, 5.0),
+            d(40.0, 10.0, 12.0),
+            d(98.0, 14.0, 5.0),
+        ];
+        let t = encode(&[lane], &p);
+        let close = |got: &[f32], want: [f32; 4]| {
+            for (g, w) in got.iter().zip(want) {
+                assert!((g - w).abs() < 1e-6, "{got:?} vs {want:?}");
+            }
+        };
+        close(t.channel(0), [0.6, 0.3, 0.0, 0.3]);
+        close(t.channel(1), [0.05, 0.5, 0.0, 0.7]);
+        close(t.channel(2), [0.32, 0.48, 0.08, 0.08]);
+        let n = Normaliser::for_features(Features::Physical);
+        assert_eq!(n.normalise(&t), t);
+        let mut over = t.clone();
+        over.data[0] = 1.4;
+        assert_eq!(n.normalise(&over).data[0], 1.0);
+        // Frozen: training observes nothing into it.
+        let mut m = n.clone();
+        m.observe(&over);
+        assert_eq!(m, n);
+        // The same queue reads the same density in a cell twice as long: a standing
+        // queue at 7.5 m spacing fills any cell to 1, at 300 m or at 600 m alike.
+        for range in [300.0, 600.0] {
+            let p = Partition::fcl(range, 1)
+                .unwrap()
+                .with_features(Features::Physical);
+            let queue: Vec<Detection> = (0..(range / 7.5) as usize)
+                .map(|i| d(i as f64 * 7.5, 0.0, 5.0))
+                .collect();
+            assert!((encode(&[queue], &p).data[0] - 1.0).abs() < 1e-6);
+        }
+        assert_eq!("physical".parse::<Features>(), Ok(Features::Physical));
+        assert!("density"
+            .parse::<Features>()
+            .unwrap_err()
+            .contains("paper or physical"));
     }
 
     /// VCL at d = 500, n = 10: cell 0 is [0, 7), cell 1 [7, 22.6).

@@ -44,7 +44,7 @@ use std::time::{Duration, Instant};
 use thiserror::Error;
 use vclight_core::controllers::{Controller, FixedTimeController};
 use vclight_core::env::ControllerView;
-use vclight_core::guard::{GuardConfig, PhaseGuard, Running, SignalPlan};
+use vclight_core::guard::{GuardConfig, IntervalKind, PhaseGuard, Running, SignalPlan};
 use vclight_core::junction::{
     controlled_lane, row_lane, Approach, Phase, N_CONTROLLED_LANES, N_PHASES,
 };
@@ -188,11 +188,41 @@ struct Intersection {
     answer: SignalPlan,
     /// When the last frame arrived (wall clock).
     last_seen: Instant,
+    /// Per phase, when its green last ended (sensor time; planned greens included):
+    /// the phase features' time since served, as the environment counts it.
+    green_end_s: [f64; N_PHASES],
 }
 
 impl Intersection {
     fn plan_end_s(&self) -> f64 {
         self.plan_start_s + self.plan.duration_s()
+    }
+
+    /// Records the greens of `plan`, started at `t` after `running`.
+    fn record_greens(&mut self, plan: &SignalPlan, running: Option<Running>, t: f64) {
+        let mut end = t;
+        for iv in &plan.intervals {
+            end += iv.duration_s;
+            match iv.kind {
+                IntervalKind::Green => self.green_end_s[plan.phase.index()] = end,
+                IntervalKind::Hold => {
+                    if let Some(r) = running {
+                        self.green_end_s[r.phase.index()] = end;
+                    }
+                }
+                IntervalKind::Yellow | IntervalKind::AllRed => {}
+            }
+        }
+    }
+
+    /// The phase features at `t` (empty unless the model takes them).
+    fn phase_features(&self, running: Option<Running>, t: f64, wanted: bool) -> Vec<f32> {
+        let mut out = Vec::new();
+        if wanted {
+            let since = self.green_end_s.map(|e| (t - e).max(0.0));
+            vclight_core::phase_obs::phase_features(running, &since, &mut out);
+        }
+        out
     }
 }
 
@@ -252,7 +282,7 @@ impl Decider {
         // One forward on an empty state: the action head must score the 8 phases.
         let probe = model
             .policy()
-            .greedy(&vec![0.0; meta.lanes * meta.cells * 3])
+            .greedy(&vec![0.0; meta.lanes * meta.cells * 3 + meta.extra()])
             .map_err(|e| DeployError::Model(format!("the model does not run: {e}")))?;
         let scores = &probe[0].1;
         if scores.len() != N_PHASES || scores.iter().any(|s| !s.is_finite()) {
@@ -478,11 +508,12 @@ impl Decider {
         &self,
         dets: &[Vec<Detection>],
         parts: &[Partition],
+        phase: &[f32],
     ) -> Result<(u32, Vec<f32>), DeployError> {
         let rows = dets.iter().map(Vec::as_slice).zip(parts);
         let (a, scores) = self
             .model
-            .act(rows, &mut Vec::new())
+            .act(rows, phase, &mut Vec::new())
             .map_err(|e| DeployError::Model(e.to_string()))?;
         if a as usize >= N_PHASES || scores.iter().any(|s| !s.is_finite()) {
             return Err(DeployError::Model(format!(
@@ -588,6 +619,7 @@ impl Decider {
             fixed: FixedTimeController::paper(),
             answer: placeholder,
             last_seen: now,
+            green_end_s: [t; N_PHASES],
         };
         let out = self.next(&f.intersection, &mut st, None, t, dets, parts);
         if out.is_ok() {
@@ -610,7 +642,8 @@ impl Decider {
         let model = if st.restart_pending {
             None
         } else {
-            match self.act(dets, parts) {
+            let phase = st.phase_features(running, t, self.model.meta().phase_obs);
+            match self.act(dets, parts, &phase) {
                 Ok(a) => Some(a),
                 Err(e) => {
                     tracing::error!(
@@ -640,6 +673,7 @@ impl Decider {
         if plan.switched || running.is_none() {
             st.green_start_s = t + plan.duration_s() - plan.green_s();
         }
+        st.record_greens(&plan, running, t);
         st.restart_pending = false;
         st.in_fallback = mode == "fallback";
         st.plan_start_s = t;

@@ -25,6 +25,8 @@ pub(crate) fn model(dir: &std::path::Path) -> (Agent, Meta) {
         algo: agent.algo(),
         partition: PartitionSpec::default(),
         range_m: 500.0,
+        range_interval_m: None,
+        phase_obs: false,
         green_s: 15.0,
         lanes: 12,
         cells: 10,

@@ -199,6 +199,20 @@ pub struct TransferConfig {
     pub duration_s: f64,
     /// Evaluation base seed.
     pub seed: u64,
+    /// The range study ([`crate::range_study`]): a model trained at each of these
+    /// ranges, and every model run at each (empty: the paper's study only).
+    #[serde(default)]
+    pub study_ranges: Vec<f64>,
+    /// The study's flows (veh/h). With a study, every model trains on the preset's
+    /// demand schedule (the study asks about several flows), not at `flow`.
+    #[serde(default)]
+    pub study_flows: Vec<f64>,
+    /// Also train a range-randomised model over `[min, max]` m for the study.
+    #[serde(default)]
+    pub randomised: Option<[f64; 2]>,
+    /// The study's warm-up (s; the paper's study has none).
+    #[serde(default)]
+    pub warmup_s: f64,
 }
 
 impl TransferConfig {
@@ -212,6 +226,35 @@ impl TransferConfig {
             runs: 10,
             duration_s: 1800.0,
             seed: 0,
+            study_ranges: Vec::new(),
+            study_flows: Vec::new(),
+            randomised: None,
+            warmup_s: 0.0,
+        }
+    }
+
+    /// The range study (issue 21's protocol) on the vclight preset with the physical
+    /// (range-aware) state and no phase features: models at 150, 250, 300, 400, 500 and 600 m and one
+    /// randomised over 150–600 m, each run at 150, 250, 400, 500 and 600 m, at 1000,
+    /// 1600 and 2500 veh/h, 2 h with 30 min warm-up, 10 runs, seeds from 10 000 (the
+    /// evaluation seeds, disjoint from every training seed).
+    pub fn ranges() -> Self {
+        let mut train = TrainConfig::for_preset(Preset::Vclight);
+        train.env.partition.features = vclight_core::state::Features::Physical;
+        // The study isolates the state's features: measured without the phase ones.
+        train.phase_obs = false;
+        Self {
+            train,
+            flow: 1600.0,
+            ranges: vec![300.0, 500.0],
+            stochastic: false,
+            runs: 10,
+            duration_s: 7200.0,
+            seed: 10_000,
+            study_ranges: vec![150.0, 250.0, 400.0, 500.0, 600.0],
+            study_flows: vec![1000.0, 1600.0, 2500.0],
+            randomised: Some([150.0, 600.0]),
+            warmup_s: 1800.0,
         }
     }
 
@@ -237,12 +280,23 @@ impl TransferConfig {
         let cfg = self;
         let deploy = *cfg.ranges.last().expect("a range");
         let mut models: Vec<(String, TrainConfig)> = Vec::new();
-        for &r in &cfg.ranges {
+        let mut ranges = cfg.ranges.clone();
+        ranges.extend(cfg.study_ranges.iter().filter(|r| !cfg.ranges.contains(r)));
+        for r in ranges {
             let mut tc = cfg.train.clone();
             tc.algo = vclight_rl::checkpoint::Algo::Ppo;
             tc.env.range_m = r;
-            tc.demand = DemandSchedule::Fixed { flow: cfg.flow };
+            if !cfg.has_study() {
+                tc.demand = DemandSchedule::Fixed { flow: cfg.flow };
+            }
             models.push((model_name(r), tc));
+        }
+        if let Some(iv) = cfg.randomised {
+            let mut tc = cfg.train.clone();
+            tc.algo = vclight_rl::checkpoint::Algo::Ppo;
+            tc.env.range_m = deploy;
+            tc.range_interval_m = Some(iv);
+            models.push((crate::range_study::randomised_name(iv), tc));
         }
         if cfg.stochastic {
             let mut tc = cfg.train.clone();
@@ -283,7 +337,7 @@ impl TransferConfig {
             env: EnvConfig {
                 range_m: deploy,
                 horizon_s: cfg.duration_s,
-                warmup_s: 0.0,
+                warmup_s: cfg.warmup_s,
                 ..cfg.train.env
             },
             models: Default::default(),
@@ -291,7 +345,110 @@ impl TransferConfig {
     }
 }
 
+impl TransferConfig {
+    /// The paper's transfer table (Fig. 9's data) from the evaluation's summary at the
+    /// deployment range; the plot is `plots/fig9_transfer_queue.png`.
+    pub fn report_markdown(&self, summary: &crate::Summary) -> String {
+        let deploy = *self.ranges.last().expect("a range");
+        let mut md = format!(
+            "# Transfer across detection ranges\n\nTrained at {:?} m ({} episodes each, {}); all run at {deploy:.0} m, {} veh/h, {} s, {} runs. Mean ± std.\n\n| controller | cumulative queue (veh·s) | cumulative waiting (s) | mean waiting / veh (s) | throughput |\n|---|---|---|---|---|\n",
+            self.ranges,
+            self.train.episodes,
+            if self.has_study() {
+                "the preset's demand schedule".to_string()
+            } else {
+                format!("{} veh/h", self.flow)
+            },
+            self.flow,
+            self.duration_s,
+            self.runs
+        );
+        for (c, _, st) in summary {
+            md.push_str(&format!(
+                "| {c} | {:.0} ± {:.0} | {:.0} ± {:.0} | {:.1} ± {:.1} | {:.0} ± {:.0} |\n",
+                st[0].0, st[0].1, st[1].0, st[1].1, st[2].0, st[2].1, st[4].0, st[4].1
+            ));
+        }
+        md.push_str("\nPlots: `plots/fig7_learning_curve_500m.png`, `plots/fig8_learning_curve_300m.png` (both in `plots/fig7_fig8_learning_curves.png`), `plots/fig9_transfer_queue.png` (x: controller index in the table), `plots/fig10_stochastic_learning_curve.png`.\n");
+        md
+    }
+}
+
 impl CompareConfig {
+    /// The controllers of the report, in its order: the classical ones, then the
+    /// methods.
+    pub fn order(&self) -> Vec<String> {
+        let mut order: Vec<String> = self.classical.clone();
+        order.extend(self.methods.iter().map(|m| m.name.clone()));
+        order
+    }
+
+    /// The comparison report (`report.md`) from the evaluation's summary: per flow and
+    /// headline metric, every controller, the best, and each method against fixed time
+    /// and against the best classical controller.
+    pub fn report_markdown(&self, summary: &crate::Summary) -> String {
+        let cfg = self;
+        let order = cfg.order();
+        let mut md = String::from("# Comparison of signal controllers\n\n");
+        md.push_str(&format!(
+            "Testbed of the paper, {} backend; {} flows × {} runs × {} s ({} s warm-up). Mean ± std over runs. Every controller, learned or classical, under one guard: {}.\n\nTraining budgets (1-hour episodes, native backend): {}.\n\n",
+            cfg.backend,
+            cfg.flows.len(),
+            cfg.runs,
+            cfg.duration_s,
+            cfg.warmup_s,
+            cfg.guard.describe(),
+            cfg.methods
+                .iter()
+                .map(|m| format!("{} {}", m.name, m.train_config(&cfg.train).episodes))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        for (k, title) in [
+            (0usize, "Cumulative queue (veh·s)"),
+            (1, "Cumulative waiting time (s)"),
+        ] {
+            md.push_str(&format!("## {title}\n\n| flow | "));
+            md.push_str(&order.join(" | "));
+            md.push_str(" | best |");
+            for m in &cfg.methods {
+                md.push_str(&format!(
+                    " {} vs fixed | {} vs best classical |",
+                    m.name, m.name
+                ));
+            }
+            md.push_str("\n|---|");
+            md.push_str(&"---|".repeat(order.len() + 1 + 2 * cfg.methods.len()));
+            md.push('\n');
+            let methods: Vec<String> = cfg.methods.iter().map(|m| m.name.clone()).collect();
+            let pct = |x: Option<f64>| x.map_or("–".to_string(), |p| format!("{p:+.1} %"));
+            for row in crate::compare(summary, &order, &cfg.classical, &methods, &cfg.flows, k) {
+                md.push_str(&format!("| {} |", row.flow));
+                for c in &row.cells {
+                    match c {
+                        Some((m, s)) => md.push_str(&format!(" {m:.0} ± {s:.0} |")),
+                        None => md.push_str(" – |"),
+                    }
+                }
+                md.push_str(&format!(" {} |", row.best.as_deref().unwrap_or("–")));
+                for (f, b) in row.vs_fixed.iter().zip(&row.vs_best_classical) {
+                    let b = b
+                        .as_ref()
+                        .map_or("–".into(), |(p, n)| format!("{} ({n})", pct(Some(*p))));
+                    md.push_str(&format!(" {} | {b} |", pct(*f)));
+                }
+                md.push('\n');
+            }
+            md.push('\n');
+        }
+        md.push_str("Plots (the paper's figures): `fig4_queue_dqn_vs_classical.png` (VCL-DQN against the classical controllers), `fig5_cumulative_queue.png` and `fig6_cumulative_waiting.png` (every method), in the plots folder beside this report; every metric under the evaluation folder's `plots/`.\n\n");
+        md.push_str(&format!(
+            "All metrics: `eval/summary.csv`, every run: `eval/runs.csv` (columns {}).\n",
+            vclight_core::metrics::Metrics::NAMES.join(", ")
+        ));
+        md
+    }
+
     /// The evaluation of the classical controllers and the methods' models (under
     /// `models_dir`, one folder per [`slug`]) on the experiment's grid.
     pub fn eval_config(&self, models_dir: &Path) -> EvalConfig {
@@ -402,5 +559,48 @@ mod tests {
         want.train.episodes = 1000;
         want.train.checkpoint_every = 100;
         assert_eq!(t, want);
+        let r: TransferConfig =
+            toml::from_str(include_str!("../../../configs/transfer-ranges.toml")).unwrap();
+        assert_eq!(r, TransferConfig::ranges());
+    }
+
+    /// The range study trains a model per range (the paper's and the study's, once
+    /// each) on the preset's schedule, and the randomised one over its interval.
+    #[test]
+    fn the_range_study_trains_one_model_per_range_and_a_randomised_one() {
+        let cfg = TransferConfig::ranges();
+        let models = cfg.models();
+        let names: Vec<&str> = models.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "PPO-300m",
+                "PPO-500m",
+                "PPO-150m",
+                "PPO-250m",
+                "PPO-400m",
+                "PPO-600m",
+                "PPO-150-600m"
+            ]
+        );
+        assert!(models.iter().all(|(_, tc)| tc.demand == cfg.train.demand));
+        assert_eq!(models[6].1.range_interval_m, Some([150.0, 600.0]));
+        assert!(models.iter().all(|(_, tc)| tc.validate().is_ok()));
+        let evals = cfg.study_eval_configs(Path::new("out"));
+        assert_eq!(evals.len(), 5);
+        let (d, dir, ec) = &evals[0];
+        assert_eq!((*d, ec.env.range_m), (150.0, 150.0));
+        assert!(dir.ends_with("eval/range-150m"));
+        assert_eq!(ec.controllers.len(), 5, "{:?}", ec.controllers);
+        assert!(ec.controllers[2].starts_with("model:PPO-300m at 150m="));
+        // At 500 m the paper's 500 m model is the reference, not a visitor.
+        assert_eq!(evals[3].2.controllers.len(), 4);
+        // The paper's study is unchanged: fixed 1600 veh/h, no randomised model.
+        let paper = TransferConfig::paper().models();
+        assert!(paper.iter().all(
+            |(_, tc)| tc.demand == DemandSchedule::Fixed { flow: 1600.0 }
+                || tc.demand == DemandSchedule::Stochastic
+        ));
+        assert_eq!(paper.len(), 3);
     }
 }

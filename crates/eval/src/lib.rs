@@ -9,6 +9,8 @@
 //! - [`bench`]: the speed measurements behind `vclight bench`;
 //! - [`experiments`]: the paper's experiments (compare, transfer, sumo-check): their
 //!   configurations and what they train and evaluate;
+//! - [`range_study`]: `experiment transfer`'s study of one model for every detection
+//!   range (gaps to per-range models);
 //! - [`tune`]: the search of the classical controllers' settings on training seeds.
 //!
 //! Plots and report wording are the caller's (the command line's); this crate writes
@@ -19,6 +21,7 @@
 pub mod bench;
 pub mod experiments;
 pub mod grid;
+pub mod range_study;
 pub mod simulate;
 pub mod summary;
 pub mod tune;
@@ -28,8 +31,8 @@ pub use grid::{
     BackendFactory, ControllerFactory, EvalConfig, GridObserver, Job, Quiet, RunResult, Shard,
 };
 pub use summary::{
-    compare, mean_std, merge, read_results, summarise, summary_series, write_outputs,
-    ComparisonRow, Series, Summary,
+    compare, mean_std, merge, read_results, summarise, summarise_eval, summary_series,
+    write_outputs, ComparisonRow, Series, Summary,
 };
 /// A trained model as a signal controller (the one policy-as-controller, `vclight-rl`'s).
 pub use vclight_rl::policy::ModelController;

@@ -199,6 +199,17 @@ pub fn write_outputs(out: &Path, order: &[String], results: &[RunResult]) -> Res
     Ok(summary)
 }
 
+/// The summary of the evaluation `cfg` wrote into `dir`, its controllers in the
+/// configuration's order (by display name).
+pub fn summarise_eval(cfg: &crate::EvalConfig, dir: &Path) -> Result<Summary> {
+    let order: Vec<String> = cfg
+        .controllers
+        .iter()
+        .map(|c| crate::display_name(c))
+        .collect();
+    Ok(summarise(&order, &read_results(&[dir.to_path_buf()])?))
+}
+
 /// Per controller, the `(flow, mean, std)` points of metric `k`.
 pub fn summary_series(summary: &Summary, k: usize) -> Vec<Series> {
     let mut series: Vec<Series> = Vec::new();

@@ -53,6 +53,14 @@ impl Agent {
         }
     }
 
+    /// Side features per state (the phase features; 0: none).
+    pub fn extra(&self) -> usize {
+        match self {
+            Agent::Ppo(a) => a.extra,
+            Agent::Dqn(a) => a.extra,
+        }
+    }
+
     /// Greedy actions and per-action scores (PPO: probabilities; DQN: Q-values) for a
     /// batch of normalised states.
     pub fn greedy(&self, states: &[f32]) -> candle_core::Result<Vec<(u32, Vec<f32>)>> {

@@ -134,12 +134,20 @@ pub struct Meta {
     pub partition: PartitionSpec,
     /// Detection range trained on (m).
     pub range_m: f64,
+    /// With range-randomised training, the interval the episodes' ranges were drawn
+    /// from (m); running the model outside it warns.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub range_interval_m: Option<[f64; 2]>,
     /// Fixed green of an action (s).
     pub green_s: f64,
     /// Input rows.
     pub lanes: usize,
     /// Input cells.
     pub cells: usize,
+    /// Whether the networks take the phase features beside the state
+    /// (`vclight_core::phase_obs`; left out: no).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub phase_obs: bool,
     /// State normaliser (per-channel maxima).
     pub normaliser: Normaliser,
     /// Episodes completed.
@@ -158,6 +166,29 @@ pub struct Meta {
     pub config: serde_json::Value,
     /// The caller's training summary (opaque here).
     pub summary: serde_json::Value,
+}
+
+impl Meta {
+    /// Side features per state the networks take (the phase features' count, or 0).
+    pub fn extra(&self) -> usize {
+        if self.phase_obs {
+            vclight_core::phase_obs::n_phase_features(vclight_core::junction::N_PHASES)
+        } else {
+            0
+        }
+    }
+
+    /// A warning when the model runs at `range_m` outside the interval its
+    /// range-randomised training drew from (`None` inside it, and for a model trained
+    /// at one range, whose transfer to another is the paper's study, not a misuse).
+    pub fn range_warning(&self, range_m: f64) -> Option<String> {
+        let [lo, hi] = self.range_interval_m?;
+        (range_m < lo - 1e-9 || range_m > hi + 1e-9).then(|| {
+            format!(
+                "warning: the model was trained on detection ranges {lo}–{hi} m and runs at {range_m} m, outside them"
+            )
+        })
+    }
 }
 
 fn save_tensors(map: &HashMap<String, Tensor>, path: &Path) -> Result<()> {
@@ -362,7 +393,13 @@ fn new_agent(meta: &Meta, mp: &Path, replay: Option<usize>) -> Result<Agent> {
             let cfg = meta
                 .ppo
                 .ok_or_else(|| corrupt(mp, "PPO checkpoint without PPO settings"))?;
-            Agent::Ppo(PpoAgent::new(cfg, meta.lanes, meta.cells, 0)?)
+            Agent::Ppo(PpoAgent::with_extra(
+                cfg,
+                meta.lanes,
+                meta.cells,
+                meta.extra(),
+                0,
+            )?)
         }
         Algo::Dqn => {
             let mut cfg = meta
@@ -371,7 +408,13 @@ fn new_agent(meta: &Meta, mp: &Path, replay: Option<usize>) -> Result<Agent> {
             if let Some(r) = replay {
                 cfg.replay = r;
             }
-            Agent::Dqn(DqnAgent::new(cfg, meta.lanes, meta.cells, 0)?)
+            Agent::Dqn(DqnAgent::with_extra(
+                cfg,
+                meta.lanes,
+                meta.cells,
+                meta.extra(),
+                0,
+            )?)
         }
     })
 }
@@ -473,6 +516,8 @@ mod tests {
             algo: agent.algo(),
             partition: PartitionSpec::default(),
             range_m: 500.0,
+            range_interval_m: None,
+            phase_obs: false,
             green_s: 15.0,
             lanes,
             cells,

@@ -102,6 +102,8 @@ pub struct DqnAgent {
     pub lanes: usize,
     /// Input cells.
     pub cells: usize,
+    /// Side features per state (the phase features; 0: none).
+    pub extra: usize,
     /// The global gradient norm of the last step, before clipping.
     pub last_grad_norm: f64,
     dev: Device,
@@ -110,20 +112,34 @@ pub struct DqnAgent {
 impl DqnAgent {
     /// A fresh agent, weights from `seed`; the target starts equal to the online net.
     pub fn new(cfg: DqnConfig, lanes: usize, cells: usize, seed: u64) -> Result<Self> {
+        Self::with_extra(cfg, lanes, cells, 0, seed)
+    }
+
+    /// [`DqnAgent::new`] for states with `extra` side features each (the phase
+    /// features, after the flatten); the replay stores them with the states.
+    pub fn with_extra(
+        cfg: DqnConfig,
+        lanes: usize,
+        cells: usize,
+        extra: usize,
+        seed: u64,
+    ) -> Result<Self> {
         let dev = Device::Cpu;
         let mut rng = init_rng(seed);
         let mut params = Params::default();
-        let online = DqnNet::new(&mut params, "", lanes, cells, cfg.dropout, &mut rng, &dev)?;
+        let (l, c, e) = (lanes, cells, extra);
+        let online = DqnNet::with_extra(&mut params, "", l, c, e, cfg.dropout, &mut rng, &dev)?;
         // Rename "" prefixed ".c1.weight" to PyTorch's "c1.weight".
         for (n, _) in &mut params.vars {
             *n = n.trim_start_matches('.').to_string();
         }
         let mut target_params = Params::default();
-        let target = DqnNet::new(
+        let target = DqnNet::with_extra(
             &mut target_params,
             "target",
             lanes,
             cells,
+            extra,
             0.0,
             &mut rng,
             &dev,
@@ -133,7 +149,7 @@ impl DqnAgent {
             ..AdamConfig::with_lr(cfg.lr)
         };
         let opt = Adam::new(&params, adam)?;
-        let per = 3 * lanes * cells;
+        let per = 3 * lanes * cells + extra;
         let target_frozen = target.freeze(lanes, cells)?;
         let mut a = Self {
             params,
@@ -146,6 +162,7 @@ impl DqnAgent {
             cfg,
             lanes,
             cells,
+            extra,
             last_grad_norm: 0.0,
             dev,
         };
@@ -154,7 +171,7 @@ impl DqnAgent {
     }
 
     fn input(&self, states: &[f32]) -> Result<Tensor> {
-        crate::nets::states_tensor(states, self.lanes, self.cells, &self.dev)
+        crate::nets::inputs_tensor(states, self.lanes, self.cells, self.extra, &self.dev)
     }
 
     /// Q-values of a batch of normalised states.
@@ -260,12 +277,14 @@ impl DqnAgent {
         );
         for k in 0..b {
             let i = rng.random_range(0..self.replay.len);
-            norm.normalise_slice(
+            norm.normalise_input(
                 &self.replay.states[i * per..(i + 1) * per],
+                self.extra,
                 &mut s[k * per..(k + 1) * per],
             );
-            norm.normalise_slice(
+            norm.normalise_input(
                 &self.replay.next[i * per..(i + 1) * per],
+                self.extra,
                 &mut s2[k * per..(k + 1) * per],
             );
             a.push(self.replay.actions[i]);

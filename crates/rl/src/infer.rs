@@ -157,6 +157,8 @@ pub struct Frozen {
     lanes: usize,
     cells: usize,
     out: usize,
+    /// Side features per input, joined after the flatten (0: none).
+    extra: usize,
 }
 
 /// 2×2 floor-mode max pool of `[b, h, w, c]`, dimensions below 2 zero-padded to 2.
@@ -190,7 +192,20 @@ impl Frozen {
             lanes,
             cells,
             out,
+            extra: 0,
         }
+    }
+
+    /// The same network taking `extra` side features per input after its state,
+    /// joined to the flattened features.
+    pub fn with_extra(mut self, extra: usize) -> Self {
+        self.extra = extra;
+        self
+    }
+
+    /// Values per input: the state's `3·lanes·cells` and the side features.
+    pub fn input_len(&self) -> usize {
+        3 * self.lanes * self.cells + self.extra
     }
 
     /// Outputs per state.
@@ -201,19 +216,21 @@ impl Frozen {
     /// The outputs of a batch of normalised states laid end to end.
     ///
     /// # Shapes
-    /// `[b, 3, lanes, cells]` (flat) → `[b, out]` (flat).
+    /// `[b, 3, lanes, cells]` (flat; each state followed by its `extra` side features)
+    /// → `[b, out]` (flat).
     pub fn forward(&self, states: &[f32]) -> Result<Vec<f32>> {
         let (h0, w0) = (self.lanes, self.cells);
-        let per = 3 * h0 * w0;
+        let per = self.input_len();
         if states.is_empty() || !states.len().is_multiple_of(per) {
             candle_core::bail!(
-                "{} values are not a batch of [3, {h0}, {w0}] states",
-                states.len()
+                "{} values are not a batch of [3, {h0}, {w0}] states with {} side features",
+                states.len(),
+                self.extra
             );
         }
         let b = states.len() / per;
         // NCHW → NHWC.
-        let mut x = vec![0.0f32; states.len()];
+        let mut x = vec![0.0f32; b * 3 * h0 * w0];
         for n in 0..b {
             for c in 0..3 {
                 for i in 0..h0 * w0 {
@@ -232,13 +249,17 @@ impl Frozen {
                     (x, h, w, c) = (p, hp, wp, conv.cout);
                 }
                 Layer::Flatten => {
-                    let mut f = vec![0.0f32; x.len()];
+                    let (row, e) = (c * h * w + self.extra, self.extra);
+                    let mut f = vec![0.0f32; b * row];
                     for n in 0..b {
                         for i in 0..h * w {
                             for ch in 0..c {
-                                f[n * c * h * w + ch * h * w + i] = x[(n * h * w + i) * c + ch];
+                                f[n * row + ch * h * w + i] = x[(n * h * w + i) * c + ch];
                             }
                         }
+                        // The side features after the flattened ones.
+                        f[n * row + c * h * w..(n + 1) * row]
+                            .copy_from_slice(&states[n * per + per - e..(n + 1) * per]);
                     }
                     x = f;
                 }
@@ -393,6 +414,55 @@ mod tests {
                 &flat(dqn.forward(&x).unwrap()),
             );
         }
+    }
+
+    /// With side features (the phase features, 17 per state) the frozen nets still
+    /// equal the candle nets; the first linear layer takes flatten + 17 inputs, and the
+    /// side features change the outputs (they are not ignored).
+    #[test]
+    fn side_features_join_after_the_flatten() {
+        let (lanes, cells, extra) = (12, 10, 17);
+        let per = 3 * lanes * cells + extra;
+        let xs: Vec<f32> = (0..3 * per)
+            .map(|i| ((i as f32) * 0.37).sin().abs())
+            .collect();
+        for agent in [
+            Agent::Ppo(PpoAgent::with_extra(PpoConfig::default(), lanes, cells, extra, 9).unwrap()),
+            Agent::Dqn(DqnAgent::with_extra(DqnConfig::default(), lanes, cells, extra, 9).unwrap()),
+        ] {
+            let want = agent.greedy(&xs).unwrap();
+            let frozen = agent.freeze().unwrap();
+            let got = frozen.greedy(&xs).unwrap();
+            for ((a, s), (b, t)) in got.iter().zip(&want) {
+                assert_eq!(a, b);
+                close(s, t);
+            }
+            let mut other = xs.clone();
+            for v in &mut other[per - extra..per] {
+                *v = 1.0 - *v;
+            }
+            let moved = frozen.greedy(&other).unwrap();
+            assert_ne!(moved[0].1, got[0].1, "the side features reach the output");
+            assert_eq!(moved[1].1, got[1].1, "and only their own row's");
+            assert!(frozen.greedy(&xs[..per - 1]).is_err());
+        }
+        let a = PpoAgent::with_extra(PpoConfig::default(), lanes, cells, extra, 9).unwrap();
+        let l1 = a.params.get("actor.l1.weight").unwrap();
+        assert_eq!(l1.dims(), [128, 576 + 17]);
+        // Without side features the agent is the one it always was (same draws).
+        let plain = PpoAgent::new(PpoConfig::default(), lanes, cells, 9).unwrap();
+        let zero = PpoAgent::with_extra(PpoConfig::default(), lanes, cells, 0, 9).unwrap();
+        let w = |a: &PpoAgent| {
+            a.params
+                .get("actor.c1.weight")
+                .unwrap()
+                .flatten_all()
+                .unwrap()
+                .to_vec1::<f32>()
+                .unwrap()
+        };
+        assert_eq!(w(&plain), w(&zero));
+        assert_eq!(w(&plain), w(&a), "the convolutions draw first, unchanged");
     }
 
     #[test]

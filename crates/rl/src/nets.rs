@@ -369,6 +369,10 @@ enum Built {
 pub struct Net {
     stages: Vec<Built>,
     out: usize,
+    lanes: usize,
+    cells: usize,
+    /// Side features joined after the flatten (the phase features; 0: none).
+    extra: usize,
 }
 
 impl Net {
@@ -381,6 +385,25 @@ impl Net {
         prefix: &str,
         lanes: usize,
         cells: usize,
+        out: usize,
+        rng: &mut ChaCha8Rng,
+        dev: &Device,
+    ) -> Result<Self> {
+        Self::with_extra(arch, p, prefix, lanes, cells, 0, out, rng, dev)
+    }
+
+    /// [`Net::new`] with `extra` side features per input (the phase features), joined
+    /// to the flattened convolution features: the first linear layer takes
+    /// `flatten + extra` inputs. With `extra = 0` it is [`Net::new`] exactly (same
+    /// draws, same weights).
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_extra(
+        arch: &[Stage],
+        p: &mut Params,
+        prefix: &str,
+        lanes: usize,
+        cells: usize,
+        extra: usize,
         out: usize,
         rng: &mut ChaCha8Rng,
         dev: &Device,
@@ -403,7 +426,7 @@ impl Net {
                     Built::ConvReluPool(conv)
                 }
                 Stage::Flatten => {
-                    feat = c * h * w;
+                    feat = c * h * w + extra;
                     Built::Flatten
                 }
                 Stage::LinearRelu { out } => {
@@ -415,20 +438,46 @@ impl Net {
                 Stage::Output => Built::Linear(linear(p, feat, out, rng)?, false),
             });
         }
-        Ok(Self { stages, out })
+        Ok(Self {
+            stages,
+            out,
+            lanes,
+            cells,
+            extra,
+        })
+    }
+
+    /// Side features per input (0: none).
+    pub fn extra(&self) -> usize {
+        self.extra
     }
 
     /// The outputs; with `mask` (0 or 1/(1−p) per feature, drawn by the caller from a
     /// seeded host RNG) the dropout stages apply it, without they pass through.
     ///
     /// # Shapes
-    /// `[b, 3, lanes, cells]` → `[b, out]`; `mask` `[b, features at the dropout]`.
+    /// `[b, 3, lanes, cells]` → `[b, out]`; with side features `[b, 3·lanes·cells +
+    /// extra]` (each state flat, its side features after it) → `[b, out]`; `mask`
+    /// `[b, features at the dropout]`.
     pub fn forward_masked(&self, x: &Tensor, mask: Option<&Tensor>) -> Result<Tensor> {
-        let mut x = to_nhwc(x)?;
+        let (img, side) = if x.rank() == 2 {
+            let b = x.dim(0)?;
+            let per = 3 * self.lanes * self.cells;
+            let img = x
+                .narrow(1, 0, per)?
+                .reshape((b, 3, self.lanes, self.cells))?;
+            (img, Some(x.narrow(1, per, self.extra)?))
+        } else {
+            (x.clone(), None)
+        };
+        let mut x = to_nhwc(&img)?;
         for st in &self.stages {
             x = match st {
                 Built::ConvReluPool(c) => max_pool2_nhwc(&crate::ops::relu(&c.forward_nhwc(&x)?)?)?,
-                Built::Flatten => flatten_nchw(&x)?,
+                Built::Flatten => match &side {
+                    Some(s) => Tensor::cat(&[&flatten_nchw(&x)?, s], 1)?,
+                    None => flatten_nchw(&x)?,
+                },
                 Built::Linear(l, true) => crate::ops::relu(&l.forward(&x)?)?,
                 Built::Linear(l, false) => l.forward(&x)?,
                 Built::Dropout => match mask {
@@ -453,7 +502,7 @@ impl Net {
                 Built::Dropout => {}
             }
         }
-        Ok(crate::infer::Frozen::new(layers, lanes, cells, self.out))
+        Ok(crate::infer::Frozen::new(layers, lanes, cells, self.out).with_extra(self.extra))
     }
 }
 
@@ -482,6 +531,21 @@ impl PpoNet {
         dev: &Device,
     ) -> Result<Self> {
         Net::new(&PPO_ARCH, p, prefix, lanes, cells, out, rng, dev).map(Self)
+    }
+
+    /// [`PpoNet::new`] with `extra` side features after the flatten.
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_extra(
+        p: &mut Params,
+        prefix: &str,
+        lanes: usize,
+        cells: usize,
+        extra: usize,
+        out: usize,
+        rng: &mut ChaCha8Rng,
+        dev: &Device,
+    ) -> Result<Self> {
+        Net::with_extra(&PPO_ARCH, p, prefix, lanes, cells, extra, out, rng, dev).map(Self)
     }
 
     /// A frozen copy of the current weights for fast inference ([`crate::infer`]).
@@ -517,7 +581,22 @@ impl DqnNet {
         rng: &mut ChaCha8Rng,
         dev: &Device,
     ) -> Result<Self> {
-        let net = Net::new(&DQN_ARCH, p, prefix, lanes, cells, 8, rng, dev)?;
+        Self::with_extra(p, prefix, lanes, cells, 0, dropout, rng, dev)
+    }
+
+    /// [`DqnNet::new`] with `extra` side features after the flatten.
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_extra(
+        p: &mut Params,
+        prefix: &str,
+        lanes: usize,
+        cells: usize,
+        extra: usize,
+        dropout: f64,
+        rng: &mut ChaCha8Rng,
+        dev: &Device,
+    ) -> Result<Self> {
+        let net = Net::with_extra(&DQN_ARCH, p, prefix, lanes, cells, extra, 8, rng, dev)?;
         Ok(Self { net, dropout })
     }
 
@@ -563,6 +642,23 @@ pub fn softmax(logits: &Tensor) -> Result<Tensor> {
 pub fn states_tensor(data: &[f32], lanes: usize, cells: usize, dev: &Device) -> Result<Tensor> {
     let per = 3 * lanes * cells;
     Tensor::from_slice(data, (data.len() / per, 3, lanes, cells), dev)
+}
+
+/// The network input for `b` flat inputs laid end to end, each a state and its
+/// `extra` side features: `[b, 3, lanes, cells]` without side features (as
+/// [`states_tensor`]), `[b, 3·lanes·cells + extra]` with them.
+pub fn inputs_tensor(
+    data: &[f32],
+    lanes: usize,
+    cells: usize,
+    extra: usize,
+    dev: &Device,
+) -> Result<Tensor> {
+    if extra == 0 {
+        return states_tensor(data, lanes, cells, dev);
+    }
+    let per = 3 * lanes * cells + extra;
+    Tensor::from_slice(data, (data.len() / per, per), dev)
 }
 
 /// `DType::F32` everywhere.

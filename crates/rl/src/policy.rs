@@ -20,6 +20,7 @@ use vclight_core::controllers::{Controller, Decision};
 use vclight_core::env::ControllerView;
 use vclight_core::junction::Phase;
 use vclight_core::partition::Partition;
+use vclight_core::phase_obs::phase_features;
 use vclight_core::state::{encode_lane, Detection, Normaliser, StateTensor};
 
 /// A trained model's greedy policy with its frozen normaliser.
@@ -52,18 +53,29 @@ impl ModelPolicy {
     }
 
     /// The greedy action and per-action scores for the detections of each lane row
-    /// (in the model's row order), each row with its partition. `buf` is scratch.
+    /// (in the model's row order), each row with its partition, and the signal's phase
+    /// features (`vclight_core::phase_obs`; empty for a model without them). `buf` is
+    /// scratch.
     pub fn act<'a>(
         &self,
         rows: impl IntoIterator<Item = (&'a [Detection], &'a Partition)>,
+        phase: &[f32],
         buf: &mut Vec<f32>,
     ) -> candle_core::Result<(u32, Vec<f32>)> {
+        if phase.len() != self.meta.extra() {
+            candle_core::bail!(
+                "the model takes {} phase features, {} given",
+                self.meta.extra(),
+                phase.len()
+            );
+        }
         let mut t = StateTensor::zeros(self.meta.lanes, self.meta.cells);
         for (row, (dets, p)) in rows.into_iter().enumerate().take(self.meta.lanes) {
             encode_lane(&mut t, row, dets, p);
         }
+        t.data.extend_from_slice(phase);
         buf.resize(t.data.len(), 0.0);
-        self.norm.normalise_slice(&t.data, buf);
+        self.norm.normalise_input(&t.data, phase.len(), buf);
         let mut out = self.policy.greedy(buf)?;
         Ok(out.remove(0))
     }
@@ -154,7 +166,11 @@ impl ModelController {
     pub fn act(&mut self, view: &ControllerView) -> Result<(u32, Vec<f32>), ModelError> {
         let p = self.partition_for(view.range_m)?.clone();
         let rows = view.lanes.iter().map(|d| (d.as_slice(), &p));
-        Ok(self.model.act(rows, &mut self.buf)?)
+        let mut phase = Vec::new();
+        if self.model.meta.phase_obs {
+            phase_features(view.running, &view.since_served_s, &mut phase);
+        }
+        Ok(self.model.act(rows, &phase, &mut self.buf)?)
     }
 }
 

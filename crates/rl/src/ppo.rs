@@ -73,7 +73,7 @@ pub struct PpoLoss {
 /// One transition of a rollout (raw state features are normalised by the caller).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Step {
-    /// Normalised state, `3·lanes·cells` values.
+    /// Normalised state, `3·lanes·cells` values (then its side features, if any).
     pub state: Vec<f32>,
     /// Action taken.
     pub action: u32,
@@ -117,6 +117,8 @@ pub struct PpoAgent {
     pub lanes: usize,
     /// Input cells.
     pub cells: usize,
+    /// Side features per state (the phase features; 0: none).
+    pub extra: usize,
     dev: Device,
 }
 
@@ -148,11 +150,24 @@ pub fn gae(
 impl PpoAgent {
     /// A fresh agent for `[3, lanes, cells]` states, weights from `seed`.
     pub fn new(cfg: PpoConfig, lanes: usize, cells: usize, seed: u64) -> Result<Self> {
+        Self::with_extra(cfg, lanes, cells, 0, seed)
+    }
+
+    /// [`PpoAgent::new`] for states with `extra` side features each (the phase
+    /// features, after the flatten).
+    pub fn with_extra(
+        cfg: PpoConfig,
+        lanes: usize,
+        cells: usize,
+        extra: usize,
+        seed: u64,
+    ) -> Result<Self> {
         let dev = Device::Cpu;
         let mut rng = init_rng(seed);
         let mut params = Params::default();
-        let actor = PpoNet::new(&mut params, "actor", lanes, cells, 8, &mut rng, &dev)?;
-        let critic = PpoNet::new(&mut params, "critic", lanes, cells, 1, &mut rng, &dev)?;
+        let (l, c, e) = (lanes, cells, extra);
+        let actor = PpoNet::with_extra(&mut params, "actor", l, c, e, 8, &mut rng, &dev)?;
+        let critic = PpoNet::with_extra(&mut params, "critic", l, c, e, 1, &mut rng, &dev)?;
         let opt = Adam::new(
             &params,
             AdamConfig {
@@ -168,6 +183,7 @@ impl PpoAgent {
             cfg,
             lanes,
             cells,
+            extra,
             dev,
         })
     }
@@ -178,7 +194,7 @@ impl PpoAgent {
     }
 
     fn input(&self, states: &[f32]) -> Result<Tensor> {
-        crate::nets::states_tensor(states, self.lanes, self.cells, &self.dev)
+        crate::nets::inputs_tensor(states, self.lanes, self.cells, self.extra, &self.dev)
     }
 
     /// Action probabilities and values of a batch of normalised states.
@@ -362,7 +378,7 @@ impl PpoAgent {
                 *a = ((*a as f64 - m) / sd) as f32;
             }
         }
-        let per = 3 * self.lanes * self.cells;
+        let per = 3 * self.lanes * self.cells + self.extra;
         let mut idx: Vec<usize> = (skip..n).collect();
         let mut stats = UpdateStats::default();
         for _ in 0..self.cfg.epochs {

@@ -270,3 +270,69 @@ fn maximum_red_serves_every_movement_whatever_is_asked() {
         }
     }
 }
+
+/// The testbed's reward by name (NETWORKS §4's terms, one implementation with the
+/// networks'), each checked against the observation it is computed from: `queue` is
+/// minus the halting vehicles on node 9's 16 incoming lanes, `diff-waiting` the fall
+/// of their total waiting over the interval / 100 (from zero at the first), `paper` the
+/// SPEC §5 reward of the step's inputs, and a weighted sum the sum of its terms.
+#[test]
+fn rewards_by_name_on_the_testbed() {
+    use vclight_core::reward::reward;
+    use vclight_core::rewards::RewardSpec;
+    let sc = scenario(2000.0, 4);
+    let run = |spec: &str| {
+        let cfg = EnvConfig {
+            horizon_s: 600.0,
+            reward_spec: RewardSpec::parse(spec).unwrap(),
+            ..Default::default()
+        };
+        let mut env = Env::new(NativeBackend::default(), cfg).unwrap();
+        env.reset(&sc).unwrap();
+        let mut out = Vec::new();
+        for k in 0..12 {
+            let t = env.step(Phase::new(k % 3).unwrap()).unwrap();
+            let o = env.backend().observation();
+            let halting: u32 = o.incoming_halting.iter().sum();
+            let waiting: f64 = o.incoming.iter().flatten().map(|v| v.waiting_s).sum();
+            let paper = reward(&t.info.reward_inputs, &cfg.reward);
+            out.push((t.reward, halting as f64, waiting, paper));
+        }
+        out
+    };
+    let paper = run("paper");
+    let queue = run("queue");
+    let diff = run("diff-waiting");
+    let sum = run("0.5*queue+2*paper");
+    let mut before = 0.0;
+    for k in 0..paper.len() {
+        // The same run whatever the reward (the reward does not act on traffic).
+        assert_eq!(paper[k].1, queue[k].1);
+        assert_eq!(paper[k].0, paper[k].3, "paper = SPEC §5 of the inputs");
+        assert_eq!(queue[k].0, -queue[k].1);
+        assert!((diff[k].0 - (before - diff[k].2) / 100.0).abs() < 1e-9);
+        before = diff[k].2;
+        assert!((sum[k].0 - (-0.5 * queue[k].1 + 2.0 * paper[k].3)).abs() < 1e-9);
+    }
+    assert!(queue.iter().any(|q| q.1 > 0.0), "some queue at 2000 veh/h");
+}
+
+/// A detection range changed between episodes changes the state's partition and only
+/// it: the cells stay 10, and a range the partition cannot cut is refused.
+#[test]
+fn the_range_can_change_between_episodes() {
+    let sc = scenario(1500.0, 5);
+    let mut env = Env::new(NativeBackend::default(), EnvConfig::default()).unwrap();
+    env.set_range(150.0).unwrap();
+    let s = env.reset(&sc).unwrap();
+    assert_eq!((s.lanes, s.cells), (12, 10));
+    assert_eq!(env.partition().range_m(), 150.0);
+    assert_eq!(env.exact_view().range_m, 150.0);
+    let e = env.set_range(20.0).unwrap_err().to_string();
+    assert!(e.contains("infeasible VCL partition"), "{e}");
+    assert_eq!(
+        env.partition().range_m(),
+        150.0,
+        "a refused range changes nothing"
+    );
+}

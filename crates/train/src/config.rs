@@ -75,6 +75,19 @@ pub struct TrainConfig {
     /// SUMO from a natively trained model; see [`crate::trainer::initial_agent`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub init: Option<std::path::PathBuf>,
+    /// Range-randomised training: each episode's detection range drawn uniformly from
+    /// `[min, max]` m (the partition recomputed for it), so one model learns across
+    /// sensor ranges; `env.range_m` stays the range the model is deployed at by
+    /// default. The checkpoint records the interval, and running the model outside it
+    /// warns.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub range_interval_m: Option<[f64; 2]>,
+    /// Feed the networks the signal's own state beside the VCL tensor: the phase
+    /// one-hot, its elapsed green and the time since each phase was served
+    /// (`vclight_core::phase_obs`), joined after the flatten. Recorded in the
+    /// checkpoint; evaluation and deployment compute the same features.
+    #[serde(default)]
+    pub phase_obs: bool,
 }
 
 impl Default for TrainConfig {
@@ -94,6 +107,8 @@ impl Default for TrainConfig {
             ppo: PpoConfig::default(),
             dqn: DqnConfig::paper(),
             init: None,
+            range_interval_m: None,
+            phase_obs: false,
         }
     }
 }
@@ -126,6 +141,20 @@ impl TrainConfig {
                 return bad(
                     "demand min_flow and max_flow must be positive, at most 20000 veh/h, min_flow <= max_flow",
                 );
+            }
+        }
+        if let Some([lo, hi]) = self.range_interval_m {
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+                return Err(Error::Input(format!(
+                    "range_interval_m [{lo}, {hi}]: the lowest range must be below the highest"
+                )));
+            }
+            // Both ends must be ranges the partition can cut.
+            for r in [lo, hi] {
+                self.env
+                    .partition
+                    .build(r)
+                    .map_err(|e| Error::Input(format!("range_interval_m: at {r} m: {e}")))?;
             }
         }
         if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {

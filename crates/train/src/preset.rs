@@ -13,7 +13,9 @@
 //!   yellow, 60 s maximum green, 120 s maximum red), and demand drawn uniformly over
 //!   the whole evaluated range, 500–3000 veh/h, so the agent sees the saturated node 9
 //!   evaluation will ask about; the DQN's stable settings (Double DQN, clipping, ε
-//!   floor: `DqnConfig::default`); a budget that trains in minutes on two cores.
+//!   floor: `DqnConfig::default`); the physical state (densities, speed / 20 m/s,
+//!   occupancy, a fixed normaliser) and the phase features beside it
+//!   (`vclight_core::phase_obs`); a budget that trains in minutes on two cores.
 //!
 //! A configuration file names its preset (`preset = "vclight"`); the fields it leaves
 //! out are that preset's ([`read_config`]).
@@ -82,6 +84,11 @@ impl TrainConfig {
                 c.env.green_s = VCLIGHT_GREEN_S;
                 c.env.guard = GuardConfig::comparison();
                 c.dqn = vclight_rl::dqn::DqnConfig::default();
+                // Measured on two training seeds (issue 15's notes): lower cumulative
+                // queue at every flow, lower waiting at 500–2500 veh/h, and a state
+                // that transfers across detection ranges (docs/ranges.md).
+                c.phase_obs = true;
+                c.env.partition.features = vclight_core::state::Features::Physical;
                 c
             }
         }
@@ -118,10 +125,30 @@ pub fn parse_config(text: &str, preset: Option<Preset>) -> Result<TrainConfig, S
     let p = preset.or(named).unwrap_or_default();
     if let Some(t) = over.as_table_mut() {
         t.insert("preset".into(), toml::Value::String(p.to_string()));
+        saved_before_state_options(t);
     }
     let mut base = toml::Value::try_from(TrainConfig::for_preset(p)).map_err(|e| e.to_string())?;
     merge(&mut base, over);
     base.try_into().map_err(|e: toml::de::Error| e.to_string())
+}
+
+/// A `config.toml` that vclight saved (every field written, `checkpoint_every_s`
+/// among them) before the state options existed reads them as it ran: no phase
+/// features, the paper's state features — not as its preset has them now. A file a
+/// person writes, naming only some fields, still takes the preset's.
+fn saved_before_state_options(t: &mut toml::map::Map<String, toml::Value>) {
+    if !t.contains_key("checkpoint_every_s") {
+        return;
+    }
+    t.entry("phase_obs").or_insert(toml::Value::Boolean(false));
+    let partition = t
+        .get_mut("env")
+        .and_then(|e| e.get_mut("partition"))
+        .and_then(toml::Value::as_table_mut);
+    if let Some(p) = partition {
+        p.entry("features")
+            .or_insert(toml::Value::String("paper".into()));
+    }
 }
 
 /// Reads a TOML training configuration file ([`parse_config`]); an unreadable or
@@ -157,6 +184,30 @@ mod tests {
             parse_config("episodez = 3\n", None).is_err(),
             "unknown fields refused"
         );
+    }
+
+    /// A config.toml saved before the state options existed (every field written,
+    /// none of these) reads them as it ran; a hand-written file takes the preset's.
+    #[test]
+    fn a_saved_file_from_before_the_state_options_reads_as_it_ran() {
+        let saved = "preset = \"vclight\"\ncheckpoint_every_s = 60.0\n[env.partition]\nscheme = \"vcl\"\ncells = 10\nfirst_cell_m = 7.0\n";
+        let c = parse_config(saved, None).unwrap();
+        assert!(!c.phase_obs);
+        assert_eq!(
+            c.env.partition.features,
+            vclight_core::state::Features::Paper
+        );
+        let hand = parse_config("preset = \"vclight\"\n", None).unwrap();
+        let v = TrainConfig::for_preset(Preset::Vclight);
+        assert_eq!(hand.phase_obs, v.phase_obs);
+        assert_eq!(hand.env.partition, v.env.partition);
+        // What is saved now names them, and reads back the same.
+        let text = toml::to_string_pretty(&v).unwrap();
+        assert!(
+            text.contains("phase_obs = ") && text.contains("features = "),
+            "{text}"
+        );
+        assert_eq!(parse_config(&text, None).unwrap(), v);
     }
 
     #[test]

@@ -42,6 +42,16 @@ pub struct Overrides {
     pub backend: Option<String>,
     /// A trained model to start from.
     pub init: Option<std::path::PathBuf>,
+    /// Range-randomised training: the lowest and highest range (m); both or neither.
+    pub range_min_m: Option<f64>,
+    /// See `range_min_m`.
+    pub range_max_m: Option<f64>,
+    /// What the state's channels hold.
+    pub features: Option<vclight_core::state::Features>,
+    /// The reward.
+    pub reward: Option<vclight_core::rewards::RewardSpec>,
+    /// Feed the networks the phase features (`true` sets it; `false` leaves it).
+    pub phase_obs: bool,
 }
 
 impl Overrides {
@@ -58,6 +68,12 @@ impl Overrides {
         set(&mut cfg.envs, self.envs);
         set(&mut cfg.env.horizon_s, self.horizon_s);
         set(&mut cfg.backend, self.backend.clone());
+        set(&mut cfg.env.partition.features, self.features);
+        set(&mut cfg.env.reward_spec, self.reward);
+        cfg.phase_obs |= self.phase_obs;
+        if let (Some(lo), Some(hi)) = (self.range_min_m, self.range_max_m) {
+            cfg.range_interval_m = Some([lo, hi]);
+        }
         if let Some(d) = &self.init {
             cfg.init = Some(d.clone());
         }
@@ -105,6 +121,11 @@ pub fn resolve_config(
     };
     if let (Some(p), Some(_)) = (overrides.preset, &saved) {
         cfg.preset = p;
+    }
+    if overrides.range_min_m.is_some() != overrides.range_max_m.is_some() {
+        return Err(Error::Input(
+            "--range-min and --range-max go together: give both (the interval each episode's detection range is drawn from)".into(),
+        ));
     }
     overrides.apply(&mut cfg);
     if let Some(c) = overrides.cells {

@@ -162,13 +162,14 @@ impl Trainer {
 pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
     let lanes = vclight_core::junction::N_CONTROLLED_LANES;
     let cells = cfg.env.partition.n_cells();
+    let extra = extra_inputs(cfg);
     let Some(dir) = &cfg.init else {
         let init = train_seed(cfg.seed, 2, 0);
         let agent = match cfg.algo {
-            Algo::Ppo => Agent::Ppo(PpoAgent::new(cfg.ppo, lanes, cells, init)?),
-            Algo::Dqn => Agent::Dqn(DqnAgent::new(cfg.dqn, lanes, cells, init)?),
+            Algo::Ppo => Agent::Ppo(PpoAgent::with_extra(cfg.ppo, lanes, cells, extra, init)?),
+            Algo::Dqn => Agent::Dqn(DqnAgent::with_extra(cfg.dqn, lanes, cells, extra, init)?),
         };
-        return Ok((agent, Normaliser::default()));
+        return Ok((agent, Normaliser::for_features(cfg.env.partition.features)));
     };
     let ck = crate::checkpoint_dir(dir);
     let (agent, meta) = checkpoint::load(&ck)
@@ -186,9 +187,30 @@ pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
             meta.lanes, meta.cells, meta.partition, cfg.env.partition
         )));
     }
+    if meta.phase_obs != cfg.phase_obs {
+        return Err(refuse(format!(
+            "the model {} the phase features, this run {}",
+            if meta.phase_obs {
+                "takes"
+            } else {
+                "does not take"
+            },
+            if cfg.phase_obs { "does" } else { "does not" }
+        )));
+    }
     let mut norm = meta.normaliser;
-    norm.frozen = false;
+    // The historical maxima keep adapting; the physical normaliser stays fixed.
+    norm.frozen = cfg.env.partition.features == vclight_core::state::Features::Physical;
     Ok((agent, norm))
+}
+
+/// Side features per state a run's networks take: the phase features, or none.
+pub fn extra_inputs(cfg: &TrainConfig) -> usize {
+    if cfg.phase_obs {
+        vclight_core::phase_obs::n_phase_features(vclight_core::junction::N_PHASES)
+    } else {
+        0
+    }
 }
 
 fn run<B: Backend + Send>(
@@ -221,6 +243,18 @@ fn run<B: Backend + Send>(
             return Err(Error::Other(format!(
                 "checkpoint is {} but the configuration says {}",
                 meta.algo, cfg.algo
+            )));
+        }
+        // The state the networks take must be the checkpoint's (a config.toml saved
+        // before a setting existed reads it from its preset, which may differ).
+        if meta.partition != cfg.env.partition || meta.phase_obs != cfg.phase_obs {
+            return Err(Error::Input(format!(
+                "--resume: the checkpoint's state is {:?} with phase_obs = {}, the configuration's {:?} with phase_obs = {}; set them in {} as the checkpoint has them",
+                meta.partition,
+                meta.phase_obs,
+                cfg.env.partition,
+                cfg.phase_obs,
+                out.join("config.toml").display()
             )));
         }
         let rng = meta
@@ -268,6 +302,8 @@ fn run<B: Backend + Send>(
         let n = cfg.envs.min(cfg.episodes - e0);
         let mut flows = Vec::with_capacity(n);
         let mut states: Vec<StateTensor> = Vec::with_capacity(n);
+        // Each state's phase features (empty without them).
+        let mut sides: Vec<Vec<f32>> = Vec::with_capacity(n);
         for (k, env) in envs.iter_mut().enumerate().take(n) {
             let e = e0 + k;
             let block = e / cfg.regenerate_every;
@@ -283,9 +319,14 @@ fn run<B: Backend + Send>(
                 trips: trips.clone(),
                 seed: train_seed(cfg.seed, 5, e as u64),
             };
+            if let Some(r) = episode_range(cfg, e) {
+                env.set_range(r)?;
+            }
             states.push(env.reset(&sc)?);
+            sides.push(side_of(cfg, env));
         }
-        let per = 3 * lanes * cells;
+        let base = 3 * lanes * cells;
+        let per = base + extra_inputs(cfg);
         let mut done = vec![false; n];
         let mut reward_sum = vec![0.0f64; n];
         let mut decisions = vec![0usize; n];
@@ -312,7 +353,9 @@ fn run<B: Backend + Send>(
             let mut batch = vec![0.0f32; active.len() * per];
             for (j, &k) in active.iter().enumerate() {
                 norm.observe(&states[k]);
-                norm.normalise_slice(&states[k].data, &mut batch[j * per..(j + 1) * per]);
+                let row = &mut batch[j * per..(j + 1) * per];
+                norm.normalise_slice(&states[k].data, &mut row[..base]);
+                row[base..].copy_from_slice(&sides[k]);
             }
             let mut actions = Vec::with_capacity(active.len());
             let mut extra: Vec<(f32, f32)> = Vec::with_capacity(active.len());
@@ -372,18 +415,22 @@ fn run<B: Backend + Send>(
                     // The horizon truncates the episode, it does not end it: the last
                     // transition is stored as truncated, not terminal, and the target
                     // bootstraps from s' (unless `dqn.truncation` says otherwise).
-                    Agent::Dqn(a) => a.replay.push(
-                        &states[k].data,
-                        actions[j],
-                        t.reward as f32,
-                        &t.state.data,
-                        if t.done {
-                            Ending::Truncated
-                        } else {
-                            Ending::Continues
-                        },
-                    ),
+                    Agent::Dqn(a) => {
+                        let side = side_of(cfg, &envs[k]);
+                        a.replay.push(
+                            &[states[k].data.as_slice(), &sides[k]].concat(),
+                            actions[j],
+                            t.reward as f32,
+                            &[t.state.data.as_slice(), &side].concat(),
+                            if t.done {
+                                Ending::Truncated
+                            } else {
+                                Ending::Continues
+                            },
+                        )
+                    }
                 }
+                sides[k] = side_of(cfg, &envs[k]);
                 states[k] = t.state;
                 if t.done {
                     done[k] = true;
@@ -395,10 +442,11 @@ fn run<B: Backend + Send>(
             Agent::Ppo(a) => {
                 // The horizon cuts episodes: bootstrap each with the value of its last state.
                 let mut last = Vec::with_capacity(n);
-                for s in states.iter().take(n) {
+                for (s, side) in states.iter().zip(&sides).take(n) {
                     norm.observe(s);
                     let mut x = vec![0.0f32; per];
-                    norm.normalise_slice(&s.data, &mut x);
+                    norm.normalise_slice(&s.data, &mut x[..base]);
+                    x[base..].copy_from_slice(side);
                     let Net::Ppo(frozen) = &net else {
                         unreachable!("a PPO agent has a PPO net")
                     };
@@ -465,6 +513,25 @@ fn run<B: Backend + Send>(
     Ok(curve)
 }
 
+/// The phase features of `env` now, when the run feeds them (else none).
+fn side_of<B: Backend>(cfg: &TrainConfig, env: &Env<B>) -> Vec<f32> {
+    if cfg.phase_obs {
+        env.phase_features()
+    } else {
+        Vec::new()
+    }
+}
+
+/// The detection range of episode `e` under range-randomised training (uniform over
+/// `range_interval_m`, from a stream of its own per episode, so a resumed run draws the
+/// same); `None` without it.
+pub fn episode_range(cfg: &TrainConfig, e: usize) -> Option<f64> {
+    use rand::Rng;
+    let [lo, hi] = cfg.range_interval_m?;
+    let mut r = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 6, e as u64));
+    Some(lo + (hi - lo) * r.random::<f64>())
+}
+
 /// What a checkpoint is made of.
 struct Run<'a> {
     out: &'a Path,
@@ -520,6 +587,8 @@ fn save_all(
         algo: agent.algo(),
         partition: cfg.env.partition,
         range_m: cfg.env.range_m,
+        range_interval_m: cfg.range_interval_m,
+        phase_obs: cfg.phase_obs,
         green_s: cfg.env.green_s,
         lanes,
         cells,
@@ -548,123 +617,4 @@ fn save_all(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use vclight_rl::checkpoint;
-
-    fn tiny(algo: Algo) -> TrainConfig {
-        let mut c = TrainConfig {
-            algo,
-            episodes: 2,
-            envs: 1,
-            checkpoint_every: 1,
-            ..Default::default()
-        };
-        c.env.horizon_s = 120.0;
-        c.dqn.batch = 4;
-        c.dqn.replay = 64;
-        c.dqn.train_steps_per_episode = 2;
-        c
-    }
-
-    fn native(_: usize) -> Result<vclight_sim::NativeBackend> {
-        Ok(vclight_sim::NativeBackend::default())
-    }
-
-    /// The horizon truncates an episode: the DQN's last transition of each episode is
-    /// stored as truncated and non-terminal, so its target bootstraps from the next
-    /// state (it was stored as terminal, teaching the network that the world ends at
-    /// the horizon).
-    #[test]
-    fn dqn_stores_truncated_episodes_as_non_terminal() {
-        let tmp = tempfile::tempdir().unwrap();
-        let cfg = tiny(Algo::Dqn);
-        Trainer::new(&cfg, tmp.path())
-            .run(&native, &mut Quiet)
-            .unwrap();
-        let (agent, _) = checkpoint::load(&tmp.path().join("checkpoint")).unwrap();
-        let Agent::Dqn(a) = agent else {
-            panic!("a DQN")
-        };
-        assert!(a.replay.len >= 2 * 8, "{} transitions", a.replay.len);
-        assert!(a.replay.terminal[..a.replay.len].iter().all(|&d| d == 0.0));
-        // Exactly the last transition of each of the two episodes is truncated.
-        let cut: f32 = a.replay.truncated[..a.replay.len].iter().sum();
-        assert_eq!(cut, 2.0);
-    }
-
-    /// A non-finite loss stops the run with an error naming it, and the checkpoint
-    /// on disk stays the last good one (it used to train on and save a NaN model).
-    #[test]
-    fn a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint() {
-        let tmp = tempfile::tempdir().unwrap();
-        let good = tiny(Algo::Ppo);
-        Trainer::new(&good, tmp.path())
-            .run(&native, &mut Quiet)
-            .unwrap();
-        let before = std::fs::read(tmp.path().join("checkpoint/weights.safetensors")).unwrap();
-        // Rewards of 1e30 per decision: the critic's squared error overflows f32, so
-        // the next update's loss is not finite.
-        let mut bad = good.clone();
-        bad.episodes = 4;
-        bad.env.reward.speed_weight = 1e30;
-        let e = Trainer::new(&bad, tmp.path())
-            .resume(true)
-            .run(&native, &mut Quiet)
-            .unwrap_err();
-        let msg = format!("{e:#}");
-        assert!(msg.contains("non-finite loss"), "{msg}");
-        assert!(msg.contains("after episode 2"), "{msg}");
-        let after = std::fs::read(tmp.path().join("checkpoint/weights.safetensors")).unwrap();
-        assert_eq!(before, after);
-        let (_, meta) = checkpoint::load(&tmp.path().join("checkpoint")).unwrap();
-        assert_eq!(meta.episode, 2);
-    }
-
-    #[test]
-    fn check_loss_passes_finite_and_names_the_kept_checkpoint() {
-        let d = Path::new("runs/x");
-        assert!(check_loss(0.5, 3, d, None).is_ok());
-        let e = check_loss(f64::NAN, 3, d, Some(2)).unwrap_err().to_string();
-        assert!(e.contains("episode 2") && e.contains("runs/x"), "{e}");
-    }
-
-    /// `init`: a fresh run starts from the trained model's weights (its greedy scores
-    /// on a state are the model's, not a fresh network's); a model of another
-    /// algorithm, or a missing folder, is refused naming it.
-    #[test]
-    fn a_run_can_start_from_a_trained_model() {
-        let tmp = tempfile::tempdir().unwrap();
-        let a = tmp.path().join("a");
-        let mut cfg = tiny(Algo::Ppo);
-        cfg.episodes = 1;
-        Trainer::new(&cfg, &a).run(&native, &mut Quiet).unwrap();
-        let state: Vec<f32> = (0..3 * 12 * 10).map(|i| (i % 7) as f32 / 7.0).collect();
-        let scores = |agent: &Agent| agent.freeze().unwrap().greedy(&state).unwrap();
-        let (trained, _) = checkpoint::load(&a.join("checkpoint")).unwrap();
-        let (fresh, _) = initial_agent(&cfg).unwrap();
-        let with_init = TrainConfig {
-            init: Some(a.clone()),
-            seed: 9,
-            ..cfg.clone()
-        };
-        let (started, norm) = initial_agent(&with_init).unwrap();
-        assert_eq!(scores(&started), scores(&trained));
-        assert_ne!(scores(&started), scores(&fresh));
-        assert!(!norm.frozen, "the normaliser keeps adapting");
-        let dqn = TrainConfig {
-            algo: Algo::Dqn,
-            ..with_init.clone()
-        };
-        let e = initial_agent(&dqn).unwrap_err();
-        assert!(
-            matches!(&e, Error::Input(m) if m.contains("the model is ppo")),
-            "{e}"
-        );
-        let missing = TrainConfig {
-            init: Some(tmp.path().join("nothing")),
-            ..cfg
-        };
-        assert!(matches!(initial_agent(&missing), Err(Error::Input(_))));
-    }
-}
+mod tests;

@@ -174,6 +174,9 @@ impl GridObserver for GridBar {
             let dir = std::path::Path::new(m.split_once('=').map_or(m, |(_, d)| d));
             if let Ok(p) = vclight_rl::policy::ModelPolicy::load(dir) {
                 crate::warn_pedestrian(p.meta().green_s);
+                if let Some(w) = p.meta().range_warning(cfg.env.range_m) {
+                    eprintln!("{w}");
+                }
             }
         }
     }

@@ -10,7 +10,6 @@ use crate::cmd::train::Bar;
 use crate::InputError;
 use anyhow::Result;
 use std::path::{Path, PathBuf};
-use vclight_core::metrics::Metrics;
 use vclight_eval::experiments::{read_toml, slug, train_missing, workers, CompareConfig};
 use vclight_eval::{self as eval, Shard};
 use vclight_rl::checkpoint::Algo;
@@ -142,67 +141,9 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
 /// Writes `report.md` (per flow: the winner of each headline metric and by how much)
 /// and copies the headline plots under the paper's figure names.
 pub fn report(out: &Path, cfg: &CompareConfig, eval_dir: &Path, file: &str) -> Result<()> {
-    let results = eval::read_results(&[eval_dir.to_path_buf()])?;
-    let mut order: Vec<String> = cfg.classical.clone();
-    order.extend(cfg.methods.iter().map(|m| m.name.clone()));
-    let summary = eval::summarise(&order, &results);
-    let mut md = String::from("# Comparison of signal controllers\n\n");
-    md.push_str(&format!(
-        "Testbed of the paper, {} backend; {} flows × {} runs × {} s ({} s warm-up). Mean ± std over runs. Every controller, learned or classical, under one guard: {}.\n\nTraining budgets (1-hour episodes, native backend): {}.\n\n",
-        cfg.backend,
-        cfg.flows.len(),
-        cfg.runs,
-        cfg.duration_s,
-        cfg.warmup_s,
-        cfg.guard.describe(),
-        cfg.methods
-            .iter()
-            .map(|m| format!("{} {}", m.name, m.train_config(&cfg.train).episodes))
-            .collect::<Vec<_>>()
-            .join(", ")
-    ));
-    for (k, title) in [
-        (0usize, "Cumulative queue (veh·s)"),
-        (1, "Cumulative waiting time (s)"),
-    ] {
-        md.push_str(&format!("## {title}\n\n| flow | "));
-        md.push_str(&order.join(" | "));
-        md.push_str(" | best |");
-        for m in &cfg.methods {
-            md.push_str(&format!(
-                " {} vs fixed | {} vs best classical |",
-                m.name, m.name
-            ));
-        }
-        md.push_str("\n|---|");
-        md.push_str(&"---|".repeat(order.len() + 1 + 2 * cfg.methods.len()));
-        md.push('\n');
-        let methods: Vec<String> = cfg.methods.iter().map(|m| m.name.clone()).collect();
-        let pct = |x: Option<f64>| x.map_or("–".to_string(), |p| format!("{p:+.1} %"));
-        for row in eval::compare(&summary, &order, &cfg.classical, &methods, &cfg.flows, k) {
-            md.push_str(&format!("| {} |", row.flow));
-            for c in &row.cells {
-                match c {
-                    Some((m, s)) => md.push_str(&format!(" {m:.0} ± {s:.0} |")),
-                    None => md.push_str(" – |"),
-                }
-            }
-            md.push_str(&format!(" {} |", row.best.as_deref().unwrap_or("–")));
-            for (f, b) in row.vs_fixed.iter().zip(&row.vs_best_classical) {
-                let b = b
-                    .as_ref()
-                    .map_or("–".into(), |(p, n)| format!("{} ({n})", pct(Some(*p))));
-                md.push_str(&format!(" {} | {b} |", pct(*f)));
-            }
-            md.push('\n');
-        }
-        md.push('\n');
-    }
-    md.push_str("Plots (the paper's figures): `fig4_queue_dqn_vs_classical.png` (VCL-DQN against the classical controllers), `fig5_cumulative_queue.png` and `fig6_cumulative_waiting.png` (every method), in the plots folder beside this report; every metric under the evaluation folder's `plots/`.\n\n");
-    md.push_str(&format!(
-        "All metrics: `eval/summary.csv`, every run: `eval/runs.csv` (columns {}).\n",
-        Metrics::NAMES.join(", ")
-    ));
+    let order = cfg.order();
+    let summary = eval::summarise(&order, &eval::read_results(&[eval_dir.to_path_buf()])?);
+    let md = cfg.report_markdown(&summary);
     vclight_core::fsio::write_atomic(&out.join(file), md.as_bytes())?;
     let plots = out.join(if file == "report.md" {
         "plots".to_string()

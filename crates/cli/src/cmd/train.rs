@@ -28,6 +28,20 @@ pub struct Args {
     /// Detection range (m) [default: 500]
     #[arg(long)]
     range: Option<f64>,
+    /// Range-randomised training: each episode's range drawn from [A, B] m (with --range-max)
+    #[arg(long, value_name = "A")]
+    range_min: Option<f64>,
+    #[arg(long, value_name = "B", help = "See --range-min")]
+    range_max: Option<f64>,
+    /// State features: paper (counts, historical maxima) or physical (densities, fixed scale) [default: paper]
+    #[arg(long)]
+    features: Option<vclight_core::state::Features>,
+    /// Reward: paper, diff-waiting, queue, pressure, delay or a sum (0.5*queue+paper) [default: paper]
+    #[arg(long, value_parser = |s: &str| vclight_core::rewards::RewardSpec::parse(s).map_err(|e| e.to_string()))]
+    reward: Option<vclight_core::rewards::RewardSpec>,
+    /// Feed the networks the phase one-hot, elapsed green and time since each phase was served
+    #[arg(long)]
+    phase_obs: bool,
     /// Cells per lane, vcl and fcl (lane has one) [default: 10]
     #[arg(long)]
     cells: Option<usize>,
@@ -105,6 +119,11 @@ impl Args {
             horizon_s: self.horizon,
             backend: self.backend.clone(),
             init: self.init.clone(),
+            range_min_m: self.range_min,
+            range_max_m: self.range_max,
+            features: self.features,
+            reward: self.reward,
+            phase_obs: self.phase_obs,
         }
     }
 }

@@ -12,7 +12,7 @@ use crate::{plot, InputError};
 use anyhow::Result;
 use std::path::Path;
 use vclight_eval::experiments::{model_name, read_toml, train_missing, workers, TransferConfig};
-use vclight_eval::{self as eval, Shard};
+use vclight_eval::{self as eval, range_study, Shard};
 use vclight_train::read_curve;
 
 /// Runs the experiment; `shard` runs only that slice of the evaluation (no report),
@@ -39,7 +39,6 @@ pub fn run(
         &out.join("transfer.toml"),
         toml::to_string_pretty(&cfg)?.as_bytes(),
     )?;
-    let deploy = *cfg.ranges.last().expect("a range");
     let models = cfg.models();
     if stage == "train" || stage == "all" {
         let models: Vec<_> = models
@@ -119,26 +118,11 @@ pub fn run(
         eprintln!("shard done; `vclight merge` the shards' eval folders, then run without --shard for the report");
         return Ok(());
     }
-    let results = eval::read_results(std::slice::from_ref(&eval_dir))?;
-    let order: Vec<String> = ec
-        .controllers
-        .iter()
-        .map(|c| eval::display_name(c))
+    let summary = eval::summarise_eval(&ec, &eval_dir)?;
+    let mut md = cfg.report_markdown(&summary);
+    let bars: Vec<plot::Series> = (summary.iter().enumerate())
+        .map(|(i, (c, _, st))| (c.clone(), vec![(i as f64, st[0].0, st[0].1)]))
         .collect();
-    let summary = eval::summarise(&order, &results);
-    let mut md = format!(
-        "# Transfer across detection ranges\n\nTrained at {:?} m ({} episodes each, {} veh/h); all run at {deploy:.0} m, {} veh/h, {} s, {} runs. Mean ± std.\n\n| controller | cumulative queue (veh·s) | cumulative waiting (s) | mean waiting / veh (s) | throughput |\n|---|---|---|---|---|\n",
-        cfg.ranges, cfg.train.episodes, cfg.flow, cfg.flow, cfg.duration_s, cfg.runs
-    );
-    let mut bars = Vec::new();
-    for (i, (c, _, st)) in summary.iter().enumerate() {
-        md.push_str(&format!(
-            "| {c} | {:.0} ± {:.0} | {:.0} ± {:.0} | {:.1} ± {:.1} | {:.0} ± {:.0} |\n",
-            st[0].0, st[0].1, st[1].0, st[1].1, st[2].0, st[2].1, st[4].0, st[4].1
-        ));
-        bars.push((c.clone(), vec![(i as f64, st[0].0, st[0].1)]));
-    }
-    md.push_str("\nPlots: `plots/fig7_learning_curve_500m.png`, `plots/fig8_learning_curve_300m.png` (both in `plots/fig7_fig8_learning_curves.png`), `plots/fig9_transfer_queue.png` (x: controller index in the table), `plots/fig10_stochastic_learning_curve.png`.\n");
     plot::lines(
         &out.join("plots/fig9_transfer_queue.png"),
         "cumulative queue at the deployment range",
@@ -147,6 +131,25 @@ pub fn run(
         &bars,
         true,
     )?;
+    // The range study: every model at every study range, gaps to the per-range model.
+    let mut rows = Vec::new();
+    for (d, dir, ec) in cfg.study_eval_configs(out) {
+        crate::cmd::evaluate::evaluate(&ec, &dir, None, workers(jobs))?;
+        rows.extend(cfg.gap_rows(d, &eval::summarise_eval(&ec, &dir)?));
+    }
+    if cfg.has_study() {
+        md.push_str(&range_study::study_markdown(&cfg, &rows));
+        let series = range_study::gap_series(&cfg, &rows);
+        let title = "gap to the per-range model (cumulative waiting)";
+        plot::lines(
+            &out.join("plots/range_gap.png"),
+            title,
+            "detection range (m)",
+            "gap (%)",
+            &series,
+            true,
+        )?;
+    }
     vclight_core::fsio::write_atomic(&out.join("report.md"), md.as_bytes())?;
     eprintln!("transfer report in {}", out.join("report.md").display());
     Ok(())

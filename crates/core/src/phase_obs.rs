@@ -1,0 +1,107 @@
+//! The signal's own state as features beside the VCL tensor (issue 15's observation):
+//! which phase is green (one-hot), for how long, and how long ago each phase was last
+//! served. The paper's state has none of this, so its agent cannot see what a switch
+//! costs (a yellow and the minimum green) or that a movement has waited long; sumo-rl
+//! and RESCO feed the phase one-hot and the minimum-green flag for the same reason.
+//!
+//! For `n` phases the features are `2n + 1` values in `[0, 1]`, in this order:
+//! - `n`: the one-hot of the phase now green (all 0 before the first green, and during
+//!   a yellow or all-red of a switch, the next phase counts as green once its green
+//!   starts);
+//! - 1: its elapsed green / 60 s (the comparison guard's maximum green), clipped to 1;
+//! - `n`: per phase, seconds since it was last green / 120 s (the comparison guard's
+//!   maximum red), clipped to 1; 0 for the phase now green.
+//!
+//! Fixed scales, not fitted ones, so the features mean the same under any guard and
+//! range. The networks take them after the flatten, beside the convolutions' features
+//! (`vclight_rl::nets`).
+
+use crate::guard::Running;
+
+/// The elapsed green that reads as 1 (s).
+pub const ELAPSED_SCALE_S: f64 = 60.0;
+
+/// The time since a phase was served that reads as 1 (s).
+pub const SINCE_SERVED_SCALE_S: f64 = 120.0;
+
+/// Number of features for `phases` phases.
+pub fn n_phase_features(phases: usize) -> usize {
+    2 * phases + 1
+}
+
+/// The features of a signal whose running phase is `running` and whose phases were
+/// each last green `since_served_s[p]` seconds ago, appended to `out`.
+pub fn phase_features(running: Option<Running>, since_served_s: &[f64], out: &mut Vec<f32>) {
+    let n = since_served_s.len();
+    let green = running.map(|r| r.phase.index());
+    out.extend((0..n).map(|p| if green == Some(p) { 1.0 } else { 0.0 }));
+    let elapsed = running.map_or(0.0, |r| r.green_elapsed_s);
+    out.push((elapsed / ELAPSED_SCALE_S).clamp(0.0, 1.0) as f32);
+    out.extend(since_served_s.iter().enumerate().map(|(p, &s)| {
+        if green == Some(p) {
+            0.0
+        } else {
+            (s / SINCE_SERVED_SCALE_S).clamp(0.0, 1.0) as f32
+        }
+    }));
+}
+
+/// Seconds since each phase was last green, advanced interval by interval: what the
+/// environment and the deployment service both keep, so a model sees the same
+/// features in training, evaluation and deployment.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ServedClock {
+    /// Per phase (the testbed's 8), seconds since it was last green.
+    pub since_s: [f64; crate::junction::N_PHASES],
+}
+
+impl ServedClock {
+    /// After an interval of `duration_s` in which `green` (if any) was green.
+    pub fn advance(&mut self, green: Option<usize>, duration_s: f64) {
+        for (p, s) in self.since_s.iter_mut().enumerate() {
+            *s = if Some(p) == green {
+                0.0
+            } else {
+                *s + duration_s
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::junction::Phase;
+
+    /// Phase 2 green for 30 s; phase 0 last green 60 s ago, phase 5 300 s ago, the
+    /// rest 0 s: one-hot at 2; 30 / 60 = 0.5; since-served 60 / 120 = 0.5 at 0, 0 at 2
+    /// (green), 300 / 120 clipped to 1 at 5.
+    #[test]
+    fn features_by_hand() {
+        let mut since = [0.0; 8];
+        since[0] = 60.0;
+        since[5] = 300.0;
+        since[2] = 45.0;
+        let r = Running {
+            phase: Phase::new(2).unwrap(),
+            green_elapsed_s: 30.0,
+        };
+        let mut out = Vec::new();
+        phase_features(Some(r), &since, &mut out);
+        assert_eq!(out.len(), n_phase_features(8));
+        assert_eq!(&out[..8], &[0., 0., 1., 0., 0., 0., 0., 0.]);
+        assert_eq!(out[8], 0.5);
+        assert_eq!(&out[9..], &[0.5, 0., 0., 0., 0., 1., 0., 0.]);
+        // Before the first green: no one-hot, no elapsed green.
+        out.clear();
+        phase_features(None, &since, &mut out);
+        assert!(out[..9].iter().all(|&x| x == 0.0));
+        assert_eq!(out[11], 45.0 / 120.0);
+        // The clock: a 3 s yellow (no green), then 10 s of phase 4.
+        let mut c = ServedClock { since_s: since };
+        c.advance(None, 3.0);
+        c.advance(Some(4), 10.0);
+        assert_eq!(c.since_s[0], 73.0);
+        assert_eq!(c.since_s[4], 0.0);
+    }
+}
