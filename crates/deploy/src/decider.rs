@@ -5,7 +5,10 @@
 //! model's `n` and `l1` (cached; the paper's transfer property), encodes the state with
 //! the core encoder, normalises it with the model's frozen normaliser, takes the greedy
 //! action and turns it into a timed signal sequence through the same phase guard as
-//! simulation, with the maximum green on.
+//! simulation, with the maximum green on, and the maximum red per movement when the
+//! guard sets one (each intersection's red times tracked from the plans it was
+//! answered, as the environment tracks them). A model trained with the phase features
+//! gets them computed the same way, from the ends of each phase's greens.
 //!
 //! # The sequence each intersection runs
 //! Every intersection has its own running sequence (the last plan answered with mode
@@ -46,7 +49,7 @@ use vclight_core::controllers::{Controller, FixedTimeController};
 use vclight_core::env::ControllerView;
 use vclight_core::guard::{GuardConfig, IntervalKind, PhaseGuard, Running, SignalPlan};
 use vclight_core::junction::{
-    controlled_lane, row_lane, Approach, Phase, N_CONTROLLED_LANES, N_PHASES,
+    controlled_lane, row_lane, Approach, Phase, N_CONTROLLED_LANES, N_MOVEMENTS, N_PHASES,
 };
 use vclight_core::partition::Partition;
 use vclight_core::state::Detection;
@@ -191,6 +194,9 @@ struct Intersection {
     /// Per phase, when its green last ended (sensor time; planned greens included):
     /// the phase features' time since served, as the environment counts it.
     green_end_s: [f64; N_PHASES],
+    /// Per movement, when its green last ended: the guard's maximum red, as the
+    /// environment tracks it in training and evaluation.
+    movement_green_end_s: [f64; N_MOVEMENTS],
 }
 
 impl Intersection {
@@ -203,6 +209,11 @@ impl Intersection {
         let mut end = t;
         for iv in &plan.intervals {
             end += iv.duration_s;
+            for (e, sig) in self.movement_green_end_s.iter_mut().zip(&iv.signals) {
+                if sig.is_green() {
+                    *e = end;
+                }
+            }
             match iv.kind {
                 IntervalKind::Green => self.green_end_s[plan.phase.index()] = end,
                 IntervalKind::Hold => {
@@ -213,6 +224,11 @@ impl Intersection {
                 IntervalKind::Yellow | IntervalKind::AllRed => {}
             }
         }
+    }
+
+    /// Per movement, seconds since it was last green at `t`.
+    fn red_s(&self, t: f64) -> [f64; N_MOVEMENTS] {
+        self.movement_green_end_s.map(|e| (t - e).max(0.0))
     }
 
     /// The phase features at `t` (empty unless the model takes them).
@@ -620,6 +636,7 @@ impl Decider {
             answer: placeholder,
             last_seen: now,
             green_end_s: [t; N_PHASES],
+            movement_green_end_s: [t; N_MOVEMENTS],
         };
         let out = self.next(&f.intersection, &mut st, None, t, dets, parts);
         if out.is_ok() {
@@ -668,7 +685,7 @@ impl Decider {
         };
         let plan = self
             .guard
-            .plan(running, phase, green)
+            .plan_tracked(running, phase, green, &st.red_s(t))
             .map_err(|e| DeployError::Model(e.to_string()))?;
         if plan.switched || running.is_none() {
             st.green_start_s = t + plan.duration_s() - plan.green_s();

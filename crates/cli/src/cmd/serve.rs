@@ -21,6 +21,9 @@ pub struct ServeArgs {
     /// Maximum green (s).
     #[arg(long, default_value_t = 120.0)]
     max_green: f64,
+    /// Maximum red per movement (s): a movement red this long is served next [default: none]
+    #[arg(long)]
+    max_red: Option<f64>,
     /// Most intersections served at once (a new one beyond it gets 429).
     #[arg(long, default_value_t = 1000)]
     max_intersections: usize,
@@ -53,7 +56,7 @@ fn decider(model: &std::path::Path, cfg: DeployConfig) -> anyhow::Result<Decider
                 "max_intersections" => "--max-intersections",
                 "evict_after_s" => "--evict-after",
                 "clock_tolerance_s" => "--clock-tolerance",
-                _ => "--max-green",
+                _ => "--max-green or --max-red",
             };
             InputError(format!("{flag}: {message}")).into()
         }
@@ -71,6 +74,7 @@ pub fn serve(a: ServeArgs) -> anyhow::Result<()> {
         ..DeployConfig::default()
     };
     cfg.guard.max_green_s = Some(a.max_green);
+    cfg.guard.max_red_s = a.max_red;
     let d = decider(&a.model, cfg)?;
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()

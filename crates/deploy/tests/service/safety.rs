@@ -581,3 +581,60 @@ fn non_finite_or_misshapen_models_are_refused() {
     .to_string();
     assert!(e.contains("watchdog_s") && !e.contains("model"), "{e}");
 }
+
+/// The maximum red in deployment: an intersection whose frames are empty (so the model
+/// asks for the same phase every time) still serves every movement within the bound,
+/// as training and evaluation do; without a maximum red, some movement waits longer.
+/// The bound (the model's green is 15 s, yellow 3 s, no hold since 15 s > the 5 s
+/// minimum): the movements starving together pass `max_red` within one decision step
+/// (3 + 15 s) of each other, are served in turn, at most three other phases first
+/// (3 × 18 s), then their own yellow: 40 + 18 + 54 + 3 = 115 s.
+#[test]
+fn the_maximum_red_holds_in_deployment() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (_, _) = model(tmp.path());
+    let longest_red = |max_red_s: Option<f64>| {
+        let cfg = DeployConfig {
+            guard: GuardConfig {
+                max_red_s,
+                ..GuardConfig::deployment()
+            },
+            ..Default::default()
+        };
+        let mut d = Decider::load(tmp.path(), cfg).unwrap();
+        let mut lanes = Vec::new();
+        for a in ["N", "E", "S", "W"] {
+            for (movement, index) in [("left", 0), ("through", 0), ("through", 1)] {
+                lanes.push(serde_json::json!({"approach": a, "movement": movement, "index": index, "vehicles": []}));
+            }
+        }
+        let (mut t, mut last_green, mut worst) = (0.0, [0.0f64; 12], 0.0f64);
+        while t < 1800.0 {
+            let f = serde_json::json!({"intersection": "n9", "time_s": t, "detection_range_m": 500.0, "lanes": lanes});
+            let out = d.decide(&serde_json::from_value(f).unwrap()).unwrap();
+            for (dur, sig) in intervals(&out) {
+                t += dur;
+                for (m, c) in sig.iter().enumerate() {
+                    if *c == C::G {
+                        worst = worst.max(t - dur - last_green[m]);
+                        last_green[m] = t;
+                    }
+                }
+            }
+        }
+        for lg in last_green {
+            worst = worst.max(t - lg);
+        }
+        worst
+    };
+    let bounded = longest_red(Some(40.0));
+    assert!(
+        bounded <= 40.0 + 18.0 + 54.0 + 3.0 + 1e-6,
+        "longest red {bounded} s"
+    );
+    let free = longest_red(None);
+    assert!(
+        free > bounded,
+        "without a maximum red: {free} s, with: {bounded} s"
+    );
+}
