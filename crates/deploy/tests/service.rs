@@ -328,3 +328,80 @@ fn hold_and_watchdog_fallback() {
 
 #[path = "service/safety.rs"]
 mod safety;
+
+/// A model with the phase features decides the same in deployment as in evaluation:
+/// the decider, fed a frame at every decision point, computes the same 17 features from
+/// its own record of the answers as the environment does from the signal it ran, so
+/// the two paths run the same phase after every one of 60 decisions, the guard's
+/// maximum green included (on a random network whose side-input weights are scaled up
+/// so that its choices follow the features: several phases run, and with the features
+/// zeroed some choices differ).
+#[test]
+fn phase_features_are_the_same_in_deployment_and_evaluation() {
+    use vclight_core::controllers::Controller;
+    let tmp = tempfile::tempdir().unwrap();
+    let (_, mut meta) = model(tmp.path());
+    meta.phase_obs = true;
+    let a = PpoAgent::with_extra(PpoConfig::default(), 12, 10, 17, 23).unwrap();
+    // Make the 17 side inputs dominate the actor's first layer, so choices follow them.
+    let l1 = a.params.get("actor.l1.weight").unwrap();
+    let mut w: Vec<Vec<f32>> = l1.as_tensor().to_vec2().unwrap();
+    for row in &mut w {
+        for x in &mut row[576..] {
+            *x *= 200.0;
+        }
+    }
+    l1.set(&candle_core::Tensor::new(w, &candle_core::Device::Cpu).unwrap())
+        .unwrap();
+    let agent = Agent::Ppo(a);
+    checkpoint::save(&tmp.path().join("checkpoint"), &agent, &meta).unwrap();
+    let cfg = DeployConfig::default();
+    let mut d = Decider::load(tmp.path(), cfg).unwrap();
+    let mut c = vclight_rl::policy::ModelController::load("m", tmp.path()).unwrap();
+    let tb = Arc::new(Testbed::paper());
+    let dem = generate(
+        &tb,
+        &DemandConfig {
+            flow_veh_h: 1500.0,
+            duration_s: 2400.0,
+            ..Default::default()
+        },
+        4,
+    )
+    .unwrap();
+    let sc = Scenario {
+        testbed: tb,
+        trips: Arc::new(dem.trips),
+        seed: 4,
+    };
+    let env_cfg = EnvConfig {
+        horizon_s: 2400.0,
+        guard: cfg.guard,
+        ..Default::default()
+    };
+    let mut env = Env::new(vclight_sim::NativeBackend::default(), env_cfg).unwrap();
+    env.reset(&sc).unwrap();
+    let (mut phases, mut moved) = (std::collections::BTreeSet::new(), 0);
+    for k in 0..60 {
+        let view = env.exact_view();
+        let want = c.try_decide(&view).unwrap();
+        let f = frame_json(env.backend().observation(), "n9", env.time_s(), 500.0);
+        let out = d.decide(&serde_json::from_value(f).unwrap()).unwrap();
+        assert_eq!(out.mode, "model", "step {k}");
+        // The same state without the features: does the choice depend on them?
+        let zeroed = vclight_core::env::ControllerView {
+            running: None,
+            since_served_s: [0.0; 8],
+            ..view
+        };
+        if c.try_decide(&zeroed).unwrap().phase != want.phase {
+            moved += 1;
+        }
+        // Both through the guard (its maximum green may override the choice).
+        let ran = env.step_for(want.phase, want.green_s).unwrap();
+        assert_eq!(out.phase, ran.info.phase, "step {k}");
+        phases.insert(out.phase);
+    }
+    assert!(phases.len() >= 3, "phases chosen: {phases:?}");
+    assert!(moved > 0, "the features never changed a choice");
+}
