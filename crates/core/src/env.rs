@@ -238,7 +238,7 @@ pub struct Env<B: Backend> {
     crossing_m: f64,
     noise_rng: ChaCha8Rng,
     /// Per movement, seconds since it was last green (the guard's maximum red).
-    red_s: [f64; N_MOVEMENTS],
+    red: ServedClock<N_MOVEMENTS>,
     /// What the reward remembers between intervals (`diff-waiting`).
     memory: RewardMemory,
     /// Speed limit of each incoming lane (`approach·4 + lane`; the `delay` term).
@@ -266,7 +266,7 @@ impl<B: Backend> Env<B> {
             fuel_ml: 0.0,
             crossing_m: 21.0,
             noise_rng: noise_rng(0),
-            red_s: [0.0; N_MOVEMENTS],
+            red: ServedClock::default(),
             memory: RewardMemory::default(),
             lane_speed_mps: [0.0; N_INCOMING_LANES],
             scored: Vec::new(),
@@ -345,7 +345,7 @@ impl<B: Backend> Env<B> {
         self.metrics = MetricsAccumulator::new(self.cfg.warmup_s);
         self.timeline.clear();
         self.noise_rng = noise_rng(scenario.seed);
-        self.red_s = [0.0; N_MOVEMENTS];
+        self.red = ServedClock::default();
         self.memory = RewardMemory::default();
         self.served = ServedClock::default();
         for a in crate::junction::Approach::ALL {
@@ -452,7 +452,7 @@ impl<B: Backend> Env<B> {
     pub fn step_for(&mut self, action: Phase, green_s: f64) -> Result<Transition, crate::Error> {
         let plan = self
             .guard
-            .plan_tracked(self.running, action, green_s, &self.red_s)?;
+            .plan_tracked(self.running, action, green_s, &self.red.since_s)?;
         let start = self.backend.time_s();
         self.seen.clear();
         self.fuel_ml = 0.0;
@@ -461,7 +461,7 @@ impl<B: Backend> Env<B> {
             &mut self.fuel_ml,
             &mut self.seen,
             &mut self.timeline,
-            &mut self.red_s,
+            &mut self.red,
             &mut self.served,
         );
         let before = self.running.map(|r| r.phase.index());
@@ -489,13 +489,7 @@ impl<B: Backend> Env<B> {
                 };
                 served.advance(green, b.time_s() - t0);
                 // Seconds since each movement was last green, for the maximum red.
-                for (r, s) in red.iter_mut().zip(&iv.signals) {
-                    *r = if s.is_green() {
-                        0.0
-                    } else {
-                        *r + (b.time_s() - t0)
-                    };
-                }
+                red.advance_where(|m| iv.signals[m].is_green(), b.time_s() - t0);
             },
         )?;
         // Track the running phase and its green time.
@@ -515,7 +509,7 @@ impl<B: Backend> Env<B> {
         let inputs = reward_inputs(o, self.fuel_ml, self.seen.len());
         // The vehicles one by one only where a term other than the paper's needs them.
         self.scored.clear();
-        if self.cfg.reward_spec != RewardSpec::paper() {
+        if !self.cfg.reward_spec.is_paper() {
             for (lane, vs) in o.incoming.iter().enumerate() {
                 self.scored.extend(vs.iter().map(|v| ScoredVehicle {
                     speed_mps: v.speed_mps,

@@ -29,6 +29,16 @@ pub fn n_phase_features(phases: usize) -> usize {
     2 * phases + 1
 }
 
+/// Side inputs per state a testbed model takes: the phase features of its 8 phases
+/// when it was trained with them (`phase_obs`), else none.
+pub fn side_inputs(phase_obs: bool) -> usize {
+    if phase_obs {
+        n_phase_features(crate::junction::N_PHASES)
+    } else {
+        0
+    }
+}
+
 /// The features of a signal whose running phase is `running` and whose phases were
 /// each last green `since_served_s[p]` seconds ago, appended to `out`.
 pub fn phase_features(running: Option<Running>, since_served_s: &[f64], out: &mut Vec<f32>) {
@@ -46,25 +56,33 @@ pub fn phase_features(running: Option<Running>, since_served_s: &[f64], out: &mu
     }));
 }
 
-/// Seconds since each phase was last green, advanced interval by interval: what the
-/// environment and the deployment service both keep, so a model sees the same
-/// features in training, evaluation and deployment.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ServedClock {
-    /// Per phase (the testbed's 8), seconds since it was last green.
-    pub since_s: [f64; crate::junction::N_PHASES],
+/// Seconds since each of `N` signal groups was last green, advanced interval by
+/// interval: the environment keeps one per phase (the phase features) and one per
+/// movement (the guard's maximum red). The deployment service, whose frames come at
+/// any time, keeps the ends of the greens instead and counts to the frame's time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ServedClock<const N: usize = { crate::junction::N_PHASES }> {
+    /// Per group, seconds since it was last green.
+    pub since_s: [f64; N],
 }
 
-impl ServedClock {
-    /// After an interval of `duration_s` in which `green` (if any) was green.
-    pub fn advance(&mut self, green: Option<usize>, duration_s: f64) {
-        for (p, s) in self.since_s.iter_mut().enumerate() {
-            *s = if Some(p) == green {
-                0.0
-            } else {
-                *s + duration_s
-            };
+impl<const N: usize> Default for ServedClock<N> {
+    fn default() -> Self {
+        Self { since_s: [0.0; N] }
+    }
+}
+
+impl<const N: usize> ServedClock<N> {
+    /// After an interval of `duration_s` in which the groups `green` says were green.
+    pub fn advance_where(&mut self, green: impl Fn(usize) -> bool, duration_s: f64) {
+        for (k, s) in self.since_s.iter_mut().enumerate() {
+            *s = if green(k) { 0.0 } else { *s + duration_s };
         }
+    }
+
+    /// After an interval of `duration_s` in which group `green` (if any) was green.
+    pub fn advance(&mut self, green: Option<usize>, duration_s: f64) {
+        self.advance_where(|k| Some(k) == green, duration_s);
     }
 }
 
@@ -98,7 +116,7 @@ mod tests {
         assert!(out[..9].iter().all(|&x| x == 0.0));
         assert_eq!(out[11], 45.0 / 120.0);
         // The clock: a 3 s yellow (no green), then 10 s of phase 4.
-        let mut c = ServedClock { since_s: since };
+        let mut c: ServedClock = ServedClock { since_s: since };
         c.advance(None, 3.0);
         c.advance(Some(4), 10.0);
         assert_eq!(c.since_s[0], 73.0);

@@ -372,8 +372,15 @@ impl Normaliser {
     /// features (the phase features, already in `[0, 1]`): those are copied unchanged.
     pub fn normalise_input(&self, raw: &[f32], extra: usize, out: &mut [f32]) {
         let n = raw.len() - extra;
-        self.normalise_slice(&raw[..n], &mut out[..n]);
-        out[n..].copy_from_slice(&raw[n..]);
+        self.normalise_parts(&raw[..n], &raw[n..], out);
+    }
+
+    /// The network input of a raw `state` and its `side` features, written into `out`
+    /// (`state.len() + side.len()` values): the state normalised, the side copied.
+    pub fn normalise_parts(&self, state: &[f32], side: &[f32], out: &mut [f32]) {
+        let n = state.len();
+        self.normalise_slice(state, &mut out[..n]);
+        out[n..].copy_from_slice(side);
     }
 
     /// `raw / maxima` as a new tensor.

@@ -228,18 +228,23 @@ impl Intersection {
 
     /// Per movement, seconds since it was last green at `t`.
     fn red_s(&self, t: f64) -> [f64; N_MOVEMENTS] {
-        self.movement_green_end_s.map(|e| (t - e).max(0.0))
+        since(self.movement_green_end_s, t)
     }
 
     /// The phase features at `t` (empty unless the model takes them).
     fn phase_features(&self, running: Option<Running>, t: f64, wanted: bool) -> Vec<f32> {
         let mut out = Vec::new();
         if wanted {
-            let since = self.green_end_s.map(|e| (t - e).max(0.0));
-            vclight_core::phase_obs::phase_features(running, &since, &mut out);
+            let s = since(self.green_end_s, t);
+            vclight_core::phase_obs::phase_features(running, &s, &mut out);
         }
         out
     }
+}
+
+/// Seconds from each green's end to `t` (0 for a green still running then).
+fn since<const N: usize>(green_ends: [f64; N], t: f64) -> [f64; N] {
+    green_ends.map(|e| (t - e).max(0.0))
 }
 
 /// A bounded summary of the tracked intersections (`GET /v1/health`).

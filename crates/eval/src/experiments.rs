@@ -268,6 +268,11 @@ impl TransferConfig {
     }
 }
 
+/// Where the transfer experiment in `out` keeps the model labelled `name`.
+pub fn model_dir(out: &Path, name: &str) -> PathBuf {
+    out.join("models").join(name.to_lowercase())
+}
+
 /// The label of the model trained at `range` m (`PPO-300m`).
 pub fn model_name(range: f64) -> String {
     format!("PPO-{range:.0}m")
@@ -318,13 +323,11 @@ impl TransferConfig {
             let label = if r == deploy {
                 model_name(r)
             } else {
-                format!("{} at {deploy:.0}m", model_name(r))
+                crate::range_study::run_at(&model_name(r), deploy)
             };
             controllers.push(format!(
                 "model:{label}={}",
-                out.join("models")
-                    .join(model_name(r).to_lowercase())
-                    .display()
+                model_dir(out, &model_name(r)).display()
             ));
         }
         EvalConfig {

@@ -54,7 +54,7 @@ impl GapRow {
 }
 
 impl TransferConfig {
-    /// The ranges of the study (`study_ranges`), in the order given.
+    /// Whether the configuration asks for the range study (any `study_ranges`).
     pub fn has_study(&self) -> bool {
         !self.study_ranges.is_empty()
     }
@@ -73,7 +73,7 @@ impl TransferConfig {
     /// model trained there, and every [`TransferConfig::study_models`] model not
     /// trained there, at the study flows.
     pub fn study_eval_configs(&self, out: &Path) -> Vec<(f64, PathBuf, EvalConfig)> {
-        let dir = |name: &str| out.join("models").join(name.to_lowercase());
+        let dir = |name: &str| crate::experiments::model_dir(out, name);
         self.study_ranges
             .iter()
             .map(|&d| {

@@ -171,11 +171,7 @@ pub struct Meta {
 impl Meta {
     /// Side features per state the networks take (the phase features' count, or 0).
     pub fn extra(&self) -> usize {
-        if self.phase_obs {
-            vclight_core::phase_obs::n_phase_features(vclight_core::junction::N_PHASES)
-        } else {
-            0
-        }
+        vclight_core::phase_obs::side_inputs(self.phase_obs)
     }
 
     /// A warning when the model runs at `range_m` outside the interval its

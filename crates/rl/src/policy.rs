@@ -73,9 +73,8 @@ impl ModelPolicy {
         for (row, (dets, p)) in rows.into_iter().enumerate().take(self.meta.lanes) {
             encode_lane(&mut t, row, dets, p);
         }
-        t.data.extend_from_slice(phase);
-        buf.resize(t.data.len(), 0.0);
-        self.norm.normalise_input(&t.data, phase.len(), buf);
+        buf.resize(t.data.len() + phase.len(), 0.0);
+        self.norm.normalise_parts(&t.data, phase, buf);
         let mut out = self.policy.greedy(buf)?;
         Ok(out.remove(0))
     }

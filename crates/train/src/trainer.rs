@@ -162,7 +162,7 @@ impl Trainer {
 pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
     let lanes = vclight_core::junction::N_CONTROLLED_LANES;
     let cells = cfg.env.partition.n_cells();
-    let extra = extra_inputs(cfg);
+    let extra = vclight_core::phase_obs::side_inputs(cfg.phase_obs);
     let Some(dir) = &cfg.init else {
         let init = train_seed(cfg.seed, 2, 0);
         let agent = match cfg.algo {
@@ -181,22 +181,8 @@ pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
             meta.algo, cfg.algo
         )));
     }
-    if meta.partition != cfg.env.partition || (meta.lanes, meta.cells) != (lanes, cells) {
-        return Err(refuse(format!(
-            "the model's state is {} lanes × {} cells ({:?}), this run's {lanes} × {cells} ({:?})",
-            meta.lanes, meta.cells, meta.partition, cfg.env.partition
-        )));
-    }
-    if meta.phase_obs != cfg.phase_obs {
-        return Err(refuse(format!(
-            "the model {} the phase features, this run {}",
-            if meta.phase_obs {
-                "takes"
-            } else {
-                "does not take"
-            },
-            if cfg.phase_obs { "does" } else { "does not" }
-        )));
+    if let Some(d) = state_difference(&meta, cfg) {
+        return Err(refuse(d));
     }
     let mut norm = meta.normaliser;
     // The historical maxima keep adapting; the physical normaliser stays fixed.
@@ -204,13 +190,28 @@ pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
     Ok((agent, norm))
 }
 
-/// Side features per state a run's networks take: the phase features, or none.
-pub fn extra_inputs(cfg: &TrainConfig) -> usize {
-    if cfg.phase_obs {
-        vclight_core::phase_obs::n_phase_features(vclight_core::junction::N_PHASES)
-    } else {
-        0
+/// How the state a model takes (`meta`) differs from the one a run feeds (`cfg`):
+/// partition, shape and phase features; `None` when they agree.
+fn state_difference(meta: &Meta, cfg: &TrainConfig) -> Option<String> {
+    let lanes = vclight_core::junction::N_CONTROLLED_LANES;
+    let cells = cfg.env.partition.n_cells();
+    if meta.partition != cfg.env.partition || (meta.lanes, meta.cells) != (lanes, cells) {
+        return Some(format!(
+            "the model's state is {} lanes × {} cells ({:?}), this run's {lanes} × {cells} ({:?})",
+            meta.lanes, meta.cells, meta.partition, cfg.env.partition
+        ));
     }
+    (meta.phase_obs != cfg.phase_obs).then(|| {
+        format!(
+            "the model {} the phase features, this run {}",
+            if meta.phase_obs {
+                "takes"
+            } else {
+                "does not take"
+            },
+            if cfg.phase_obs { "does" } else { "does not" }
+        )
+    })
 }
 
 fn run<B: Backend + Send>(
@@ -247,13 +248,9 @@ fn run<B: Backend + Send>(
         }
         // The state the networks take must be the checkpoint's (a config.toml saved
         // before a setting existed reads it from its preset, which may differ).
-        if meta.partition != cfg.env.partition || meta.phase_obs != cfg.phase_obs {
+        if let Some(d) = state_difference(&meta, cfg) {
             return Err(Error::Input(format!(
-                "--resume: the checkpoint's state is {:?} with phase_obs = {}, the configuration's {:?} with phase_obs = {}; set them in {} as the checkpoint has them",
-                meta.partition,
-                meta.phase_obs,
-                cfg.env.partition,
-                cfg.phase_obs,
+                "--resume: {d}; set {} as the checkpoint has it",
                 out.join("config.toml").display()
             )));
         }
@@ -326,7 +323,7 @@ fn run<B: Backend + Send>(
             sides.push(side_of(cfg, env));
         }
         let base = 3 * lanes * cells;
-        let per = base + extra_inputs(cfg);
+        let per = base + vclight_core::phase_obs::side_inputs(cfg.phase_obs);
         let mut done = vec![false; n];
         let mut reward_sum = vec![0.0f64; n];
         let mut decisions = vec![0usize; n];
@@ -354,8 +351,7 @@ fn run<B: Backend + Send>(
             for (j, &k) in active.iter().enumerate() {
                 norm.observe(&states[k]);
                 let row = &mut batch[j * per..(j + 1) * per];
-                norm.normalise_slice(&states[k].data, &mut row[..base]);
-                row[base..].copy_from_slice(&sides[k]);
+                norm.normalise_parts(&states[k].data, &sides[k], row);
             }
             let mut actions = Vec::with_capacity(active.len());
             let mut extra: Vec<(f32, f32)> = Vec::with_capacity(active.len());
@@ -401,6 +397,8 @@ fn run<B: Backend + Send>(
             for (k, res) in results {
                 let t = res?;
                 let j = active.iter().position(|a| *a == k).expect("active");
+                // The phase features of the next state (the one `t.state` encodes).
+                let next_side = side_of(cfg, &envs[k]);
                 reward_sum[k] += t.reward;
                 decisions[k] += 1;
                 match &mut agent {
@@ -415,22 +413,19 @@ fn run<B: Backend + Send>(
                     // The horizon truncates the episode, it does not end it: the last
                     // transition is stored as truncated, not terminal, and the target
                     // bootstraps from s' (unless `dqn.truncation` says otherwise).
-                    Agent::Dqn(a) => {
-                        let side = side_of(cfg, &envs[k]);
-                        a.replay.push(
-                            &[states[k].data.as_slice(), &sides[k]].concat(),
-                            actions[j],
-                            t.reward as f32,
-                            &[t.state.data.as_slice(), &side].concat(),
-                            if t.done {
-                                Ending::Truncated
-                            } else {
-                                Ending::Continues
-                            },
-                        )
-                    }
+                    Agent::Dqn(a) => a.replay.push(
+                        &[states[k].data.as_slice(), &sides[k]].concat(),
+                        actions[j],
+                        t.reward as f32,
+                        &[t.state.data.as_slice(), &next_side].concat(),
+                        if t.done {
+                            Ending::Truncated
+                        } else {
+                            Ending::Continues
+                        },
+                    ),
                 }
-                sides[k] = side_of(cfg, &envs[k]);
+                sides[k] = next_side;
                 states[k] = t.state;
                 if t.done {
                     done[k] = true;
@@ -445,8 +440,7 @@ fn run<B: Backend + Send>(
                 for (s, side) in states.iter().zip(&sides).take(n) {
                     norm.observe(s);
                     let mut x = vec![0.0f32; per];
-                    norm.normalise_slice(&s.data, &mut x[..base]);
-                    x[base..].copy_from_slice(side);
+                    norm.normalise_parts(&s.data, side, &mut x);
                     let Net::Ppo(frozen) = &net else {
                         unreachable!("a PPO agent has a PPO net")
                     };

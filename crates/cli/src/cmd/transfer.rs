@@ -11,7 +11,9 @@ use crate::cmd::train::Bar;
 use crate::{plot, InputError};
 use anyhow::Result;
 use std::path::Path;
-use vclight_eval::experiments::{model_name, read_toml, train_missing, workers, TransferConfig};
+use vclight_eval::experiments::{
+    model_dir, model_name, read_toml, train_missing, workers, TransferConfig,
+};
 use vclight_eval::{self as eval, range_study, Shard};
 use vclight_train::read_curve;
 
@@ -44,7 +46,7 @@ pub fn run(
         let models: Vec<_> = models
             .into_iter()
             .map(|(name, tc)| {
-                let dir = out.join("models").join(name.to_lowercase());
+                let dir = model_dir(out, &name);
                 (name, tc, dir)
             })
             .collect();
@@ -57,11 +59,7 @@ pub fn run(
     }
     // Learning curves: per range (Figs. 7–8) and under stochastic demand (Fig. 10).
     let ma = |name: &str| -> Result<plot::Series> {
-        let rows = read_curve(
-            &out.join("models")
-                .join(name.to_lowercase())
-                .join("learning_curve.csv"),
-        )?;
+        let rows = read_curve(&model_dir(out, name).join("learning_curve.csv"))?;
         let means: Vec<f64> = rows.iter().map(|r| r.reward_mean).collect();
         let pts = vclight_train::moving_average(&means, 25)
             .into_iter()
