@@ -9,6 +9,8 @@ mod checks;
 mod ranges;
 #[path = "cli/scenarios.rs"]
 mod scenarios;
+#[path = "cli/sites.rs"]
+mod sites;
 
 fn vclight(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_vclight"))

@@ -129,7 +129,7 @@ impl Default for LayoutConfig {
 }
 
 /// A row: one controlled incoming lane.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     /// SUMO lane id.
     pub lane: String,
@@ -141,13 +141,13 @@ pub struct Row {
     pub movements: Vec<String>,
     /// Its link indices in the traffic light's state.
     pub links: Vec<usize>,
-    #[serde(skip)]
+    #[serde(skip, default = "unset_lane")]
     /// Its lane in the network.
     pub lane_idx: LaneIdx,
 }
 
 /// A lane covered by a row's sensor.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DetectionLane {
     /// SUMO lane id.
     pub lane: String,
@@ -155,13 +155,13 @@ pub struct DetectionLane {
     pub offset_m: f64,
     /// How much of it is covered, from its downstream end (m).
     pub covered_m: f64,
-    #[serde(skip)]
+    #[serde(skip, default = "unset_lane")]
     /// Its lane in the network.
     pub lane_idx: LaneIdx,
 }
 
 /// A traffic light as an agent sees it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct JunctionLayout {
     /// SUMO id.
     pub id: String,
@@ -179,9 +179,76 @@ pub struct JunctionLayout {
     pub detection: Vec<Vec<DetectionLane>>,
     /// Lanes scored by rewards and junction metrics.
     pub scoring_lanes: Vec<String>,
-    #[serde(skip)]
+    #[serde(skip, default = "unset_tls")]
     /// Its program in the network.
     pub tls: TlsIdx,
+}
+
+/// The network index of a lane read from a site file, which has no network: out of
+/// every network's range, so a use of it fails loudly instead of naming lane 0.
+fn unset_lane() -> LaneIdx {
+    LaneIdx(u32::MAX)
+}
+
+/// The network index of a traffic light read from a site file (see [`unset_lane`]).
+fn unset_tls() -> TlsIdx {
+    TlsIdx(u32::MAX)
+}
+
+/// What a model learned at a junction depends on (NETWORKS.md §6): its rows in tensor
+/// order (each row's movement set) and its actions (the state strings it chooses
+/// between). Recorded in a checkpoint, so applying the model at another layout is a
+/// clear error rather than a silent misreading of its input.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LayoutSignature {
+    /// The traffic light it was taken from (informative: a layout may be reused).
+    pub tls: String,
+    /// Per row, its movements (`s`, `l`, `r`, …), in tensor order.
+    pub rows: Vec<Vec<String>>,
+    /// The actions' state strings.
+    pub actions: Vec<String>,
+}
+
+impl LayoutSignature {
+    /// Whether a model with this signature can run at `other`: the same rows (movement
+    /// sets, in order) and the same actions; the error names the first difference.
+    pub fn check(&self, other: &LayoutSignature) -> Result<(), String> {
+        let (a, b) = (self, other);
+        if a.rows.len() != b.rows.len() {
+            return Err(format!(
+                "the model was trained at {:?} with {} rows; {:?} has {}",
+                a.tls,
+                a.rows.len(),
+                b.tls,
+                b.rows.len()
+            ));
+        }
+        if let Some(i) = (0..a.rows.len()).find(|&i| a.rows[i] != b.rows[i]) {
+            return Err(format!(
+                "row {i}: the model's serves {:?} (at {:?}), {:?}'s serves {:?}",
+                a.rows[i].join(""),
+                a.tls,
+                b.tls,
+                b.rows[i].join("")
+            ));
+        }
+        if a.actions.len() != b.actions.len() {
+            return Err(format!(
+                "the model chooses between {} actions (at {:?}); {:?} has {}",
+                a.actions.len(),
+                a.tls,
+                b.tls,
+                b.actions.len()
+            ));
+        }
+        if let Some(i) = (0..a.actions.len()).find(|&i| a.actions[i] != b.actions[i]) {
+            return Err(format!(
+                "action {i}: the model's is {:?} (at {:?}), {:?}'s is {:?}",
+                a.actions[i], a.tls, b.tls, b.actions[i]
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// Checks a state string against a traffic light's link count.
@@ -264,6 +331,15 @@ impl Ord for Near {
 }
 
 impl JunctionLayout {
+    /// What a model trained here depends on ([`LayoutSignature`]).
+    pub fn signature(&self) -> LayoutSignature {
+        LayoutSignature {
+            tls: self.id.clone(),
+            rows: self.rows.iter().map(|r| r.movements.clone()).collect(),
+            actions: self.actions.clone(),
+        }
+    }
+
     /// The layout of traffic light `tls`; `actions` replaces its stages as the choice
     /// set (a phase-set file's entry).
     pub fn derive(
@@ -432,6 +508,35 @@ impl JunctionLayout {
                 Self::derive_with(net, t, cfg, set, &feeders)
             })
             .collect()
+    }
+
+    /// Keeps only the lights `ids` controllable (empty: all that are), the others
+    /// replaying their programs; an id that does not exist or is not controllable is
+    /// an error naming it (the `--tls` flag) and the lights there are.
+    pub fn select(layouts: &mut [JunctionLayout], ids: &[String]) -> Result<(), String> {
+        for id in ids {
+            match layouts.iter().find(|l| &l.id == id) {
+                None => {
+                    let known: Vec<&str> = layouts.iter().map(|l| l.id.as_str()).take(8).collect();
+                    return Err(format!(
+                        "--tls {id}: no such traffic light (it has {})",
+                        known.join(", ")
+                    ));
+                }
+                Some(l) if !l.controllable => {
+                    return Err(format!(
+                        "--tls {id}: not controllable (fewer than two green stages)"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        if !ids.is_empty() {
+            for l in layouts.iter_mut() {
+                l.controllable = ids.contains(&l.id);
+            }
+        }
+        Ok(())
     }
 
     /// The timed states from phase `from` to phase `to`: yellow for the links losing

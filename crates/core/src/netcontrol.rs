@@ -48,6 +48,11 @@ pub trait LinkController: Send {
     fn actions(&self) -> &ActionSet;
     /// The next action and its green (s).
     fn decide(&mut self, v: &LinkView<'_>) -> (usize, f64);
+    /// [`LinkController::decide`] for a controller that can fail (a model's forward
+    /// pass): the run stops with the error instead of recording a result.
+    fn try_decide(&mut self, v: &LinkView<'_>) -> Result<(usize, f64), String> {
+        Ok(self.decide(v))
+    }
 }
 
 /// Webster's settings on any junction.
@@ -379,6 +384,14 @@ pub enum RunError<E: std::error::Error + 'static> {
         /// Why.
         source: GuardError,
     },
+    /// A controller could not decide (a model that failed).
+    #[error("traffic light {tls}: {message}")]
+    Controller {
+        /// Which.
+        tls: String,
+        /// Why.
+        message: String,
+    },
 }
 
 struct Light {
@@ -423,7 +436,10 @@ pub fn run<B: NetworkBackend>(
                             view: &last.tls[k],
                             running: light.schedule.running_at(t),
                         };
-                        let (a, g) = c.decide(&v);
+                        let (a, g) = c.try_decide(&v).map_err(|message| RunError::Controller {
+                            tls: layout.id.clone(),
+                            message,
+                        })?;
                         light
                             .schedule
                             .decide(guard, c.actions(), t, a, g)

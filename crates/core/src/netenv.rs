@@ -93,7 +93,47 @@ struct Agent {
     schedule: LinkSchedule,
     next_s: f64,
     memory: RewardMemory,
+    encoder: LayoutEncoder,
+}
+
+/// A junction's VCL state from what its sensors see: the one encoder of a layout's
+/// rows, which the environment, the learned controller on a scenario and the
+/// deployment of a site all run. Holds the partition and, per row, the road each cell
+/// covers ([`JunctionLayout::coverage`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LayoutEncoder {
+    partition: Partition,
     coverage: Vec<Vec<f64>>,
+}
+
+impl LayoutEncoder {
+    /// The encoder of `layout`'s rows under `partition`.
+    pub fn new(layout: &JunctionLayout, partition: Partition) -> Self {
+        let coverage = (0..layout.rows.len())
+            .map(|r| layout.coverage(r, &partition))
+            .collect();
+        Self {
+            partition,
+            coverage,
+        }
+    }
+
+    /// The partition along each row.
+    pub fn partition(&self) -> &Partition {
+        &self.partition
+    }
+
+    /// The raw state `[3, rows, cells]` of the detections on each row (distance to
+    /// the row's stop line along the road; a missing row reads as empty).
+    pub fn encode(&self, rows: &[Vec<crate::state::Detection>]) -> StateTensor {
+        let n = self.coverage.len();
+        let mut t = StateTensor::zeros(n, self.partition.n_cells());
+        for (r, cover) in self.coverage.iter().enumerate() {
+            let dets = rows.get(r).map(Vec::as_slice).unwrap_or(&[]);
+            encode_row_covered(&mut t, r, dets, &self.partition, cover);
+        }
+        t
+    }
 }
 
 /// The environment.
@@ -104,7 +144,6 @@ pub struct NetEnv<'a, B: NetworkBackend> {
     agents: Vec<Agent>,
     guard: PhaseGuard,
     cfg: NetEnvConfig,
-    partition: Partition,
     last: NetStep,
     shown: Vec<String>,
     end_s: f64,
@@ -134,9 +173,7 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
                 schedule: LinkSchedule::default(),
                 next_s: now,
                 memory: RewardMemory::default(),
-                coverage: (0..l.rows.len())
-                    .map(|r| l.coverage(r, &partition))
-                    .collect(),
+                encoder: LayoutEncoder::new(l, partition.clone()),
             });
         }
         Ok(Self {
@@ -146,7 +183,6 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
             agents,
             guard,
             cfg,
-            partition,
             last: NetStep {
                 tls: vec![TlsView::default(); layouts.len()],
                 ..Default::default()
@@ -195,14 +231,16 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
     /// Agent `k`'s state: `[3, rows, cells]`, raw (not normalised).
     pub fn state(&self, k: usize) -> StateTensor {
         let a = &self.agents[k];
-        let l = &self.layouts[a.layout];
-        let view = &self.last.tls[a.layout];
-        let mut t = StateTensor::zeros(l.rows.len(), self.partition.n_cells());
-        for r in 0..l.rows.len() {
-            let dets = view.rows.get(r).map(Vec::as_slice).unwrap_or(&[]);
-            encode_row_covered(&mut t, r, dets, &self.partition, &a.coverage[r]);
-        }
-        t
+        a.encoder.encode(&self.last.tls[a.layout].rows)
+    }
+
+    /// Agent `k`'s phase features now ([`crate::phase_obs::link_phase_features`]).
+    pub fn phase_features(&mut self, k: usize) -> Vec<f32> {
+        let t = self.backend.time_s();
+        let a = &mut self.agents[k];
+        let mut out = Vec::new();
+        crate::phase_obs::link_phase_features(&a.actions, a.schedule.running_at(t), &mut out);
+        out
     }
 
     /// The latest observation.

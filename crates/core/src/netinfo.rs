@@ -4,7 +4,7 @@
 //! 8-phase phase set), embedded here so `testbed` needs no file.
 
 use crate::layout::{read_phase_sets, JunctionLayout, LayoutConfig, LayoutError, PhaseSets};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
 use vclight_net::{netxml, NetError, Network, Scenario};
@@ -167,8 +167,9 @@ pub fn info(
 /// A site file (NETWORKS §8, `vclight scenario site`): one traffic light's layout fixed
 /// for deployment — its rows (lane ids, bearings, movements, links), the lanes each
 /// row's sensor covers, its actions and stages — with the range and detection mode it
-/// was derived for.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// was derived for. Read back by the deployment service (`vclight serve --site`); a
+/// layout read from a file has no network, so its network indices are unset.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Site {
     /// The scenario it comes from.
     pub scenario: String,

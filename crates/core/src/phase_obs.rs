@@ -56,6 +56,37 @@ pub fn phase_features(running: Option<Running>, since_served_s: &[f64], out: &mu
     }));
 }
 
+/// The features of a junction of any layout ([`crate::guard::ActionSet`]), from what
+/// its guard tracks ([`crate::guard::LinkRunning`]): the running action's one-hot and
+/// elapsed green, and per action the seconds since it was last served — the longest
+/// red among the links it makes green (a link green in the running action reads 0).
+/// `2n + 1` values for `n` actions, as [`phase_features`].
+pub fn link_phase_features(
+    actions: &crate::guard::ActionSet,
+    running: Option<&crate::guard::LinkRunning>,
+    out: &mut Vec<f32>,
+) {
+    let n = actions.len();
+    let green = running.map(|r| r.action);
+    out.extend((0..n).map(|a| if green == Some(a) { 1.0 } else { 0.0 }));
+    let elapsed = running.map_or(0.0, |r| r.green_elapsed_s);
+    out.push((elapsed / ELAPSED_SCALE_S).clamp(0.0, 1.0) as f32);
+    let red = running.map_or(&[][..], |r| r.red_s.as_slice());
+    out.extend((0..n).map(|a| {
+        if green == Some(a) {
+            return 0.0;
+        }
+        let since = actions
+            .state(a)
+            .iter()
+            .enumerate()
+            .filter(|(_, &c)| c == 'G' || c == 'g')
+            .map(|(l, _)| red.get(l).copied().unwrap_or(0.0))
+            .fold(0.0, f64::max);
+        (since / SINCE_SERVED_SCALE_S).clamp(0.0, 1.0) as f32
+    }));
+}
+
 /// Seconds since each of `N` signal groups was last green, advanced interval by
 /// interval: the environment keeps one per phase (the phase features) and one per
 /// movement (the guard's maximum red). The deployment service, whose frames come at
@@ -90,6 +121,32 @@ impl<const N: usize> ServedClock<N> {
 mod tests {
     use super::*;
     use crate::junction::Phase;
+
+    /// The T junction's two actions (links 0–7): action 0 `GGgrrGGG`, action 1
+    /// `rrrGGGrr`. Action 1 green for 15 s; the guard's red times: links 0,1,2,6,7 red
+    /// 18 s (15 s green + 3 s yellow), links 3,4 0 s, link 5 (green in both) 0 s. By
+    /// hand: one-hot [0, 1]; 15 / 60 = 0.25; action 0 served 18 / 120 = 0.15 ago (the
+    /// longest red of its links), action 1 running → 0.
+    #[test]
+    fn link_features_by_hand() {
+        let actions = crate::guard::ActionSet::new(&["GGgrrGGG", "rrrGGGrr"]).unwrap();
+        let running = crate::guard::LinkRunning {
+            action: 1,
+            green_elapsed_s: 15.0,
+            red_s: vec![18.0, 18.0, 18.0, 0.0, 0.0, 0.0, 18.0, 18.0],
+        };
+        let mut out = Vec::new();
+        link_phase_features(&actions, Some(&running), &mut out);
+        assert_eq!(out.len(), n_phase_features(2));
+        let want = [0.0, 1.0, 0.25, 0.15, 0.0];
+        for (a, b) in out.iter().zip(want) {
+            assert!((a - b).abs() < 1e-6, "{out:?}");
+        }
+        // Before the first decision: nothing green, nothing tracked.
+        out.clear();
+        link_phase_features(&actions, None, &mut out);
+        assert_eq!(out, [0.0; 5]);
+    }
 
     /// Phase 2 green for 30 s; phase 0 last green 60 s ago, phase 5 300 s ago, the
     /// rest 0 s: one-hot at 2; 30 / 60 = 0.5; since-served 60 / 120 = 0.5 at 0, 0 at 2

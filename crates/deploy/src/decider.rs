@@ -27,7 +27,7 @@
 //! than `watchdog_s` (sensor time), is a **restart** of that intersection: it is
 //! logged, the running sequence is taken as finished (the client has run it to its end
 //! and still shows its last green), and the next decision is the fixed-time plan's
-//! (`mode: "fallback"`), reached through the guard — minimum green, then yellow — so the
+//! (at a site, the site's next action; `mode: "fallback"`), reached through the guard — minimum green, then yellow — so the
 //! fallback never skips a yellow. The model takes over again at the decision after it.
 //! A clock that goes back by less than the tolerance is read as the last frame's time.
 //! Times above [`MAX_TIME_S`] are refused as malformed.
@@ -38,30 +38,37 @@
 //! refusing a new one with [`DeployError::Full`]). A forgotten intersection that sends
 //! frames again starts afresh, as a new one: its first answer assumes start-up (every
 //! controlled movement red).
+//!
+//! # Sites
+//! A model trained at a SUMO scenario's traffic light (its checkpoint records the
+//! layout) serves the intersections given a site file ([`Decider::load_sites`],
+//! [`crate::site`]): their frames name lanes by SUMO lane id, their answers carry the
+//! light's state strings, and the same timing rules above apply (one implementation
+//! for both kinds of intersection).
 
-use crate::frame::{remainder, render, DecisionOut, Frame};
+use crate::frame::{DecisionOut, Frame, Naming};
+use crate::node9::Node9;
+use crate::site::{SiteSignals, SiteSpec};
+use crate::track::{Due, Track};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 use thiserror::Error;
-use vclight_core::controllers::{Controller, FixedTimeController};
-use vclight_core::env::ControllerView;
-use vclight_core::guard::{GuardConfig, IntervalKind, PhaseGuard, Running, SignalPlan};
+use vclight_core::controllers::FixedTimeController;
+use vclight_core::guard::{GuardConfig, LinkPlan, PhaseGuard, SignalPlan};
 use vclight_core::junction::{
     controlled_lane, row_lane, Approach, Phase, N_CONTROLLED_LANES, N_MOVEMENTS, N_PHASES,
 };
 use vclight_core::partition::Partition;
-use vclight_core::state::Detection;
+use vclight_core::state::{Detection, StateTensor};
 use vclight_rl::checkpoint::Meta;
 use vclight_rl::policy::ModelPolicy;
 
 /// The largest sensor time accepted (s): above Unix time for the next 250 years, far
 /// below where an `f64` loses sub-millisecond resolution.
 pub const MAX_TIME_S: f64 = 1e10;
-
-/// Durations below this are rounding slivers (s).
-const SLIVER_S: f64 = 1e-6;
 
 /// A frame, setting or model the decider refuses.
 #[derive(Debug, Error)]
@@ -93,9 +100,19 @@ pub enum DeployError {
     /// The model could not be loaded or run.
     #[error("model: {0}")]
     Model(String),
+    /// A site the model cannot serve, or two sites for one intersection.
+    #[error("site {file} (intersection {intersection:?}): {message}")]
+    Site {
+        /// The intersection it was given for.
+        intersection: String,
+        /// The site file.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
 }
 
-fn bad(field: impl Into<String>, message: impl Into<String>) -> DeployError {
+pub(crate) fn bad(field: impl Into<String>, message: impl Into<String>) -> DeployError {
     DeployError::BadFrame {
         field: field.into(),
         message: message.into(),
@@ -170,81 +187,28 @@ impl DeployConfig {
     }
 }
 
-/// What the decider keeps of one intersection.
+/// What the decider keeps of one intersection: its timing and its signals.
 #[derive(Debug, Clone)]
 struct Intersection {
-    /// The running sequence (last answered with mode `model` or `fallback`).
-    plan: SignalPlan,
-    /// When it started (sensor time).
-    plan_start_s: f64,
-    /// When the phase green at its end started (sensor time).
-    green_start_s: f64,
-    /// The last frame's time (sensor time).
-    last_time_s: f64,
-    /// A restart happened: the next decision is the fixed-time plan's.
-    restart_pending: bool,
-    /// Whether the last decision was a fallback.
-    in_fallback: bool,
-    /// The fixed-time plan used in fallback.
-    fixed: FixedTimeController,
-    /// The sequence of the last answer, from its frame's time.
-    answer: SignalPlan,
-    /// When the last frame arrived (wall clock).
-    last_seen: Instant,
-    /// Per phase, when its green last ended (sensor time; planned greens included):
-    /// the phase features' time since served, as the environment counts it.
-    green_end_s: [f64; N_PHASES],
-    /// Per movement, when its green last ended: the guard's maximum red, as the
-    /// environment tracks it in training and evaluation.
-    movement_green_end_s: [f64; N_MOVEMENTS],
+    track: Track,
+    signals: Signals,
 }
 
-impl Intersection {
-    fn plan_end_s(&self) -> f64 {
-        self.plan_start_s + self.plan.duration_s()
-    }
-
-    /// Records the greens of `plan`, started at `t` after `running`.
-    fn record_greens(&mut self, plan: &SignalPlan, running: Option<Running>, t: f64) {
-        let mut end = t;
-        for iv in &plan.intervals {
-            end += iv.duration_s;
-            for (e, sig) in self.movement_green_end_s.iter_mut().zip(&iv.signals) {
-                if sig.is_green() {
-                    *e = end;
-                }
-            }
-            match iv.kind {
-                IntervalKind::Green => self.green_end_s[plan.phase.index()] = end,
-                IntervalKind::Hold => {
-                    if let Some(r) = running {
-                        self.green_end_s[r.phase.index()] = end;
-                    }
-                }
-                IntervalKind::Yellow | IntervalKind::AllRed => {}
-            }
-        }
-    }
-
-    /// Per movement, seconds since it was last green at `t`.
-    fn red_s(&self, t: f64) -> [f64; N_MOVEMENTS] {
-        since(self.movement_green_end_s, t)
-    }
-
-    /// The phase features at `t` (empty unless the model takes them).
-    fn phase_features(&self, running: Option<Running>, t: f64, wanted: bool) -> Vec<f32> {
-        let mut out = Vec::new();
-        if wanted {
-            let s = since(self.green_end_s, t);
-            vclight_core::phase_obs::phase_features(running, &s, &mut out);
-        }
-        out
-    }
+/// An intersection's signals, by kind.
+#[derive(Debug, Clone)]
+enum Signals {
+    /// The testbed's node 9 (12 movements, 8 phases).
+    Testbed(Box<Node9>),
+    /// A junction served with a site file.
+    Site(SiteSignals),
 }
 
-/// Seconds from each green's end to `t` (0 for a green still running then).
-fn since<const N: usize>(green_ends: [f64; N], t: f64) -> [f64; N] {
-    green_ends.map(|e| (t - e).max(0.0))
+/// A frame read for its intersection's kind.
+enum Input {
+    /// Node 9: per row, its detections and partition.
+    Testbed(Vec<Vec<Detection>>, Vec<Partition>),
+    /// A site's encoded state (raw).
+    Site(Arc<SiteSpec>, StateTensor),
 }
 
 /// A bounded summary of the tracked intersections (`GET /v1/health`).
@@ -273,42 +237,59 @@ pub struct Health {
 /// A trained model serving decisions.
 pub struct Decider {
     /// The trained model (the policy evaluation runs too).
-    model: ModelPolicy,
-    guard: PhaseGuard,
+    pub(crate) model: ModelPolicy,
+    pub(crate) guard: PhaseGuard,
     cfg: DeployConfig,
     partitions: BTreeMap<u64, Partition>,
     intersections: HashMap<String, Intersection>,
+    /// The sites served, by intersection id (empty for a testbed model).
+    sites: BTreeMap<String, Arc<SiteSpec>>,
     restarts: u64,
     evicted: u64,
-    model_errors: u64,
+    pub(crate) model_errors: u64,
 }
 
 impl Decider {
     /// Loads the model in `dir` (a training output folder or its checkpoint folder),
     /// checking that it is a 12-row, 8-action model whose weights are finite.
     pub fn load(dir: &Path, cfg: DeployConfig) -> Result<Self, DeployError> {
+        Self::load_sites(dir, cfg, Vec::new())
+    }
+
+    /// Loads the model in `dir` to serve `sites` (each an intersection id and a site
+    /// file's layout; [`crate::site`]). A testbed model (no layout in its checkpoint)
+    /// serves node 9 and takes no site; a model trained at a traffic light's layout
+    /// serves only sites of that layout: another layout is refused here with
+    /// [`Meta::check_layout`]'s message naming the first difference.
+    pub fn load_sites(
+        dir: &Path,
+        cfg: DeployConfig,
+        sites: Vec<SiteSpec>,
+    ) -> Result<Self, DeployError> {
         cfg.validate()?;
         let model = ModelPolicy::load(dir).map_err(|e| DeployError::Model(e.to_string()))?;
         let meta = model.meta();
-        if meta.lanes != N_CONTROLLED_LANES {
+        if meta.layout.is_none() && meta.lanes != N_CONTROLLED_LANES {
             return Err(DeployError::Model(format!(
                 "the model has {} lane rows; the testbed junction has {N_CONTROLLED_LANES}",
                 meta.lanes
             )));
         }
+        let sites = crate::site::check_sites(meta, sites)?;
         let guard = PhaseGuard::new(cfg.guard).map_err(|e| DeployError::Config {
             field: "guard",
             message: e.to_string(),
         })?;
-        // One forward on an empty state: the action head must score the 8 phases.
+        // One forward on an empty state: the action head must score every action.
         let probe = model
             .policy()
             .greedy(&vec![0.0; meta.lanes * meta.cells * 3 + meta.extra()])
             .map_err(|e| DeployError::Model(format!("the model does not run: {e}")))?;
         let scores = &probe[0].1;
-        if scores.len() != N_PHASES || scores.iter().any(|s| !s.is_finite()) {
+        let n = meta.actions();
+        if scores.len() != n || scores.iter().any(|s| !s.is_finite()) {
             return Err(DeployError::Model(format!(
-                "the model's action head gives {} scores ({:?}), expected {N_PHASES} finite ones",
+                "the model's action head gives {} scores ({:?}), expected {n} finite ones",
                 scores.len(),
                 scores
             )));
@@ -319,16 +300,33 @@ impl Decider {
             cfg,
             partitions: BTreeMap::new(),
             intersections: HashMap::new(),
+            sites,
             restarts: 0,
             evicted: 0,
             model_errors: 0,
         })
     }
 
+    /// The sites served, sorted by intersection id.
+    pub fn sites(&self) -> impl Iterator<Item = &SiteSpec> {
+        self.sites.values().map(Arc::as_ref)
+    }
+
     /// The sequence of the last answer to `intersection` (what its signal controller
     /// applies from that answer's frame time).
     pub fn last_plan(&self, intersection: &str) -> Option<&SignalPlan> {
-        self.intersections.get(intersection).map(|s| &s.answer)
+        match &self.intersections.get(intersection)?.signals {
+            Signals::Testbed(n) => Some(&n.answer),
+            Signals::Site(_) => None,
+        }
+    }
+
+    /// The sequence of the last answer to a site's `intersection`, as link states.
+    pub fn last_link_plan(&self, intersection: &str) -> Option<&LinkPlan> {
+        match &self.intersections.get(intersection)?.signals {
+            Signals::Site(s) => Some(s.answer()),
+            Signals::Testbed(_) => None,
+        }
     }
 
     /// The model's metadata.
@@ -354,7 +352,7 @@ impl Decider {
         let mut v: Vec<String> = self
             .intersections
             .iter()
-            .filter(|(_, s)| now.saturating_duration_since(s.last_seen) > w)
+            .filter(|(_, s)| now.saturating_duration_since(s.track.last_seen) > w)
             .map(|(id, _)| id.clone())
             .collect();
         v.sort();
@@ -378,7 +376,7 @@ impl Decider {
             in_fallback: self
                 .intersections
                 .values()
-                .filter(|s| s.in_fallback)
+                .filter(|s| s.track.in_fallback)
                 .count(),
             live_ids: live.into_iter().take(limit).collect(),
             stale_ids: stale.into_iter().take(limit).collect(),
@@ -394,7 +392,7 @@ impl Decider {
         let age = Duration::from_secs_f64(self.cfg.evict_after_s);
         let before = self.intersections.len();
         self.intersections
-            .retain(|_, s| now.saturating_duration_since(s.last_seen) <= age);
+            .retain(|_, s| now.saturating_duration_since(s.track.last_seen) <= age);
         let n = before - self.intersections.len();
         if n > 0 {
             tracing::info!("forgot {n} intersection(s) silent for over {age:?}");
@@ -403,7 +401,7 @@ impl Decider {
         n
     }
 
-    fn partition(&mut self, range: f64, field: &str) -> Result<Partition, DeployError> {
+    pub(crate) fn partition(&mut self, range: f64, field: &str) -> Result<Partition, DeployError> {
         let key = range.to_bits();
         if let Some(p) = self.partitions.get(&key) {
             return Ok(p.clone());
@@ -421,23 +419,12 @@ impl Decider {
         Ok(p)
     }
 
-    /// Validates a frame into per-row detections and ranges.
+    /// Validates a node-9 frame into per-row detections and ranges.
     pub fn parse(
         &mut self,
         f: &Frame,
     ) -> Result<(Vec<Vec<Detection>>, Vec<Partition>), DeployError> {
-        if f.intersection.is_empty() || f.intersection.len() > 128 {
-            return Err(bad("intersection", "must be 1 to 128 characters"));
-        }
-        if !(f.time_s.is_finite() && (0.0..=MAX_TIME_S).contains(&f.time_s)) {
-            return Err(bad(
-                "time_s",
-                format!(
-                    "must be finite, from 0 to {MAX_TIME_S:e} s, got {}",
-                    f.time_s
-                ),
-            ));
-        }
+        check_header(f)?;
         if f.lanes.len() != N_CONTROLLED_LANES {
             return Err(bad(
                 "lanes",
@@ -450,17 +437,32 @@ impl Decider {
         let mut rows: Vec<Option<(Vec<Detection>, Partition)>> = vec![None; N_CONTROLLED_LANES];
         for (i, l) in f.lanes.iter().enumerate() {
             let at = |k: &str| format!("lanes[{i}].{k}");
-            let a = Approach::parse(&l.approach).ok_or_else(|| {
-                bad(
-                    at("approach"),
-                    format!("{:?} is not N, E, S or W", l.approach),
-                )
-            })?;
+            let (approach, movement, index) = match l.naming() {
+                Ok(Naming::Testbed {
+                    approach,
+                    movement,
+                    index,
+                }) => (approach, movement, index),
+                Ok(Naming::Lane(id)) => {
+                    return Err(bad(
+                        at("lane"),
+                        format!(
+                            "{id:?} is a SUMO lane id, which names a lane only at an \
+                             intersection served with a site file (vclight serve --site); \
+                             {:?} has none: name its lanes by approach, movement and index",
+                            f.intersection
+                        ),
+                    ))
+                }
+                Err((field, message)) => return Err(bad(at(field), message)),
+            };
+            let a = Approach::parse(approach)
+                .ok_or_else(|| bad(at("approach"), format!("{approach:?} is not N, E, S or W")))?;
             let known = (0..N_CONTROLLED_LANES).find(|&row| {
                 let r = row_lane(row);
-                controlled_lane(row).approach == a && r.movement == l.movement && r.index == l.index
+                controlled_lane(row).approach == a && r.movement == movement && r.index == index
             });
-            let row = match (l.movement.as_str(), known) {
+            let row = match (movement, known) {
                 (_, Some(row)) => row,
                 ("left", _) => return Err(bad(at("index"), "a left lane has index 0")),
                 ("through", _) => return Err(bad(at("index"), "through lanes have index 0 or 1")),
@@ -474,7 +476,7 @@ impl Decider {
             if rows[row].is_some() {
                 return Err(bad(
                     at("approach"),
-                    format!("lane {}-{} {} given twice", l.approach, l.movement, l.index),
+                    format!("lane {approach}-{movement} {index} given twice"),
                 ));
             }
             let range = l.detection_range_m.or(f.detection_range_m).ok_or_else(|| {
@@ -496,23 +498,7 @@ impl Decider {
                 ));
             }
             let p = self.partition(range, &field)?;
-            if l.vehicles.len() > 1000 {
-                return Err(bad(at("vehicles"), "more than 1000 vehicles on one lane"));
-            }
-            let mut dets = Vec::with_capacity(l.vehicles.len());
-            for (j, v) in l.vehicles.iter().enumerate() {
-                let d = *v;
-                d.validate(row, j).map_err(|e| {
-                    let name = e.to_string();
-                    let which = ["distance_m", "speed_mps", "length_m"]
-                        .into_iter()
-                        .find(|n| name.contains(n))
-                        .unwrap_or("vehicle");
-                    bad(format!("lanes[{i}].vehicles[{j}].{which}"), name)
-                })?;
-                dets.push(d);
-            }
-            rows[row] = Some((dets, p));
+            rows[row] = Some((vehicles(i, row, &l.vehicles)?, p));
         }
         let mut dets = Vec::with_capacity(N_CONTROLLED_LANES);
         let mut parts = Vec::with_capacity(N_CONTROLLED_LANES);
@@ -522,6 +508,32 @@ impl Decider {
             parts.push(p);
         }
         Ok((dets, parts))
+    }
+
+    /// A frame read for its intersection: a site's by its site, node 9's otherwise.
+    fn read(&mut self, f: &Frame) -> Result<Input, DeployError> {
+        if let Some(site) = self.sites.get(&f.intersection).cloned() {
+            check_header(f)?;
+            let range = site.range(f)?;
+            let p = self.partition(range, "detection_range_m")?;
+            let state = site.encode(f, p)?;
+            return Ok(Input::Site(site, state));
+        }
+        if let Some(sig) = &self.model.meta().layout {
+            let ids: Vec<&str> = self.sites.keys().map(String::as_str).take(8).collect();
+            return Err(bad(
+                "intersection",
+                format!(
+                    "{:?} has no site: the model (trained at traffic light {:?}) serves only \
+                     the intersections given a site file ({})",
+                    f.intersection,
+                    sig.tls,
+                    ids.join(", ")
+                ),
+            ));
+        }
+        let (dets, parts) = self.parse(f)?;
+        Ok(Input::Testbed(dets, parts))
     }
 
     /// The model's greedy action and scores for parsed detections.
@@ -552,55 +564,33 @@ impl Decider {
     /// The decision for a frame that arrived at `now` (wall clock, for eviction and
     /// health only; every signal time is the frame's sensor time).
     pub fn decide_at(&mut self, f: &Frame, now: Instant) -> Result<DecisionOut, DeployError> {
-        let (dets, parts) = self.parse(f)?;
+        let input = self.read(f)?;
         let id = f.intersection.as_str();
         let Some(mut st) = self.intersections.remove(id) else {
-            return self.start(f, &dets, &parts, now);
+            return self.start(f, &input, now);
         };
-        let mut t = f.time_s;
-        if t < st.last_time_s - self.cfg.clock_tolerance_s {
-            tracing::warn!(
-                "intersection {id}: sensor clock went back ({t} s after {} s): restart, fixed-time fallback through yellow",
-                st.last_time_s
-            );
+        let (t, due, restarted) = st.track.arrive(id, f.time_s, now, &self.cfg);
+        if restarted {
             self.restarts += 1;
-            // The running sequence is taken as run to its end; the green it ended on
-            // counts only the seconds known to have passed (never cut short).
-            let known_green = (st.last_time_s - st.green_start_s).max(0.0);
-            st.plan_start_s = t - st.plan.duration_s();
-            st.green_start_s = t - known_green;
-            st.restart_pending = true;
-        } else if t < st.last_time_s {
-            t = st.last_time_s;
-        } else if t - st.last_time_s > self.cfg.watchdog_s {
-            tracing::warn!(
-                "intersection {id}: no frame for {:.0} s (watchdog {} s): restart, fixed-time fallback through yellow",
-                t - st.last_time_s,
-                self.cfg.watchdog_s
-            );
-            self.restarts += 1;
-            st.restart_pending = true;
         }
-        st.last_time_s = t;
-        st.last_seen = now;
-        let out = if t < st.plan_end_s() - SLIVER_S {
-            // The running sequence has not ended: answer with what is left of it.
-            st.answer = remainder(&st.plan, t - st.plan_start_s);
-            Ok(DecisionOut {
-                intersection: id.to_string(),
-                phase: st.plan.phase.index() as u8,
-                phase_name: st.plan.phase.name().to_string(),
-                signal: render(&st.answer),
-                probabilities: Vec::new(),
-                mode: "hold".into(),
-                remaining_s: Some(st.plan_end_s() - t),
-            })
-        } else {
-            let running = Running {
-                phase: st.plan.phase,
-                green_elapsed_s: (t - st.green_start_s).max(0.0),
-            };
-            self.next(id, &mut st, Some(running), t, &dets, &parts)
+        let out = match (due, &mut st.signals) {
+            (
+                Due::Hold {
+                    skip_s,
+                    remaining_s,
+                },
+                Signals::Testbed(n),
+            ) => Ok(n.hold(id, skip_s, remaining_s)),
+            (
+                Due::Hold {
+                    skip_s,
+                    remaining_s,
+                },
+                Signals::Site(s),
+            ) => Ok(s.hold(id, skip_s, remaining_s)),
+            (Due::Decide { green_elapsed_s }, _) => {
+                self.next(id, &mut st, Some(green_elapsed_s), t, &input)
+            }
         };
         self.intersections.insert(id.to_string(), st);
         out
@@ -610,8 +600,7 @@ impl Decider {
     fn start(
         &mut self,
         f: &Frame,
-        dets: &[Vec<Detection>],
-        parts: &[Partition],
+        input: &Input,
         now: Instant,
     ) -> Result<DecisionOut, DeployError> {
         if self.intersections.len() >= self.cfg.max_intersections {
@@ -624,91 +613,102 @@ impl Decider {
             });
         }
         let t = f.time_s;
-        let placeholder = SignalPlan {
-            phase: Phase::ALL[0],
-            intervals: Vec::new(),
-            switched: false,
-            forced: false,
+        let signals = match input {
+            Input::Testbed(..) => {
+                let placeholder = SignalPlan {
+                    phase: Phase::ALL[0],
+                    intervals: Vec::new(),
+                    switched: false,
+                    forced: false,
+                };
+                Signals::Testbed(Box::new(Node9 {
+                    plan: placeholder.clone(),
+                    fixed: FixedTimeController::paper(),
+                    answer: placeholder,
+                    green_end_s: [t; N_PHASES],
+                    movement_green_end_s: [t; N_MOVEMENTS],
+                }))
+            }
+            Input::Site(site, _) => Signals::Site(SiteSignals::new(site, t)),
         };
         let mut st = Intersection {
-            plan: placeholder.clone(),
-            plan_start_s: t,
-            green_start_s: t,
-            last_time_s: t,
-            restart_pending: false,
-            in_fallback: false,
-            fixed: FixedTimeController::paper(),
-            answer: placeholder,
-            last_seen: now,
-            green_end_s: [t; N_PHASES],
-            movement_green_end_s: [t; N_MOVEMENTS],
+            track: Track::new(t, now),
+            signals,
         };
-        let out = self.next(&f.intersection, &mut st, None, t, dets, parts);
+        let out = self.next(&f.intersection, &mut st, None, t, input);
         if out.is_ok() {
             self.intersections.insert(f.intersection.clone(), st);
         }
         out
     }
 
-    /// A new decision at `t` from `running`: the model's, or the fixed-time plan's
-    /// after a restart or when the model fails (logged and counted).
+    /// A new decision at `t`, the running green having lasted `elapsed` (`None` at
+    /// start-up): the model's, or the fallback's after a restart or when the model
+    /// fails (logged and counted).
     fn next(
         &mut self,
         id: &str,
         st: &mut Intersection,
-        running: Option<Running>,
+        elapsed: Option<f64>,
         t: f64,
-        dets: &[Vec<Detection>],
-        parts: &[Partition],
+        input: &Input,
     ) -> Result<DecisionOut, DeployError> {
-        let model = if st.restart_pending {
-            None
-        } else {
-            let phase = st.phase_features(running, t, self.model.meta().phase_obs);
-            match self.act(dets, parts, &phase) {
-                Ok(a) => Some(a),
-                Err(e) => {
-                    tracing::error!(
-                        "intersection {id}: decision at {t} s: {e}; fixed-time plan instead"
-                    );
-                    self.model_errors += 1;
-                    None
-                }
+        match (&mut st.signals, input) {
+            (Signals::Testbed(n), Input::Testbed(dets, parts)) => {
+                self.next_node9(id, &mut st.track, n, elapsed, t, dets, parts)
             }
-        };
-        let (phase, green, probs, mode) = match model {
-            Some((action, scores)) => (
-                Phase::new(action as usize).expect("action checked < 8"),
-                self.model.meta().green_s,
-                scores,
-                "model",
-            ),
-            None => {
-                let d = st.fixed.decide(&ControllerView::default());
-                (d.phase, d.green_s, Vec::new(), "fallback")
+            (Signals::Site(s), Input::Site(site, state)) => {
+                self.next_site(id, &mut st.track, s, elapsed, t, site, state)
             }
-        };
-        let plan = self
-            .guard
-            .plan_tracked(running, phase, green, &st.red_s(t))
-            .map_err(|e| DeployError::Model(e.to_string()))?;
-        if plan.switched || running.is_none() {
-            st.green_start_s = t + plan.duration_s() - plan.green_s();
+            // An id's kind is fixed by the sites given at start-up.
+            _ => Err(DeployError::Model(format!(
+                "intersection {id}: its frame and its state are of different kinds"
+            ))),
         }
-        st.record_greens(&plan, running, t);
-        st.restart_pending = false;
-        st.in_fallback = mode == "fallback";
-        st.plan_start_s = t;
-        st.plan = plan.clone();
-        st.answer = plan;
-        Ok(DecisionOut {
-            intersection: id.to_string(),
-            phase: st.plan.phase.index() as u8,
-            phase_name: st.plan.phase.name().to_string(),
-            signal: render(&st.plan),
-            probabilities: probs,
-            mode: mode.into(),
-            remaining_s: None,
-        })
     }
+}
+
+/// Checks a frame's intersection id and time.
+fn check_header(f: &Frame) -> Result<(), DeployError> {
+    if f.intersection.is_empty() || f.intersection.len() > 128 {
+        return Err(bad("intersection", "must be 1 to 128 characters"));
+    }
+    if !(f.time_s.is_finite() && (0.0..=MAX_TIME_S).contains(&f.time_s)) {
+        return Err(bad(
+            "time_s",
+            format!(
+                "must be finite, from 0 to {MAX_TIME_S:e} s, got {}",
+                f.time_s
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The vehicles of the frame's `lanes[i]` (read as row `row`), each checked.
+pub(crate) fn vehicles(
+    i: usize,
+    row: usize,
+    given: &[Detection],
+) -> Result<Vec<Detection>, DeployError> {
+    if given.len() > 1000 {
+        return Err(bad(
+            format!("lanes[{i}].vehicles"),
+            "more than 1000 vehicles on one lane",
+        ));
+    }
+    let mut dets = Vec::with_capacity(given.len());
+    for (j, v) in given.iter().enumerate() {
+        let d = *v;
+        d.validate(row, j).map_err(|e| {
+            let name = e.to_string();
+            let which = ["distance_m", "speed_mps", "length_m"]
+                .into_iter()
+                .find(|n| name.contains(n))
+                .unwrap_or("vehicle");
+            bad(format!("lanes[{i}].vehicles[{j}].{which}"), name)
+        })?;
+        dets.push(d);
+    }
+    Ok(dets)
 }

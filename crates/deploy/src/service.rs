@@ -6,7 +6,8 @@
 //! frame never affects another intersection. A background task, once a second, logs
 //! intersections whose frames stopped (wall clock) for longer than the watchdog period
 //! and forgets those silent for longer than `evict_after_s`, so the service's state and
-//! `/v1/health` stay bounded.
+//! `/v1/health` stay bounded. `/v1/model` names the model's layout and the sites it
+//! serves (`vclight serve --site`).
 
 use crate::decider::{Decider, DeployError};
 use crate::frame::Frame;
@@ -86,9 +87,9 @@ async fn decide(
             "intersection",
             &e.to_string(),
         ),
-        Err(e @ (DeployError::Model(_) | DeployError::Config { .. })) => {
-            error(StatusCode::INTERNAL_SERVER_ERROR, "model", &e.to_string())
-        }
+        Err(
+            e @ (DeployError::Model(_) | DeployError::Config { .. } | DeployError::Site { .. }),
+        ) => error(StatusCode::INTERNAL_SERVER_ERROR, "model", &e.to_string()),
     }
 }
 
@@ -136,6 +137,19 @@ async fn model(State(st): State<Arc<AppState>>) -> Json<Value> {
         "training_summary": m.summary,
         "guard": d.config().guard,
         "settings": d.config(),
+        "layout": m.layout,
+        "sites": d
+            .sites()
+            .map(|s| {
+                json!({
+                    "intersection": s.intersection(),
+                    "traffic_light": s.site().layout.id,
+                    "file": s.file(),
+                    "range_m": s.site().range_m,
+                    "actions": s.site().layout.actions,
+                })
+            })
+            .collect::<Vec<_>>(),
     }))
 }
 

@@ -168,6 +168,59 @@ impl CompareConfig {
     }
 }
 
+impl CompareConfig {
+    /// The comparison at a traffic light of a SUMO scenario (`st`): each method's
+    /// training run there (SUMO backend; a scenario runs only in SUMO so far), with its
+    /// model folder under `models_dir`.
+    pub fn scenario_models(
+        &self,
+        st: &vclight_train::scenario::ScenarioTraining,
+        models_dir: &Path,
+    ) -> Vec<(String, TrainConfig, PathBuf)> {
+        self.methods
+            .iter()
+            .map(|m| {
+                let mut tc = m.train_config(&self.train);
+                tc.scenario = Some(st.clone());
+                tc.backend = "sumo".into();
+                (m.name.clone(), tc, models_dir.join(slug(&m.name)))
+            })
+            .collect()
+    }
+
+    /// The evaluation there: the classical controllers and the methods' models at the
+    /// scenario's light, at each demand scale, the experiment's runs and seed.
+    pub fn scenario_eval_config(
+        &self,
+        st: &vclight_train::scenario::ScenarioTraining,
+        scales: Vec<f64>,
+        warmup_s: f64,
+        models_dir: &Path,
+    ) -> crate::scenario_grid::ScenarioEvalConfig {
+        let mut controllers = self.classical.clone();
+        for m in &self.methods {
+            controllers.push(format!(
+                "model:{}={}",
+                m.name,
+                models_dir.join(slug(&m.name)).display()
+            ));
+        }
+        crate::scenario_grid::ScenarioEvalConfig {
+            scenario: st.path.clone(),
+            tls: st.tls.iter().cloned().collect(),
+            begin: st.begin,
+            end: st.end,
+            warmup_s,
+            controllers,
+            scales,
+            runs: self.runs,
+            seed: self.seed,
+            range_m: self.train.env.range_m,
+            backend: "sumo".into(),
+        }
+    }
+}
+
 /// The folder name of a method (`VCL-PPO` → `vcl-ppo`).
 pub fn slug(name: &str) -> String {
     name.chars()
@@ -515,13 +568,15 @@ pub fn train_missing(
             "training {name} ({} episodes{resuming})",
             tc.episodes
         ));
-        vclight_train::Trainer::new(tc, dir)
-            .resume(done > 0)
-            .run(
+        let trained = if tc.scenario.is_some() {
+            vclight_train::scenario::train_scenario(tc, dir, done > 0, observer().as_mut())
+        } else {
+            vclight_train::Trainer::new(tc, dir).resume(done > 0).run(
                 &|_| Ok(vclight_sim::NativeBackend::default()),
                 observer().as_mut(),
             )
-            .map_err(|e| e.context(format!("training {name}")))?;
+        };
+        trained.map_err(|e| e.context(format!("training {name}")))?;
     }
     Ok(())
 }

@@ -22,6 +22,7 @@ pub mod bench;
 pub mod experiments;
 pub mod grid;
 pub mod range_study;
+pub mod scenario_grid;
 pub mod simulate;
 pub mod summary;
 pub mod tune;

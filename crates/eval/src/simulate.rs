@@ -245,6 +245,8 @@ pub struct ScenarioRun {
     pub scale: f64,
     /// SUMO's seed (`None`: the file's).
     pub sumo_seed: Option<u64>,
+    /// The sensors' range (m): how far upstream each row's detection reaches.
+    pub range_m: f64,
 }
 
 /// A [`ScenarioRun`] loaded and checked: the scenario, every light's layout (those
@@ -265,7 +267,6 @@ impl ScenarioRun {
     /// Loads the scenario and the layouts of the lights asked for; a bad window, an
     /// unknown or uncontrollable light is an [`Error::Input`] naming it.
     pub fn resolve(&self) -> Result<ResolvedRun> {
-        let shown = self.path.display();
         let mut s =
             vclight_net::Scenario::load(&self.path).map_err(|e| Error::Input(e.to_string()))?;
         if let Some(seed) = self.sumo_seed {
@@ -276,17 +277,7 @@ impl ScenarioRun {
                 .scaled(self.scale, s.seed)
                 .map_err(|e| Error::Input(format!("--scale: {e}")))?;
         }
-        let begin = self.begin.unwrap_or(s.begin);
-        let Some(end) = self.end.or(s.end) else {
-            return Err(Error::Input(format!(
-                "{shown}: no end time in the file; give --end"
-            )));
-        };
-        if !(begin.is_finite() && end.is_finite() && begin >= 0.0 && end > begin) {
-            return Err(Error::Input(format!(
-                "--begin {begin} must be before --end {end}"
-            )));
-        }
+        let (begin, end) = s.window(self.begin, self.end).map_err(Error::Input)?;
         if !(self.warmup >= 0.0 && self.warmup < end - begin) {
             return Err(Error::Input(format!(
                 "--warmup {} must be shorter than the run ({} s)",
@@ -294,33 +285,11 @@ impl ScenarioRun {
                 end - begin
             )));
         }
-        let mut layouts =
-            JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default())
-                .map_err(|e| Error::Input(e.to_string()))?;
-        for id in &self.tls {
-            match layouts.iter().find(|l| &l.id == id) {
-                None => {
-                    let known: Vec<&str> = layouts.iter().map(|l| l.id.as_str()).take(8).collect();
-                    return Err(Error::Input(format!(
-                        "--tls {id}: no such traffic light (it has {})",
-                        known.join(", ")
-                    )));
-                }
-                Some(l) if !l.controllable => {
-                    return Err(Error::Input(format!(
-                        "--tls {id}: not controllable (fewer than two green stages)"
-                    )))
-                }
-                _ => {}
-            }
-        }
-        if !self.tls.is_empty() {
-            for l in &mut layouts {
-                if !self.tls.contains(&l.id) {
-                    l.controllable = false;
-                }
-            }
-        }
+        let layout_cfg =
+            LayoutConfig::from_names(None, self.range_m, false).map_err(Error::Input)?;
+        let mut layouts = JunctionLayout::all(&s.net, &layout_cfg, &Default::default())
+            .map_err(|e| Error::Input(e.to_string()))?;
+        JunctionLayout::select(&mut layouts, &self.tls).map_err(Error::Input)?;
         Ok(ResolvedRun {
             scenario: s,
             layouts,

@@ -92,6 +92,23 @@ fn once(list: &mut Vec<String>, s: String) {
 }
 
 impl Scenario {
+    /// The run window `[begin, end)` (s): each bound as given, else the file's; an
+    /// error (the `--begin`/`--end` flags named) when the file has no end and none is
+    /// given, or when the window is empty or negative.
+    pub fn window(&self, begin: Option<f64>, end: Option<f64>) -> Result<(f64, f64), String> {
+        let begin = begin.unwrap_or(self.begin);
+        let Some(end) = end.or(self.end) else {
+            return Err(format!(
+                "{}: no end time in the file; give --end",
+                self.path.display()
+            ));
+        };
+        if !(begin.is_finite() && end.is_finite() && begin >= 0.0 && end > begin) {
+            return Err(format!("--begin {begin} must be before --end {end}"));
+        }
+        Ok((begin, end))
+    }
+
     /// Loads a `.sumocfg`, or a `.net.xml` alone.
     pub fn load(path: &Path) -> Result<Self, NetError> {
         let name = path.to_string_lossy();

@@ -148,6 +148,10 @@ pub struct Meta {
     /// (`vclight_core::phase_obs`; left out: no).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub phase_obs: bool,
+    /// The junction layout a model trained on a SUMO scenario's traffic light reads and
+    /// acts on (left out: the testbed's node 9, 12 rows, 8 phases).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub layout: Option<vclight_core::layout::LayoutSignature>,
     /// State normaliser (per-channel maxima).
     pub normaliser: Normaliser,
     /// Episodes completed.
@@ -171,7 +175,34 @@ pub struct Meta {
 impl Meta {
     /// Side features per state the networks take (the phase features' count, or 0).
     pub fn extra(&self) -> usize {
-        vclight_core::phase_obs::side_inputs(self.phase_obs)
+        match &self.layout {
+            Some(l) if self.phase_obs => vclight_core::phase_obs::n_phase_features(l.actions.len()),
+            _ => vclight_core::phase_obs::side_inputs(self.phase_obs),
+        }
+    }
+
+    /// Actions the policy chooses between: its layout's, or the testbed's 8 phases.
+    pub fn actions(&self) -> usize {
+        self.layout
+            .as_ref()
+            .map_or(vclight_core::junction::N_PHASES, |l| l.actions.len())
+    }
+
+    /// Checks that the model can run at a junction whose layout has signature `at`: a
+    /// model without a recorded layout is the testbed's and runs only there.
+    pub fn check_layout(
+        &self,
+        at: &vclight_core::layout::LayoutSignature,
+    ) -> std::result::Result<(), String> {
+        match &self.layout {
+            Some(l) => l.check(at),
+            None => Err(format!(
+                "the model was trained on the testbed's node 9 (12 rows, 8 phases); {:?} has {} rows and {} actions",
+                at.tls,
+                at.rows.len(),
+                at.actions.len()
+            )),
+        }
     }
 
     /// A warning when the model runs at `range_m` outside the interval its
@@ -389,11 +420,12 @@ fn new_agent(meta: &Meta, mp: &Path, replay: Option<usize>) -> Result<Agent> {
             let cfg = meta
                 .ppo
                 .ok_or_else(|| corrupt(mp, "PPO checkpoint without PPO settings"))?;
-            Agent::Ppo(PpoAgent::with_extra(
+            Agent::Ppo(PpoAgent::with_actions(
                 cfg,
                 meta.lanes,
                 meta.cells,
                 meta.extra(),
+                meta.actions(),
                 0,
             )?)
         }
@@ -404,11 +436,12 @@ fn new_agent(meta: &Meta, mp: &Path, replay: Option<usize>) -> Result<Agent> {
             if let Some(r) = replay {
                 cfg.replay = r;
             }
-            Agent::Dqn(DqnAgent::with_extra(
+            Agent::Dqn(DqnAgent::with_actions(
                 cfg,
                 meta.lanes,
                 meta.cells,
                 meta.extra(),
+                meta.actions(),
                 0,
             )?)
         }
@@ -514,6 +547,7 @@ mod tests {
             range_m: 500.0,
             range_interval_m: None,
             phase_obs: false,
+            layout: None,
             green_s: 15.0,
             lanes,
             cells,

@@ -124,22 +124,42 @@ impl DqnAgent {
         extra: usize,
         seed: u64,
     ) -> Result<Self> {
+        Self::with_actions(cfg, lanes, cells, extra, 8, seed)
+    }
+
+    /// [`DqnAgent::with_extra`] with `actions` Q-values (a SUMO scenario's junction; the
+    /// testbed has 8). With 8 it is `with_extra` exactly (same draws).
+    pub fn with_actions(
+        cfg: DqnConfig,
+        lanes: usize,
+        cells: usize,
+        extra: usize,
+        actions: usize,
+        seed: u64,
+    ) -> Result<Self> {
         let dev = Device::Cpu;
         let mut rng = init_rng(seed);
         let mut params = Params::default();
         let (l, c, e) = (lanes, cells, extra);
-        let online = DqnNet::with_extra(&mut params, "", l, c, e, cfg.dropout, &mut rng, &dev)?;
+        let online = DqnNet::with_actions(
+            &mut params,
+            "",
+            (l, c, e),
+            actions,
+            cfg.dropout,
+            &mut rng,
+            &dev,
+        )?;
         // Rename "" prefixed ".c1.weight" to PyTorch's "c1.weight".
         for (n, _) in &mut params.vars {
             *n = n.trim_start_matches('.').to_string();
         }
         let mut target_params = Params::default();
-        let target = DqnNet::with_extra(
+        let target = DqnNet::with_actions(
             &mut target_params,
             "target",
-            lanes,
-            cells,
-            extra,
+            (lanes, cells, extra),
+            actions,
             0.0,
             &mut rng,
             &dev,

@@ -9,6 +9,7 @@ pub mod agent;
 pub mod checkpoint;
 pub mod dqn;
 pub mod infer;
+pub mod link_policy;
 pub mod matmul;
 pub mod nets;
 pub mod ops;

@@ -562,7 +562,7 @@ impl Module for PpoNet {
     }
 }
 
-/// The DQN ([`DQN_ARCH`]) with its 8 Q-values.
+/// The DQN ([`DQN_ARCH`]) with its Q-values, one per action (8 on the testbed).
 #[derive(Debug, Clone)]
 pub struct DqnNet {
     net: Net,
@@ -596,7 +596,21 @@ impl DqnNet {
         rng: &mut ChaCha8Rng,
         dev: &Device,
     ) -> Result<Self> {
-        let net = Net::with_extra(&DQN_ARCH, p, prefix, lanes, cells, extra, 8, rng, dev)?;
+        Self::with_actions(p, prefix, (lanes, cells, extra), 8, dropout, rng, dev)
+    }
+
+    /// [`DqnNet::with_extra`] for input shape `(lanes, cells, extra)` with `actions`
+    /// Q-values (8 on the testbed).
+    pub fn with_actions(
+        p: &mut Params,
+        prefix: &str,
+        (lanes, cells, extra): (usize, usize, usize),
+        actions: usize,
+        dropout: f64,
+        rng: &mut ChaCha8Rng,
+        dev: &Device,
+    ) -> Result<Self> {
+        let net = Net::with_extra(&DQN_ARCH, p, prefix, lanes, cells, extra, actions, rng, dev)?;
         Ok(Self { net, dropout })
     }
 

@@ -73,6 +73,30 @@ impl ModelPolicy {
         for (row, (dets, p)) in rows.into_iter().enumerate().take(self.meta.lanes) {
             encode_lane(&mut t, row, dets, p);
         }
+        self.act_state(&t, phase, buf)
+    }
+
+    /// [`ModelPolicy::act`] on a raw state already encoded (`[3, lanes, cells]`, the
+    /// model's shape) and its phase features.
+    pub fn act_state(
+        &self,
+        t: &StateTensor,
+        phase: &[f32],
+        buf: &mut Vec<f32>,
+    ) -> candle_core::Result<(u32, Vec<f32>)> {
+        if (t.lanes, t.cells) != (self.meta.lanes, self.meta.cells)
+            || phase.len() != self.meta.extra()
+        {
+            candle_core::bail!(
+                "the model takes {} × {} states and {} phase features, given {} × {} and {}",
+                self.meta.lanes,
+                self.meta.cells,
+                self.meta.extra(),
+                t.lanes,
+                t.cells,
+                phase.len()
+            );
+        }
         buf.resize(t.data.len() + phase.len(), 0.0);
         self.norm.normalise_parts(&t.data, phase, buf);
         let mut out = self.policy.greedy(buf)?;
@@ -95,6 +119,10 @@ pub enum ModelError {
     /// The model's partition cannot be built for the detection range.
     #[error("{0}")]
     Range(String),
+    /// The model was trained at another junction layout, or the layout's actions are
+    /// not a valid set.
+    #[error("{0}")]
+    Layout(String),
     /// The forward pass failed.
     #[error(transparent)]
     Tensor(#[from] candle_core::Error),

@@ -162,11 +162,24 @@ impl PpoAgent {
         extra: usize,
         seed: u64,
     ) -> Result<Self> {
+        Self::with_actions(cfg, lanes, cells, extra, 8, seed)
+    }
+
+    /// [`PpoAgent::with_extra`] choosing between `actions` actions (a SUMO scenario's
+    /// junction; the testbed has 8). With 8 it is `with_extra` exactly (same draws).
+    pub fn with_actions(
+        cfg: PpoConfig,
+        lanes: usize,
+        cells: usize,
+        extra: usize,
+        actions: usize,
+        seed: u64,
+    ) -> Result<Self> {
         let dev = Device::Cpu;
         let mut rng = init_rng(seed);
         let mut params = Params::default();
         let (l, c, e) = (lanes, cells, extra);
-        let actor = PpoNet::with_extra(&mut params, "actor", l, c, e, 8, &mut rng, &dev)?;
+        let actor = PpoNet::with_extra(&mut params, "actor", l, c, e, actions, &mut rng, &dev)?;
         let critic = PpoNet::with_extra(&mut params, "critic", l, c, e, 1, &mut rng, &dev)?;
         let opt = Adam::new(
             &params,

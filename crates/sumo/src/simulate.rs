@@ -64,16 +64,59 @@ pub fn simulate_scenario(
     warmup: f64,
     dir: &Path,
 ) -> Result<ScenarioSummary, SumoError> {
-    let err = |m: String| SumoError::Tool {
-        tool: "vclight".into(),
-        status: "refused".into(),
-        stderr: m,
-    };
     let controls = layouts
         .iter()
         .map(|l| controller(controller_name, s, l, guard, begin, end))
         .collect::<Result<Vec<_>, String>>()
-        .map_err(err)?;
+        .map_err(refused)?;
+    let window = Window { begin, end, warmup };
+    simulate_controls(
+        tools,
+        s,
+        layouts,
+        controller_name,
+        controls,
+        guard,
+        window,
+        dir,
+    )
+}
+
+/// What vclight refused before or during a run (a controller that cannot be built, a
+/// plan the guard refuses), in SUMO's error type.
+fn refused(m: String) -> SumoError {
+    SumoError::Tool {
+        tool: "vclight".into(),
+        status: "refused".into(),
+        stderr: m,
+    }
+}
+
+/// A run's time window: `[begin, end)` (s), measured after `warmup` (s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    /// Begin (s).
+    pub begin: f64,
+    /// End (s).
+    pub end: f64,
+    /// Warm-up (s).
+    pub warmup: f64,
+}
+
+/// [`simulate_scenario`] with the controls given (one per light of `layouts`: a
+/// classical controller, a trained model or the program), reported as `label`.
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_controls(
+    tools: &SumoTools,
+    s: &Scenario,
+    layouts: &[JunctionLayout],
+    label: &str,
+    controls: Vec<vclight_core::netcontrol::Control>,
+    guard: &PhaseGuard,
+    window: Window,
+    dir: &Path,
+) -> Result<ScenarioSummary, SumoError> {
+    let Window { begin, end, warmup } = window;
     let started = Instant::now();
     let mut sim = DrivenRun::start(tools, s, layouts, dir, begin, end, warmup)?;
     let mut acc = vec![JunctionAccumulator::default(); layouts.len()];
@@ -100,13 +143,13 @@ pub fn simulate_scenario(
     })
     .map_err(|e| match e {
         RunError::Backend(b) => b,
-        g @ RunError::Guard { .. } => err(g.to_string()),
+        g => refused(g.to_string()),
     })?;
     let (network, mean_queue, _) = sim.finish()?;
     Ok(ScenarioSummary {
         backend: "sumo".into(),
         scenario: s.path.display().to_string(),
-        controller: controller_name.into(),
+        controller: label.into(),
         begin_s: begin,
         end_s: end,
         warmup_s: warmup,

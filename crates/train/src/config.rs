@@ -88,6 +88,10 @@ pub struct TrainConfig {
     /// checkpoint; evaluation and deployment compute the same features.
     #[serde(default)]
     pub phase_obs: bool,
+    /// Train at one traffic light of a SUMO scenario instead of the testbed
+    /// ([`crate::scenario`]); left out: the testbed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scenario: Option<crate::scenario::ScenarioTraining>,
 }
 
 impl Default for TrainConfig {
@@ -109,6 +113,7 @@ impl Default for TrainConfig {
             init: None,
             range_interval_m: None,
             phase_obs: false,
+            scenario: None,
         }
     }
 }
@@ -155,6 +160,20 @@ impl TrainConfig {
                     .partition
                     .build(r)
                     .map_err(|e| Error::Input(format!("range_interval_m: at {r} m: {e}")))?;
+            }
+        }
+        if let Some(s) = &self.scenario {
+            s.validate()?;
+            if self.backend != "sumo" {
+                return Err(Error::Input(format!(
+                    "--scenario {}: the native backend runs only the testbed so far (until the native simulator imports SUMO networks); use --backend sumo",
+                    s.path.display()
+                )));
+            }
+            if self.range_interval_m.is_some() {
+                return bad(
+                    "range-randomised training (--range-min/--range-max) runs on the testbed only",
+                );
             }
         }
         if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {

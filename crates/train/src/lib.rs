@@ -19,6 +19,7 @@
 pub mod backend;
 pub mod config;
 pub mod preset;
+pub mod scenario;
 pub mod seeds;
 pub mod setup;
 pub mod trainer;

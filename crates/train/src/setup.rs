@@ -52,6 +52,8 @@ pub struct Overrides {
     pub reward: Option<vclight_core::rewards::RewardSpec>,
     /// Feed the networks the phase features (`true` sets it; `false` leaves it).
     pub phase_obs: bool,
+    /// Train at a SUMO scenario's traffic light instead of the testbed.
+    pub scenario: Option<crate::scenario::ScenarioTraining>,
 }
 
 impl Overrides {
@@ -76,6 +78,9 @@ impl Overrides {
         }
         if let Some(d) = &self.init {
             cfg.init = Some(d.clone());
+        }
+        if let Some(s) = &self.scenario {
+            cfg.scenario = Some(s.clone());
         }
         if let Some(flow) = self.flow {
             cfg.demand = DemandSchedule::Fixed { flow };

@@ -153,6 +153,63 @@ impl Trainer {
     }
 }
 
+/// What a resumed run continues from: its checkpoint's agent, normaliser, RNG, the
+/// learning curve up to it, and the timing of the processes before.
+pub(crate) struct Resumed {
+    pub(crate) agent: Agent,
+    pub(crate) norm: Normaliser,
+    pub(crate) rng: ChaCha8Rng,
+    pub(crate) curve: Vec<CurveRow>,
+    pub(crate) episode: usize,
+    pub(crate) earlier: Timing,
+}
+
+/// Loads the checkpoint of the run in `out` to resume it; a checkpoint of another
+/// algorithm or state (partition, shape, layout, phase features) than `cfg` and
+/// `shape` describe is an error naming the difference.
+pub(crate) fn resume_from(cfg: &TrainConfig, out: &Path, shape: &ModelShape) -> Result<Resumed> {
+    let ck_dir = out.join("checkpoint");
+    let (agent, meta) =
+        checkpoint::load(&ck_dir).ctx(|| format!("resuming from {}", ck_dir.display()))?;
+    if meta.algo != cfg.algo {
+        return Err(Error::Other(format!(
+            "checkpoint is {} but the configuration says {}",
+            meta.algo, cfg.algo
+        )));
+    }
+    // The state the networks take must be the checkpoint's (a config.toml saved
+    // before a setting existed reads it from its preset, which may differ).
+    if let Some(d) = state_difference(&meta, cfg, shape) {
+        return Err(Error::Input(format!(
+            "--resume: {d}; set {} as the checkpoint has it",
+            out.join("config.toml").display()
+        )));
+    }
+    let rng = meta
+        .rngs
+        .first()
+        .ok_or_else(|| Error::Other("checkpoint has no RNG state".into()))?
+        .restore()
+        .map_err(Error::Other)?;
+    let curve = read_curve(&out.join("learning_curve.csv"))?
+        .into_iter()
+        .take(meta.episode)
+        .collect();
+    // Older checkpoints hold only the timing of their own process.
+    let earlier = ["timing_total", "timing"]
+        .iter()
+        .find_map(|k| serde_json::from_value(meta.summary.get(*k)?.clone()).ok())
+        .unwrap_or_default();
+    Ok(Resumed {
+        agent,
+        norm: meta.normaliser,
+        rng,
+        curve,
+        episode: meta.episode,
+        earlier,
+    })
+}
+
 /// The agent and normaliser a fresh run starts from: freshly initialised from the
 /// run's seed, or with `init` the trained model in that folder — its weights, its
 /// optimiser's state (and a DQN's replay) and its normaliser, which keeps adapting —
@@ -160,14 +217,63 @@ impl Trainer {
 /// the run's algorithm and state shape (partition); otherwise an [`Error::Input`]
 /// naming the difference.
 pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
-    let lanes = vclight_core::junction::N_CONTROLLED_LANES;
+    initial_agent_for(cfg, &ModelShape::testbed(cfg.phase_obs))
+}
+
+/// What the networks take and give: rows, actions and side inputs per state, and the
+/// junction layout they come from (`None`: the testbed's node 9).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelShape {
+    /// Input rows.
+    pub lanes: usize,
+    /// Actions.
+    pub actions: usize,
+    /// Side inputs per state (the phase features, or 0).
+    pub extra: usize,
+    /// The layout (a SUMO scenario's traffic light), or `None` for the testbed.
+    pub layout: Option<vclight_core::layout::LayoutSignature>,
+}
+
+impl ModelShape {
+    /// The testbed's: 12 rows, 8 phases.
+    pub fn testbed(phase_obs: bool) -> Self {
+        Self {
+            lanes: vclight_core::junction::N_CONTROLLED_LANES,
+            actions: vclight_core::junction::N_PHASES,
+            extra: vclight_core::phase_obs::side_inputs(phase_obs),
+            layout: None,
+        }
+    }
+
+    /// A scenario junction's.
+    pub fn of_layout(layout: &vclight_core::layout::JunctionLayout, phase_obs: bool) -> Self {
+        let actions = layout.actions.len();
+        Self {
+            lanes: layout.rows.len(),
+            actions,
+            extra: if phase_obs {
+                vclight_core::phase_obs::n_phase_features(actions)
+            } else {
+                0
+            },
+            layout: Some(layout.signature()),
+        }
+    }
+}
+
+/// [`initial_agent`] for networks of `shape`.
+pub fn initial_agent_for(cfg: &TrainConfig, shape: &ModelShape) -> Result<(Agent, Normaliser)> {
+    let (lanes, actions, extra) = (shape.lanes, shape.actions, shape.extra);
     let cells = cfg.env.partition.n_cells();
-    let extra = vclight_core::phase_obs::side_inputs(cfg.phase_obs);
     let Some(dir) = &cfg.init else {
         let init = train_seed(cfg.seed, 2, 0);
         let agent = match cfg.algo {
-            Algo::Ppo => Agent::Ppo(PpoAgent::with_extra(cfg.ppo, lanes, cells, extra, init)?),
-            Algo::Dqn => Agent::Dqn(DqnAgent::with_extra(cfg.dqn, lanes, cells, extra, init)?),
+            Algo::Ppo => Agent::Ppo(PpoAgent::with_actions(
+                cfg.ppo, lanes, cells, extra, actions, init,
+            )?),
+            Algo::Dqn => Agent::Dqn(DqnAgent::with_actions(
+                cfg.dqn, lanes, cells, extra, actions, init,
+            )?),
         };
         return Ok((agent, Normaliser::for_features(cfg.env.partition.features)));
     };
@@ -181,7 +287,7 @@ pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
             meta.algo, cfg.algo
         )));
     }
-    if let Some(d) = state_difference(&meta, cfg) {
+    if let Some(d) = state_difference(&meta, cfg, shape) {
         return Err(refuse(d));
     }
     let mut norm = meta.normaliser;
@@ -192,8 +298,26 @@ pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
 
 /// How the state a model takes (`meta`) differs from the one a run feeds (`cfg`):
 /// partition, shape and phase features; `None` when they agree.
-fn state_difference(meta: &Meta, cfg: &TrainConfig) -> Option<String> {
-    let lanes = vclight_core::junction::N_CONTROLLED_LANES;
+pub(crate) fn state_difference(
+    meta: &Meta,
+    cfg: &TrainConfig,
+    shape: &ModelShape,
+) -> Option<String> {
+    match (&meta.layout, &shape.layout) {
+        (None, None) => {}
+        (_, Some(at)) => {
+            if let Err(e) = meta.check_layout(at) {
+                return Some(e);
+            }
+        }
+        (Some(l), None) => {
+            return Some(format!(
+                "the model was trained at traffic light {:?} of a scenario, this run trains on the testbed",
+                l.tls
+            ))
+        }
+    }
+    let lanes = shape.lanes;
     let cells = cfg.env.partition.n_cells();
     if meta.partition != cfg.env.partition || (meta.lanes, meta.cells) != (lanes, cells) {
         return Some(format!(
@@ -224,7 +348,6 @@ fn run<B: Backend + Send>(
     cfg.validate()?;
     observer.begin(cfg);
     std::fs::create_dir_all(out).ctx(|| format!("creating {}", out.display()))?;
-    let ck_dir = out.join("checkpoint");
     let lanes = vclight_core::junction::N_CONTROLLED_LANES;
     let cells = cfg.env.partition.n_cells();
     let resume = if resume && !has_checkpoint(out) {
@@ -238,38 +361,9 @@ fn run<B: Backend + Send>(
     };
     let mut earlier = Timing::default();
     let (mut agent, mut norm, mut rng, mut curve, start) = if resume {
-        let (agent, meta) =
-            checkpoint::load(&ck_dir).ctx(|| format!("resuming from {}", ck_dir.display()))?;
-        if meta.algo != cfg.algo {
-            return Err(Error::Other(format!(
-                "checkpoint is {} but the configuration says {}",
-                meta.algo, cfg.algo
-            )));
-        }
-        // The state the networks take must be the checkpoint's (a config.toml saved
-        // before a setting existed reads it from its preset, which may differ).
-        if let Some(d) = state_difference(&meta, cfg) {
-            return Err(Error::Input(format!(
-                "--resume: {d}; set {} as the checkpoint has it",
-                out.join("config.toml").display()
-            )));
-        }
-        let rng = meta
-            .rngs
-            .first()
-            .ok_or_else(|| Error::Other("checkpoint has no RNG state".into()))?
-            .restore()
-            .map_err(Error::Other)?;
-        let curve = read_curve(&out.join("learning_curve.csv"))?
-            .into_iter()
-            .take(meta.episode)
-            .collect();
-        // Older checkpoints hold only the timing of their own process.
-        earlier = ["timing_total", "timing"]
-            .iter()
-            .find_map(|k| serde_json::from_value(meta.summary.get(*k)?.clone()).ok())
-            .unwrap_or_default();
-        (agent, meta.normaliser, rng, curve, meta.episode)
+        let r = resume_from(cfg, out, &ModelShape::testbed(cfg.phase_obs))?;
+        earlier = r.earlier;
+        (r.agent, r.norm, r.rng, r.curve, r.episode)
     } else {
         let (agent, norm) = initial_agent(cfg)?;
         (
@@ -452,13 +546,7 @@ fn run<B: Backend + Send>(
             }
             Agent::Dqn(a) => {
                 for _ in 0..n {
-                    for _ in 0..a.cfg.train_steps_per_episode {
-                        if let Some(loss) = a.train_step(&norm, &mut rng)? {
-                            check_loss(loss as f64, e0 + n, out, last_saved)?;
-                            timing.gradient_steps += 1;
-                        }
-                    }
-                    a.end_of_episode()?;
+                    dqn_episode(a, &norm, &mut rng, &mut timing, (e0 + n, out, last_saved))?;
                 }
             }
         }
@@ -476,20 +564,14 @@ fn run<B: Backend + Send>(
         }
         timing.episodes += n as u64;
         e0 += n;
-        let recent = &curve[curve.len().saturating_sub(25)..];
-        let mean = recent.iter().map(|r| r.reward_mean).sum::<f64>() / recent.len().max(1) as f64;
-        let rate = timing.episodes as f64 / t_start.elapsed().as_secs_f64().max(1e-9);
-        observer.progress(&Progress {
-            episodes_done: e0,
-            episodes: cfg.episodes,
-            curve: &curve,
-            mean_reward_recent: mean,
-            episodes_per_s: rate,
-        });
-        let due = (e0 / cfg.checkpoint_every) != ((e0 - n) / cfg.checkpoint_every)
-            || e0 == cfg.episodes
-            || last_save.elapsed().as_secs_f64() >= cfg.checkpoint_every_s;
-        if due {
+        if round_done(
+            cfg,
+            &curve,
+            (e0, n),
+            &timing,
+            (t_start, last_save),
+            observer,
+        ) {
             timing.total_s = t_start.elapsed().as_secs_f64();
             let run = Run {
                 out,
@@ -497,6 +579,7 @@ fn run<B: Backend + Send>(
                 agent: &agent,
                 norm: &norm,
                 rng: &rng,
+                layout: None,
             };
             save_all(&run, e0, &curve, &timing, &earlier, observer)?;
             last_save = Instant::now();
@@ -505,6 +588,53 @@ fn run<B: Backend + Send>(
     }
     observer.finish();
     Ok(curve)
+}
+
+/// One episode's DQN learning: its minibatch steps (a non-finite loss stops the run,
+/// [`check_loss`]; `at` = episodes done after the round, the output folder and the
+/// last checkpoint), then the end-of-episode update.
+pub(crate) fn dqn_episode(
+    a: &mut DqnAgent,
+    norm: &Normaliser,
+    rng: &mut ChaCha8Rng,
+    timing: &mut Timing,
+    (episodes, out, last_saved): (usize, &Path, Option<usize>),
+) -> Result<()> {
+    for _ in 0..a.cfg.train_steps_per_episode {
+        if let Some(loss) = a.train_step(norm, rng)? {
+            check_loss(loss as f64, episodes, out, last_saved)?;
+            timing.gradient_steps += 1;
+        }
+    }
+    a.end_of_episode()?;
+    Ok(())
+}
+
+/// Reports a round of `n` episodes that brought the run to `done` episodes and its
+/// learning curve to `curve` to `observer` (the mean reward of the last 25 episodes,
+/// the rate since `started`), and says whether a checkpoint is due: every
+/// `checkpoint_every` episodes, at the end, and when `checkpoint_every_s` have passed
+/// since `last_save`.
+pub(crate) fn round_done(
+    cfg: &TrainConfig,
+    curve: &[CurveRow],
+    (done, n): (usize, usize),
+    timing: &Timing,
+    (started, last_save): (Instant, Instant),
+    observer: &mut dyn Observer,
+) -> bool {
+    let recent = &curve[curve.len().saturating_sub(25)..];
+    let mean = recent.iter().map(|r| r.reward_mean).sum::<f64>() / recent.len().max(1) as f64;
+    observer.progress(&Progress {
+        episodes_done: done,
+        episodes: cfg.episodes,
+        curve,
+        mean_reward_recent: mean,
+        episodes_per_s: timing.episodes as f64 / started.elapsed().as_secs_f64().max(1e-9),
+    });
+    (done / cfg.checkpoint_every) != ((done - n) / cfg.checkpoint_every)
+        || done == cfg.episodes
+        || last_save.elapsed().as_secs_f64() >= cfg.checkpoint_every_s
 }
 
 /// The phase features of `env` now, when the run feeds them (else none).
@@ -527,17 +657,19 @@ pub fn episode_range(cfg: &TrainConfig, e: usize) -> Option<f64> {
 }
 
 /// What a checkpoint is made of.
-struct Run<'a> {
-    out: &'a Path,
-    cfg: &'a TrainConfig,
-    agent: &'a Agent,
-    norm: &'a Normaliser,
-    rng: &'a ChaCha8Rng,
+pub(crate) struct Run<'a> {
+    pub(crate) out: &'a Path,
+    pub(crate) cfg: &'a TrainConfig,
+    pub(crate) agent: &'a Agent,
+    pub(crate) norm: &'a Normaliser,
+    pub(crate) rng: &'a ChaCha8Rng,
+    /// The scenario junction's layout (`None`: the testbed).
+    pub(crate) layout: Option<&'a vclight_core::layout::LayoutSignature>,
 }
 
 /// Writes the learning curve, lets the observer draw it, then the checkpoint and
 /// `summary.json`, each atomically.
-fn save_all(
+pub(crate) fn save_all(
     run: &Run<'_>,
     episode: usize,
     curve: &[CurveRow],
@@ -551,6 +683,7 @@ fn save_all(
         agent,
         norm,
         rng,
+        layout,
     } = *run;
     let mut csv = String::from(CURVE_HEADER);
     csv.push('\n');
@@ -583,6 +716,7 @@ fn save_all(
         range_m: cfg.env.range_m,
         range_interval_m: cfg.range_interval_m,
         phase_obs: cfg.phase_obs,
+        layout: layout.cloned(),
         green_s: cfg.env.green_s,
         lanes,
         cells,

@@ -36,9 +36,26 @@ pub struct Args {
     /// Simulated seconds per run.
     #[arg(long, default_value_t = 7200.0)]
     duration: f64,
-    /// Warm-up (s) before measuring, under the same controller.
-    #[arg(long, default_value_t = 1800.0)]
-    warmup: f64,
+    /// Warm-up (s) before measuring, under the same controller [default: 1800 on the
+    /// testbed, 0 on a scenario]
+    #[arg(long)]
+    warmup: Option<f64>,
+    /// `testbed` (the paper's network) or a `.sumocfg`: any SUMO scenario, evaluated
+    /// in SUMO at every light asked for (`--tls`), demand scaled by `--scale`.
+    #[arg(long, default_value = "testbed")]
+    scenario: String,
+    /// On a scenario: the traffic lights to control (default: every controllable one).
+    #[arg(long, value_delimiter = ',')]
+    tls: Vec<String>,
+    /// On a scenario: begin (s; default: the file's).
+    #[arg(long)]
+    begin: Option<f64>,
+    /// On a scenario: end (s; default: the file's).
+    #[arg(long)]
+    end: Option<f64>,
+    /// On a scenario: demand scales, comma-separated (as SUMO's `--scale`).
+    #[arg(long, value_delimiter = ',', default_value = "1")]
+    scale: Vec<f64>,
     /// Base seed (evaluation seeds are derived from it and disjoint from training seeds).
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -84,6 +101,9 @@ pub struct MergeArgs {
 
 /// Runs `vclight evaluate`.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    if a.scenario != "testbed" {
+        return scenario(a);
+    }
     let guard = vclight_core::guard::GuardConfig::by_name(&a.guard)
         .ok_or_else(|| InputError(format!("--guard {:?}: comparison or paper", a.guard)))?;
     let mut env = EnvConfig {
@@ -91,7 +111,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         guard,
         range_m: a.range,
         horizon_s: a.duration,
-        warmup_s: a.warmup,
+        warmup_s: a.warmup.unwrap_or(1800.0),
         ..EnvConfig::default()
     };
     if let Some(n) = &a.sensor_noise {
@@ -128,6 +148,47 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         t.elapsed().as_secs_f64(),
         a.guard,
         guard.describe(),
+        a.out.display()
+    );
+    Ok(())
+}
+
+/// Runs `vclight evaluate --scenario X`: controllers × scales × runs in SUMO.
+fn scenario(a: Args) -> anyhow::Result<()> {
+    let mut controllers = if a.models_only {
+        Vec::new()
+    } else {
+        a.controller.clone()
+    };
+    controllers.extend(a.model.iter().map(|m| format!("model:{}", m.display())));
+    if a.shard.is_some() {
+        return Err(InputError(
+            "--shard: not on a scenario (a rerun skips the runs already done)".into(),
+        )
+        .into());
+    }
+    let cfg = vclight_eval::scenario_grid::ScenarioEvalConfig {
+        scenario: a.scenario.clone().into(),
+        tls: a.tls.clone(),
+        begin: a.begin,
+        end: a.end,
+        warmup_s: a.warmup.unwrap_or(0.0),
+        controllers,
+        scales: a.scale.clone(),
+        runs: a.runs,
+        seed: a.seed,
+        range_m: a.range,
+        backend: a.backend.clone(),
+    };
+    cfg.validate().map_err(|e| InputError(e.to_string()))?;
+    let t = std::time::Instant::now();
+    let workers = vclight_eval::experiments::workers(a.jobs);
+    vclight_eval::scenario_grid::evaluate_scenario(&cfg, &a.out, workers, &GridBar::default())?;
+    print!("{}", std::fs::read_to_string(a.out.join("summary.md"))?);
+    eprintln!(
+        "evaluated {} runs in {:.1} s; outputs in {}",
+        cfg.jobs().len(),
+        t.elapsed().as_secs_f64(),
         a.out.display()
     );
     Ok(())

@@ -41,6 +41,10 @@ pub struct Args {
     /// Parallel evaluation workers.
     #[arg(long)]
     jobs: Option<usize>,
+    /// `compare` at a traffic light of a SUMO scenario: the methods trained there in
+    /// SUMO, then evaluated with the classical controllers at demand × `--scale`.
+    #[command(flatten)]
+    scenario: crate::cmd::netsim::ScenarioArgs,
 }
 
 /// Runs the command.
@@ -57,6 +61,7 @@ pub fn run(a: Args) -> Result<()> {
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("runs/{}", a.name)));
     match a.name.as_str() {
+        "compare" if a.scenario.scenario != "testbed" => run_scenario_compare(&a, &out),
         "compare" => run_compare(&a, &out, false),
         "sumo-check" => run_compare(&a, &out, true),
         "transfer" => crate::cmd::transfer::run(
@@ -85,12 +90,7 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
     if sumo {
         cfg.backend = "sumo".into();
     }
-    std::fs::create_dir_all(out)?;
-    vclight_core::fsio::write_atomic(
-        &out.join("experiment.toml"),
-        toml::to_string_pretty(&cfg)?.as_bytes(),
-    )?;
-    let models_dir = a.models.clone().unwrap_or_else(|| out.join("models"));
+    let models_dir = save_experiment(a, out, &cfg)?;
     let t0 = std::time::Instant::now();
     if sumo {
         for m in &cfg.methods {
@@ -132,6 +132,68 @@ fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
     }
     eprintln!(
         "compare finished in {:.1} s; report in {}",
+        t0.elapsed().as_secs_f64(),
+        out.join("report.md").display()
+    );
+    Ok(())
+}
+
+/// Writes `experiment.toml` into `out`; returns where the models go (`--models`, or
+/// `out/models`).
+fn save_experiment(a: &Args, out: &Path, cfg: &CompareConfig) -> Result<PathBuf> {
+    std::fs::create_dir_all(out)?;
+    vclight_core::fsio::write_atomic(
+        &out.join("experiment.toml"),
+        toml::to_string_pretty(cfg)?.as_bytes(),
+    )?;
+    Ok(a.models.clone().unwrap_or_else(|| out.join("models")))
+}
+
+/// `compare --scenario X`: train each method at the scenario's light (SUMO), then
+/// evaluate them with the classical controllers there; `report.md` is the table.
+fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
+    let cfg: CompareConfig = match &a.config {
+        Some(p) => read_toml(p)?,
+        None if a.quick => CompareConfig::quick(),
+        None => CompareConfig::paper(),
+    };
+    let sa = &a.scenario;
+    if sa.tls.len() > 1 {
+        return Err(InputError(
+            "--tls: one traffic light (one policy over many lights is not built yet)".into(),
+        )
+        .into());
+    }
+    let st = vclight_train::scenario::ScenarioTraining {
+        path: sa.scenario.clone().into(),
+        tls: sa.tls.first().cloned(),
+        begin: sa.begin,
+        end: sa.end,
+        scale: [sa.scale, sa.scale],
+    };
+    let models_dir = save_experiment(a, out, &cfg)?;
+    let t0 = std::time::Instant::now();
+    if a.models.is_none() && (a.stage == "train" || a.stage == "all") {
+        let models = cfg.scenario_models(&st, &models_dir);
+        train_missing(&models, &mut |m| eprintln!("{m}"), &mut || {
+            Box::new(Bar::new(false))
+        })?;
+    }
+    if a.stage == "train" {
+        return Ok(());
+    }
+    let ec = cfg.scenario_eval_config(&st, vec![sa.scale], sa.warmup, &models_dir);
+    let eval_dir = out.join("eval");
+    vclight_eval::scenario_grid::evaluate_scenario(
+        &ec,
+        &eval_dir,
+        workers(a.jobs),
+        &crate::cmd::evaluate::GridBar::default(),
+    )?;
+    std::fs::copy(eval_dir.join("summary.md"), out.join("report.md"))?;
+    eprintln!(
+        "compare on {} finished in {:.1} s; report in {}",
+        sa.scenario,
         t0.elapsed().as_secs_f64(),
         out.join("report.md").display()
     );

@@ -12,6 +12,8 @@ use vclight_sumo::locate::SumoTools;
 pub struct Args {
     #[command(flatten)]
     demand: crate::cmd::demand::DemandArgs,
+    #[command(flatten)]
+    scenario: crate::cmd::netsim::ScenarioArgs,
     /// Output folder.
     #[arg(long)]
     out: std::path::PathBuf,
@@ -19,6 +21,25 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    if a.scenario.scenario != "testbed" {
+        // Any scenario: the run both backends would run (vclight's routed demand,
+        // scaled and seeded as asked, the window, programs from additional files).
+        let r = a.scenario.run().resolve()?;
+        let files = vclight_sumo::scenario::write_run(&r.scenario, &a.out, r.begin, r.end)?;
+        println!(
+            "wrote {} vehicles of {} to {}",
+            r.scenario.vehicles.len(),
+            a.scenario.scenario,
+            a.out.display()
+        );
+        println!("  routes:  {}", a.out.join("routes.rou.xml").display());
+        println!(
+            "  config:  {}  (sumo-gui -c {})",
+            files.config.display(),
+            files.config.display()
+        );
+        return Ok(());
+    }
     a.demand.check()?;
     let tb = Testbed::paper();
     let dem = &a.demand;

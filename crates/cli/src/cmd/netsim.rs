@@ -41,6 +41,7 @@ impl ScenarioArgs {
             warmup: self.warmup,
             scale: self.scale,
             sumo_seed: self.sumo_seed,
+            range_m: 500.0,
         }
     }
 }

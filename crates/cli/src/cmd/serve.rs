@@ -1,9 +1,11 @@
-//! `vclight serve` and `vclight decide`: a trained model on raw sensor detections.
+//! `vclight serve` and `vclight decide`: a trained model on raw sensor detections —
+//! the testbed's node 9, or with `--site` the junctions whose layouts site files fix
+//! (NETWORKS.md §8; frames name their lanes by SUMO lane id).
 
 use crate::InputError;
 use std::io::BufRead;
 use std::path::PathBuf;
-use vclight_deploy::{Decider, DeployConfig, DeployError, Frame};
+use vclight_deploy::{Decider, DeployConfig, DeployError, Frame, SiteSpec};
 
 /// Arguments of `vclight serve`.
 #[derive(clap::Args, Debug)]
@@ -11,6 +13,13 @@ pub struct ServeArgs {
     /// Model folder (from `vclight train`).
     #[arg(long)]
     model: PathBuf,
+    /// A site file (`vclight scenario site PATH --tls ID`) fixing an intersection's
+    /// layout, as `INTERSECTION=FILE` or `FILE` (the intersection id is then the site's
+    /// traffic-light id); repeatable. That intersection's frames name lanes by SUMO lane
+    /// id. A model trained at a scenario's traffic light needs its site; a testbed
+    /// model takes none.
+    #[arg(long = "site", value_name = "[INTERSECTION=]FILE")]
+    sites: Vec<String>,
     /// Address to listen on.
     #[arg(long, default_value = "127.0.0.1:8080")]
     addr: std::net::SocketAddr,
@@ -42,14 +51,26 @@ pub struct DecideArgs {
     /// Model folder.
     #[arg(long)]
     model: PathBuf,
+    /// A site file, as for `vclight serve --site`; repeatable.
+    #[arg(long = "site", value_name = "[INTERSECTION=]FILE")]
+    sites: Vec<String>,
     /// A JSON frame file, or `-` for JSON lines on stdin (one answer per line).
     #[arg(long)]
     frame: String,
 }
 
-/// The decider for `model` with `cfg`; a bad setting is named as the flag that set it.
-fn decider(model: &std::path::Path, cfg: DeployConfig) -> anyhow::Result<Decider> {
-    Decider::load(model, cfg).map_err(|e| match e {
+/// The decider for `model` with `cfg` serving the `--site` arguments `sites`; a bad
+/// setting is named as the flag that set it, a bad site file by its path.
+fn decider(
+    model: &std::path::Path,
+    cfg: DeployConfig,
+    sites: &[String],
+) -> anyhow::Result<Decider> {
+    let sites = sites
+        .iter()
+        .map(|a| SiteSpec::from_arg(a).map_err(|e| InputError(format!("--site: {e}"))))
+        .collect::<Result<Vec<_>, _>>()?;
+    Decider::load_sites(model, cfg, sites).map_err(|e| match e {
         DeployError::Config { field, message } => {
             let flag = match field {
                 "watchdog_s" => "--watchdog",
@@ -75,7 +96,7 @@ pub fn serve(a: ServeArgs) -> anyhow::Result<()> {
     };
     cfg.guard.max_green_s = Some(a.max_green);
     cfg.guard.max_red_s = a.max_red;
-    let d = decider(&a.model, cfg)?;
+    let d = decider(&a.model, cfg, &a.sites)?;
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()?;
@@ -86,7 +107,7 @@ pub fn serve(a: ServeArgs) -> anyhow::Result<()> {
 
 /// Runs `vclight decide`.
 pub fn decide(a: DecideArgs) -> anyhow::Result<()> {
-    let mut d = decider(&a.model, DeployConfig::default())?;
+    let mut d = decider(&a.model, DeployConfig::default(), &a.sites)?;
     let answer = |d: &mut Decider, text: &str| -> anyhow::Result<String> {
         let f: Frame = serde_json::from_str(text).map_err(|e| InputError(format!("frame: {e}")))?;
         let out = d.decide(&f).map_err(|e| InputError(e.to_string()))?;
@@ -146,7 +167,7 @@ fn control_loop<B: vclight_core::backend::Backend>(
     b: &mut B,
     a: &ControlArgs,
 ) -> anyhow::Result<()> {
-    let mut d = decider(&a.model, DeployConfig::default())?;
+    let mut d = decider(&a.model, DeployConfig::default(), &[])?;
     let demand = vclight_core::demand::DemandConfig {
         flow_veh_h: a.flow,
         duration_s: a.duration,

@@ -91,6 +91,23 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Train at a traffic light of a SUMO scenario (a `.sumocfg`; `testbed`, the
+    /// default, is the paper's network): its rows and actions from the junction's
+    /// layout, recorded in the model; SUMO backend.
+    #[arg(long)]
+    scenario: Option<String>,
+    /// On a scenario: the traffic light to train at (default: its only controllable one).
+    #[arg(long)]
+    tls: Option<String>,
+    /// On a scenario: begin (s; default: the file's).
+    #[arg(long)]
+    begin: Option<f64>,
+    /// On a scenario: end (s; default: the file's).
+    #[arg(long)]
+    end: Option<f64>,
+    /// On a scenario: each episode's demand scale, drawn from [A, B] (`A` or `A,B`) [default: 1]
+    #[arg(long, value_delimiter = ',', num_args = 1..=2)]
+    scale: Vec<f64>,
 }
 
 fn parse_algo(s: &str) -> Result<Algo, String> {
@@ -124,7 +141,25 @@ impl Args {
             features: self.features,
             reward: self.reward,
             phase_obs: self.phase_obs,
+            scenario: self.scenario_training(),
         }
+    }
+
+    /// The scenario these flags name (`None`: the testbed).
+    fn scenario_training(&self) -> Option<vclight_train::scenario::ScenarioTraining> {
+        let path = self.scenario.as_deref().filter(|p| *p != "testbed")?;
+        let scale = match self.scale.as_slice() {
+            [] => [1.0, 1.0],
+            [a] => [*a, *a],
+            [a, b, ..] => [*a, *b],
+        };
+        Some(vclight_train::scenario::ScenarioTraining {
+            path: path.into(),
+            tls: self.tls.clone(),
+            begin: self.begin,
+            end: self.end,
+            scale,
+        })
     }
 }
 
@@ -145,12 +180,16 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let settings = vclight_train::BackendSettings {
         sumo_work_dir: Some(a.out.join("sumo-runs")),
     };
-    let curve = vclight_train::Trainer::new(&cfg, &a.out)
-        .resume(a.resume)
-        .run(
-            &|_| vclight_train::make_backend(&cfg.backend, &settings),
-            &mut Bar::new(a.quiet),
-        )?;
+    let curve = if cfg.scenario.is_some() {
+        vclight_train::scenario::train_scenario(&cfg, &a.out, a.resume, &mut Bar::new(a.quiet))?
+    } else {
+        vclight_train::Trainer::new(&cfg, &a.out)
+            .resume(a.resume)
+            .run(
+                &|_| vclight_train::make_backend(&cfg.backend, &settings),
+                &mut Bar::new(a.quiet),
+            )?
+    };
     eprintln!(
         "preset {}: {} s green step; guard: {}",
         cfg.preset,

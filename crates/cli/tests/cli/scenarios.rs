@@ -136,3 +136,180 @@ fn sumo_evaluation_into_a_relative_folder() {
     );
     assert!(tmp.path().join("rel/eval/summary.csv").is_file());
 }
+
+/// A VCL-PPO trained at the T junction in SUMO (2 short episodes) records the
+/// junction's layout in its checkpoint; `evaluate --scenario` runs it beside the
+/// classical controllers through the same guard and writes NETWORKS §8's
+/// `<metric>_mean`/`_std` columns; a rerun into the folder redoes nothing and gives the
+/// same table. The model at the 4×4 grid's first light (another layout), the native
+/// backend, an unknown `--tls` and a multi-light scenario without `--tls` are clear
+/// errors (exit 2). `export --scenario` writes the run both backends would run.
+#[test]
+fn learned_controller_on_a_scenario() {
+    let t = scenario_file("tjunction");
+    let tmp = tempfile::tempdir().unwrap();
+    let model = tmp.path().join("m");
+    let m = model.to_str().unwrap();
+    let out = vclight(&[
+        "train",
+        "--scenario",
+        &t,
+        "--backend",
+        "sumo",
+        "--episodes",
+        "2",
+        "--end",
+        "300",
+        "--out",
+        m,
+        "--quiet",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let meta: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(model.join("checkpoint/checkpoint.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(meta["layout"]["tls"], "C");
+    assert_eq!(meta["layout"]["actions"].as_array().unwrap().len(), 2);
+    assert_eq!(meta["lanes"], 5);
+    let ev = tmp.path().join("ev");
+    let e = ev.to_str().unwrap();
+    let args = [
+        "evaluate",
+        "--scenario",
+        &t,
+        "--backend",
+        "sumo",
+        "--controller",
+        "fixed,max-pressure",
+        "--model",
+        m,
+        "--runs",
+        "1",
+        "--end",
+        "300",
+        "--out",
+        e,
+        "--jobs",
+        "1",
+    ];
+    let out = vclight(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary = std::fs::read_to_string(ev.join("summary.csv")).unwrap();
+    let head = summary.lines().next().unwrap();
+    assert!(
+        head.starts_with("controller,scale,runs,mean_delay_s_mean,mean_delay_s_std"),
+        "{head}"
+    );
+    assert_eq!(summary.lines().count(), 4, "{summary}");
+    assert!(
+        summary
+            .lines()
+            .any(|l| l.starts_with(&format!("model:{m},1,1,"))),
+        "{summary}"
+    );
+    let runs = std::fs::read_to_string(ev.join("runs.csv")).unwrap();
+    // The same SUMO seed for every controller (common random numbers).
+    assert!(
+        runs.lines()
+            .skip(1)
+            .all(|l| l.split(',').nth(3) == Some("10000")),
+        "{runs}"
+    );
+    let again = vclight(&args);
+    assert!(again.status.success());
+    assert_eq!(std::fs::read_to_string(ev.join("runs.csv")).unwrap(), runs);
+    let g = scenario_file("grid4");
+    let e2 = tmp.path().join("ev2");
+    for (args, want) in [
+        (
+            vec![
+                "evaluate",
+                "--scenario",
+                &g,
+                "--backend",
+                "sumo",
+                "--tls",
+                "A0",
+                "--models-only",
+                "--model",
+                m,
+                "--out",
+                e2.to_str().unwrap(),
+            ],
+            "rows",
+        ),
+        (
+            vec!["evaluate", "--scenario", &t, "--backend", "native"],
+            "only the testbed",
+        ),
+        (
+            vec![
+                "train",
+                "--scenario",
+                &t,
+                "--backend",
+                "sumo",
+                "--tls",
+                "Q",
+                "--out",
+                e2.to_str().unwrap(),
+            ],
+            "--tls Q: no such traffic light",
+        ),
+        (
+            vec![
+                "train",
+                "--scenario",
+                &g,
+                "--backend",
+                "sumo",
+                "--out",
+                e2.to_str().unwrap(),
+            ],
+            "name the one to train at with --tls",
+        ),
+        (
+            vec!["train", "--scenario", &t, "--out", e2.to_str().unwrap()],
+            "use --backend sumo",
+        ),
+    ] {
+        let out = vclight(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+    }
+    let ex = tmp.path().join("ex");
+    let out = vclight(&[
+        "export",
+        "--scenario",
+        &t,
+        "--begin",
+        "100",
+        "--end",
+        "400",
+        "--out",
+        ex.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cfg = std::fs::read_to_string(ex.join("run.sumocfg")).unwrap();
+    assert!(
+        cfg.contains("<begin value=\"100\"/>") && cfg.contains("<end value=\"400\"/>"),
+        "{cfg}"
+    );
+    assert!(std::fs::read_to_string(ex.join("routes.rou.xml"))
+        .unwrap()
+        .contains("<vehicle"));
+}

@@ -337,3 +337,41 @@ fn five_leg_junction() {
     assert_eq!(l.stages.len(), 3);
     assert!(l.controllable);
 }
+
+/// A model's layout against another: the first difference named (rows, then their
+/// movements, then actions); identical layouts accepted. The T junction's own
+/// signature against the grid's first light: different row counts.
+#[test]
+fn signature_differences_are_named() {
+    let sig = |rows: &[&str], actions: &[&str]| LayoutSignature {
+        tls: "C".into(),
+        rows: rows
+            .iter()
+            .map(|r| r.chars().map(|c| c.to_string()).collect())
+            .collect(),
+        actions: actions.iter().map(|a| a.to_string()).collect(),
+    };
+    let t = sig(&["ls", "s", "lr"], &["GGr", "rrG"]);
+    assert!(t.check(&t).is_ok());
+    let e = t.check(&sig(&["ls", "s"], &["GGr", "rrG"])).unwrap_err();
+    assert!(e.contains("3 rows") && e.contains("has 2"), "{e}");
+    let e = t
+        .check(&sig(&["ls", "s", "r"], &["GGr", "rrG"]))
+        .unwrap_err();
+    assert!(
+        e.contains("row 2") && e.contains("\"lr\"") && e.contains("\"r\""),
+        "{e}"
+    );
+    let e = t
+        .check(&sig(&["ls", "s", "lr"], &["GGr", "rGG"]))
+        .unwrap_err();
+    assert!(e.contains("action 1") && e.contains("rGG"), "{e}");
+    let tj = Scenario::load(&scenarios().join("tjunction/tjunction.sumocfg")).unwrap();
+    let grid = Scenario::load(&scenarios().join("grid4/grid4.sumocfg")).unwrap();
+    let cfg = LayoutConfig::default();
+    let a = JunctionLayout::all(&tj.net, &cfg, &Default::default()).unwrap();
+    let b = JunctionLayout::all(&grid.net, &cfg, &Default::default()).unwrap();
+    let (a, b) = (a[0].signature(), b[0].signature());
+    assert_eq!(a.rows.len(), 5);
+    assert!(a.check(&b).is_err() && a.check(&a).is_ok());
+}

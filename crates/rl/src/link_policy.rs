@@ -1,0 +1,99 @@
+//! A trained model driving one traffic light of any SUMO scenario (NETWORKS.md §3–§5):
+//! the layout's rows encoded by the environment's own encoder
+//! ([`vclight_core::netenv::LayoutEncoder`]), the phase features from what the guard
+//! tracks ([`vclight_core::phase_obs::link_phase_features`]), the greedy action as a
+//! [`LinkController`] — so a model runs through the same loop and the same guard as
+//! the classical controllers on a scenario.
+//!
+//! A model runs only at a junction of its layout: the checkpoint records the rows'
+//! movement sets and the actions it was trained on ([`Meta::check_layout`]); another
+//! layout is refused when the controller is built, with the first difference named.
+
+use crate::checkpoint::Meta;
+use crate::policy::{ModelError, ModelPolicy};
+use vclight_core::guard::ActionSet;
+use vclight_core::layout::JunctionLayout;
+use vclight_core::netcontrol::{LinkController, LinkView};
+use vclight_core::netenv::LayoutEncoder;
+use vclight_core::phase_obs::link_phase_features;
+
+/// A loaded model at one junction of a scenario.
+pub struct LinkModelController {
+    name: String,
+    model: ModelPolicy,
+    actions: ActionSet,
+    encoder: LayoutEncoder,
+    buf: Vec<f32>,
+    phase: Vec<f32>,
+}
+
+impl LinkModelController {
+    /// `model` at `layout` with sensors of range `range_m`, reported as `name`; a
+    /// layout the model was not trained at, a range its partition cannot be built for
+    /// or an action set the guard refuses is a [`ModelError`] saying which.
+    pub fn new(
+        name: &str,
+        model: ModelPolicy,
+        layout: &JunctionLayout,
+        range_m: f64,
+    ) -> Result<Self, ModelError> {
+        let meta: &Meta = model.meta();
+        meta.check_layout(&layout.signature()).map_err(|e| {
+            ModelError::Layout(format!("model {name} at traffic light {}: {e}", layout.id))
+        })?;
+        let partition = meta.partition.build(range_m).map_err(|e| {
+            ModelError::Range(format!("model {name} cannot run at range {range_m} m: {e}"))
+        })?;
+        let actions = ActionSet::new(&layout.actions)
+            .map_err(|e| ModelError::Layout(format!("traffic light {}: {e}", layout.id)))?;
+        Ok(Self {
+            name: name.to_string(),
+            encoder: LayoutEncoder::new(layout, partition),
+            model,
+            actions,
+            buf: Vec::new(),
+            phase: Vec::new(),
+        })
+    }
+
+    /// The model's metadata.
+    pub fn meta(&self) -> &Meta {
+        self.model.meta()
+    }
+}
+
+impl LinkController for LinkModelController {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn actions(&self) -> &ActionSet {
+        &self.actions
+    }
+    /// The infallible form holds the running action when the model fails; the run
+    /// loop calls [`LinkController::try_decide`], which reports the failure instead.
+    fn decide(&mut self, v: &LinkView<'_>) -> (usize, f64) {
+        let green = self.model.meta().green_s;
+        self.try_decide(v)
+            .unwrap_or((v.running.map_or(0, |r| r.action), green))
+    }
+    fn try_decide(&mut self, v: &LinkView<'_>) -> Result<(usize, f64), String> {
+        let state = self.encoder.encode(&v.view.rows);
+        self.phase.clear();
+        if self.model.meta().phase_obs {
+            link_phase_features(&self.actions, v.running, &mut self.phase);
+        }
+        let (a, _) = self
+            .model
+            .act_state(&state, &self.phase, &mut self.buf)
+            .map_err(|e| format!("model {}: {e}", self.name))?;
+        let a = a as usize;
+        if a >= self.actions.len() {
+            return Err(format!(
+                "model {} chose action {a} of {}",
+                self.name,
+                self.actions.len()
+            ));
+        }
+        Ok((a, self.model.meta().green_s))
+    }
+}
