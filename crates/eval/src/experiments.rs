@@ -207,7 +207,7 @@ impl CompareConfig {
         }
         crate::scenario_grid::ScenarioEvalConfig {
             scenario: st.path.clone(),
-            tls: st.tls.iter().cloned().collect(),
+            tls: st.tls.clone(),
             begin: st.begin,
             end: st.end,
             warmup_s,
@@ -217,6 +217,7 @@ impl CompareConfig {
             seed: self.seed,
             range_m: self.train.env.range_m,
             backend: "sumo".into(),
+            guard: self.guard,
         }
     }
 }

@@ -1,14 +1,15 @@
 //! `vclight evaluate --scenario`: controllers × demand scales × seeds on any SUMO
-//! scenario (NETWORKS.md §4, §5, §8), every run through the one guard
-//! ([`GuardConfig::comparison`]), the network metrics of §4 with spreads.
+//! scenario (NETWORKS.md §4, §5, §8), every run through the one guard (the comparison
+//! guard unless `--guard` says otherwise), the network metrics of §4 with spreads.
 //!
 //! - **Controllers**: the classical ones by name (`fixed` replays the network's own
 //!   programs; `webster` is timed from the run's routed demand) and trained models
 //!   (`model:DIR` or `model:LABEL=DIR`) at the traffic lights asked for, each a
 //!   [`LinkModelController`] refused before any run if it was trained at another layout.
 //! - **Seeds**: run `i` has SUMO seed `10 000 + seed + i` for every controller and scale
-//!   (common random numbers; the scale's thinning draws from the same seed), so no
-//!   evaluation seed is one a training run used (those start at 0).
+//!   (common random numbers; the scale's thinning draws from the same seed). Training
+//!   runs draw their SUMO seeds by hashing the run seed (31-bit), so they meet these
+//!   only by chance.
 //! - **Nothing lost**: each run's result is written atomically to `runs/` as it ends;
 //!   a rerun into the same folder skips the runs already there. A run that fails (SUMO
 //!   died) records nothing, the others go on, and the evaluation then fails naming it
@@ -35,7 +36,8 @@ use vclight_sumo::simulate::{simulate_controls, ScenarioSummary, Window};
 pub const FIRST_EVAL_SEED: u64 = 10_000;
 
 /// The metrics of a scenario run, in column order: NETWORKS §4's network metrics, the
-/// mean queue, and SPEC §8's junction metrics averaged over the lights controlled.
+/// mean queue, and SPEC §8's junction metrics averaged over the lights controlled
+/// ([`run_job`] keeps only theirs).
 pub const METRICS: [&str; 14] = [
     "mean_delay_s",
     "mean_trip_time_s",
@@ -80,6 +82,9 @@ pub struct ScenarioEvalConfig {
     pub range_m: f64,
     /// `sumo` (the native simulator runs only the testbed so far).
     pub backend: String,
+    /// The guard every controller runs under.
+    #[serde(default = "GuardConfig::comparison")]
+    pub guard: GuardConfig,
 }
 
 impl ScenarioEvalConfig {
@@ -255,7 +260,7 @@ fn controls(
 /// Runs one job in SUMO (its files in a temporary folder, removed afterwards).
 pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSummary> {
     let r = cfg.run_of(job).resolve()?;
-    let guard = PhaseGuard::new(GuardConfig::comparison())?;
+    let guard = PhaseGuard::new(cfg.guard)?;
     let ctl = controls(&job.controller, &r, &guard, cfg.range_m)?;
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
     let dir = temp_dir(&format!("vclight-eval-{}", job.stem()));
@@ -276,7 +281,17 @@ pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSu
         &dir,
     );
     let _ = std::fs::remove_dir_all(&dir);
-    out.map_err(|e| Error::Other(e.to_string()))
+    let mut s = out.map_err(|e| Error::Other(e.to_string()))?;
+    // The junction metrics of the lights controlled, not of those replaying programs.
+    let controlled: Vec<&str> = r
+        .layouts
+        .iter()
+        .filter(|l| l.controllable)
+        .map(|l| l.id.as_str())
+        .collect();
+    s.junctions
+        .retain(|id, _| controlled.contains(&id.as_str()));
+    Ok(s)
 }
 
 /// Runs the grid with `workers` parallel SUMO processes into `out`, skipping runs
@@ -292,7 +307,7 @@ pub fn evaluate_scenario(
     // an unknown light, a bad window.
     if let Some(first) = cfg.jobs().first() {
         let r = cfg.run_of(first).resolve()?;
-        let guard = PhaseGuard::new(GuardConfig::comparison())?;
+        let guard = PhaseGuard::new(cfg.guard)?;
         for c in &cfg.controllers {
             controls(c, &r, &guard, cfg.range_m)?;
         }
@@ -377,29 +392,37 @@ fn refuse_other(cfg: &ScenarioEvalConfig, out: &Path) -> Result<()> {
     let Ok(old) = serde_json::from_str::<ScenarioEvalConfig>(&text) else {
         return Ok(());
     };
-    let same = (
-        &old.scenario,
-        &old.tls,
-        old.begin,
-        old.end,
-        old.warmup_s,
-        old.range_m,
-    ) == (
-        &cfg.scenario,
-        &cfg.tls,
-        cfg.begin,
-        cfg.end,
-        cfg.warmup_s,
-        cfg.range_m,
-    );
-    if same {
-        Ok(())
-    } else {
-        Err(Error::Input(format!(
-            "{} holds an evaluation of another scenario, lights, window or range; use another --out",
+    let key = |c: &ScenarioEvalConfig| {
+        (
+            c.scenario.clone(),
+            c.tls.clone(),
+            c.begin.map(f64::to_bits),
+            c.end.map(f64::to_bits),
+            c.warmup_s.to_bits(),
+            c.range_m.to_bits(),
+            c.seed,
+            c.guard.describe(),
+        )
+    };
+    if key(&old) != key(cfg) {
+        return Err(Error::Input(format!(
+            "{} holds an evaluation of another scenario, lights, window, range, seed or guard; use another --out",
             out.display()
-        )))
+        )));
     }
+    // A label standing for another model folder, or another controller, than before.
+    if let Some(o) = old.controllers.iter().find(|o| {
+        cfg.controllers
+            .iter()
+            .any(|c| display_name(c) == display_name(o) && c != *o)
+    }) {
+        return Err(Error::Input(format!(
+            "{}: its runs of {} were of {o}; use another label or --out",
+            out.display(),
+            display_name(o)
+        )));
+    }
+    Ok(())
 }
 
 /// Per controller and scale, each metric's mean and standard deviation over runs.
@@ -472,7 +495,7 @@ pub fn write_outputs(
 /// queue (mean ± standard deviation over runs), arrivals and teleports.
 pub fn markdown(cfg: &ScenarioEvalConfig, table: &ScenarioSummaryTable) -> String {
     let mut s = String::new();
-    let guard = GuardConfig::comparison();
+    let guard = cfg.guard;
     writeln!(
         s,
         "{} on SUMO, [{}, {}) s, warm-up {} s, {} run(s) each (SUMO seeds {}…), guard: {}\n",
@@ -529,6 +552,7 @@ mod tests {
             seed: 5,
             range_m: 500.0,
             backend: "sumo".into(),
+            guard: GuardConfig::comparison(),
         }
     }
 

@@ -144,6 +144,14 @@ impl ModelController {
             model: dir.display().to_string(),
             source,
         })?;
+        if let Some(l) = &model.meta.layout {
+            return Err(ModelError::Layout(format!(
+                "model {name} was trained at traffic light {:?} of a scenario ({} rows, {} actions), not at the testbed's node 9; evaluate it with --scenario",
+                l.tls,
+                l.rows.len(),
+                l.actions.len()
+            )));
+        }
         Ok(Self {
             name: name.to_string(),
             model,

@@ -1,11 +1,16 @@
-//! Training at one traffic light of any SUMO scenario (issue 17; NETWORKS.md §3, §4):
-//! the scenario's own network, vTypes and routed demand, run in SUMO
+//! Training at the traffic lights of any SUMO scenario (issues 17 and 19; NETWORKS.md
+//! §3, §4, §6): the scenario's own network, vTypes and routed demand, run in SUMO
 //! ([`vclight_sumo::driven::DrivenRun`]) under the network environment
-//! ([`vclight_core::netenv::NetEnv`]); the agent's rows and actions come from the
-//! junction's layout and are recorded in the checkpoint, so the model runs only at a
-//! junction of that layout. The other traffic lights replay their programs. One policy
-//! over many lights is a later issue.
+//! ([`vclight_core::netenv::NetEnv`]). The policy's rows and actions come from the
+//! junction's layout and are recorded in the checkpoint, so the model runs only at
+//! junctions of that layout.
 //!
+//! - **Lights**: one, or several of one layout under one shared policy (independent
+//!   learners with shared parameters: every light is an agent with its own decision
+//!   times, its decisions batched with the others' in one forward pass, its
+//!   transitions a trajectory of its own in the same update). Lights of different
+//!   layouts are refused (padding and masking, NETWORKS §6, are not built yet). The
+//!   other lights replay their programs.
 //! - **Episodes**: the scenario's window `[begin, end)`; each episode's demand is the
 //!   scenario's scaled by a factor drawn uniformly from `scale` (the scale's thinning
 //!   and SUMO's seed from the episode's own training seed, so no evaluation seed of
@@ -44,9 +49,11 @@ use vclight_rl::ppo::{PpoAgent, Step};
 pub struct ScenarioTraining {
     /// The `.sumocfg`.
     pub path: PathBuf,
-    /// The traffic light (`None`: the scenario's only controllable one).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tls: Option<String>,
+    /// The traffic lights the policy drives (empty: every controllable one); they must
+    /// share one layout (shared parameters; padding for mixed layouts is not built
+    /// yet).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tls: Vec<String>,
     /// Begin (s; `None`: the file's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub begin: Option<f64>,
@@ -71,72 +78,79 @@ impl ScenarioTraining {
 }
 
 /// A scenario loaded for training: the network, the window, every light's layout (only
-/// the agent's controllable) and the agent's.
+/// only the agents' controllable) and the agents'.
 pub struct Prepared {
     /// The scenario as the file gives it.
     pub scenario: Scenario,
-    /// Every traffic light's layout, the agent's the only controllable one.
+    /// Every traffic light's layout, only the agents' controllable.
     pub layouts: Vec<JunctionLayout>,
-    /// The agent's index in `layouts`.
-    pub agent: usize,
+    /// The agents' indices in `layouts` (NetEnv's agent order).
+    pub agents: Vec<usize>,
     /// Begin and end (s).
     pub window: (f64, f64),
 }
 
-/// Loads `t`'s scenario with sensors of range `range_m` and picks the agent's light; a
-/// missing file, a bad window, an unknown or uncontrollable light, or several lights
-/// without `--tls` are [`Error::Input`]s naming the problem.
+/// Loads `t`'s scenario with sensors of range `range_m` and picks the agents' lights
+/// (`--tls`, or every controllable one); a missing file, a bad window, an unknown or
+/// uncontrollable light, or lights of different layouts are [`Error::Input`]s naming
+/// the problem.
 pub fn prepare(t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
     let s = Scenario::load(&t.path).map_err(|e| Error::Input(e.to_string()))?;
     let (begin, end) = s.window(t.begin, t.end).map_err(Error::Input)?;
     let cfg = LayoutConfig::from_names(None, range_m, false).map_err(Error::Input)?;
     let mut layouts = JunctionLayout::all(&s.net, &cfg, &Default::default())
         .map_err(|e| Error::Input(e.to_string()))?;
-    let ids: Vec<String> = match &t.tls {
-        Some(id) => vec![id.clone()],
-        None => {
-            let controllable: Vec<&str> = layouts
-                .iter()
-                .filter(|l| l.controllable)
-                .map(|l| l.id.as_str())
-                .collect();
-            if controllable.len() != 1 {
-                return Err(Error::Input(format!(
-                    "{}: {} controllable traffic lights ({}); name the one to train at with --tls (one policy over many lights is not built yet)",
-                    t.path.display(),
-                    controllable.len(),
-                    controllable.iter().take(8).copied().collect::<Vec<_>>().join(", ")
-                )));
-            }
-            vec![controllable[0].to_string()]
-        }
+    JunctionLayout::select(&mut layouts, &t.tls).map_err(Error::Input)?;
+    let agents: Vec<usize> = (0..layouts.len())
+        .filter(|&i| layouts[i].controllable)
+        .collect();
+    let Some(&first) = agents.first() else {
+        return Err(Error::Input(format!(
+            "{}: no controllable traffic light to train at",
+            t.path.display()
+        )));
     };
-    JunctionLayout::select(&mut layouts, &ids).map_err(Error::Input)?;
-    let agent = layouts
-        .iter()
-        .position(|l| l.id == ids[0])
-        .expect("selected above");
+    let sig = layouts[first].signature();
+    for &i in &agents[1..] {
+        sig.check(&layouts[i].signature()).map_err(|e| {
+            Error::Input(format!(
+                "{}: one policy drives lights of one layout (padding for mixed layouts is not built yet); {e}; pick lights of one layout with --tls",
+                t.path.display()
+            ))
+        })?;
+    }
     Ok(Prepared {
         scenario: s,
         layouts,
-        agent,
+        agents,
         window: (begin, end),
     })
 }
 
-/// One episode's outcome, merged into the update in episode order.
+/// A DQN transition: raw state + side features, action, reward, the next ones.
+type Transition = (Vec<f32>, u32, f32, Vec<f32>);
+
+/// One episode's outcome, merged into the update in episode order, each agent's
+/// sequence a trajectory of its own.
 struct Episode {
-    /// PPO steps (normalised states).
-    steps: Vec<Step>,
-    /// DQN transitions: raw state+side, action, reward, next raw state+side.
-    transitions: Vec<(Vec<f32>, u32, f32, Vec<f32>)>,
+    /// Per agent, PPO steps (normalised states).
+    steps: Vec<Vec<Step>>,
+    /// Per agent, DQN transitions.
+    transitions: Vec<Vec<Transition>>,
     /// Raw states seen (for the normaliser).
     raw: Vec<vclight_core::state::StateTensor>,
-    /// The value of the last state (PPO's bootstrap).
-    last_value: f32,
+    /// Per agent, the value of its last state (PPO's bootstrap).
+    last_values: Vec<f32>,
     reward_sum: f64,
     decisions: usize,
     flow_veh_h: f64,
+}
+
+/// What an agent sees at a decision: raw state, side features, normalised input.
+struct Obs {
+    state: vclight_core::state::StateTensor,
+    side: Vec<f32>,
+    x: Vec<f32>,
 }
 
 /// The frozen networks a round acts with.
@@ -159,11 +173,19 @@ pub fn train_scenario(
     };
     let prep = prepare(st, cfg.env.range_m)?;
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
-    let layout = &prep.layouts[prep.agent];
+    let layout = &prep.layouts[prep.agents[0]];
     let shape = ModelShape::of_layout(layout, cfg.phase_obs);
     observer.begin(cfg);
     std::fs::create_dir_all(out).ctx(|| format!("creating {}", out.display()))?;
-    let resume = resume && crate::config::has_checkpoint(out);
+    let resume = if resume && !crate::config::has_checkpoint(out) {
+        observer.notice(&format!(
+            "{}: the run never reached a checkpoint; starting it from the beginning",
+            out.display()
+        ));
+        false
+    } else {
+        resume
+    };
     let mut earlier = Timing::default();
     let (mut agent, mut norm, mut rng, mut curve, start) = if resume {
         let r = resume_from(cfg, out, &shape)?;
@@ -221,22 +243,30 @@ pub fn train_scenario(
         }
         match &mut agent {
             Agent::Ppo(a) => {
-                let traj: Vec<Vec<Step>> = round.iter().map(|ep| ep.steps.clone()).collect();
-                let last: Vec<f32> = round.iter().map(|ep| ep.last_value).collect();
+                let traj: Vec<Vec<Step>> = round
+                    .iter()
+                    .flat_map(|ep| ep.steps.iter().cloned())
+                    .collect();
+                let last: Vec<f32> = round
+                    .iter()
+                    .flat_map(|ep| ep.last_values.iter().copied())
+                    .collect();
                 let st = a.update(&traj, &last, &mut rng)?;
                 check_loss(st.loss, e0 + n, out, last_saved)?;
                 timing.gradient_steps += st.steps as u64;
             }
             Agent::Dqn(a) => {
                 for ep in &round {
-                    let m = ep.transitions.len();
-                    for (i, (s, act, r, s2)) in ep.transitions.iter().enumerate() {
-                        let end = if i + 1 == m {
-                            Ending::Truncated
-                        } else {
-                            Ending::Continues
-                        };
-                        a.replay.push(s, *act, *r, s2, end);
+                    for agent in &ep.transitions {
+                        let m = agent.len();
+                        for (i, (s, act, r, s2)) in agent.iter().enumerate() {
+                            let end = if i + 1 == m {
+                                Ending::Truncated
+                            } else {
+                                Ending::Continues
+                            };
+                            a.replay.push(s, *act, *r, s2, end);
+                        }
                     }
                     dqn_episode(a, &norm, &mut rng, &mut timing, (e0 + n, out, last_saved))?;
                 }
@@ -335,68 +365,111 @@ fn episode(
     let mut env = NetEnv::new(sim, &s, &prep.layouts, env_cfg.clone(), end)
         .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
     let mut act_rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 7, e as u64));
+    let n = prep.agents.len();
     let mut out = Episode {
-        steps: Vec::new(),
-        transitions: Vec::new(),
+        steps: vec![Vec::new(); n],
+        transitions: vec![Vec::new(); n],
         raw: Vec::new(),
-        last_value: 0.0,
+        last_values: vec![0.0; n],
         reward_sum: 0.0,
         decisions: 0,
         flow_veh_h,
     };
-    let input = |env: &mut NetEnv<'_, _>| {
-        let state = env.state(0);
+    // The episode's own copy of the normaliser, updated before each normalisation as
+    // on the testbed (the paper features' historical maxima; the physical ones are
+    // fixed); the run's observes every state of the round after it, in episode order.
+    let mut local = norm.clone();
+    // What agent `k` sees now: raw state, side features, normalised input.
+    let mut observe = |env: &mut NetEnv<'_, _>, k: usize| {
+        let state = env.state(k);
         let side = if cfg.phase_obs {
-            env.phase_features(0)
+            env.phase_features(k)
         } else {
             Vec::new()
         };
+        local.observe(&state);
         let mut x = vec![0.0f32; state.data.len() + side.len()];
-        norm.normalise_parts(&state.data, &side, &mut x);
-        (state, side, x)
+        local.normalise_parts(&state.data, &side, &mut x);
+        Obs { state, side, x }
     };
-    let (mut state, mut side, mut x) = input(&mut env);
-    while !env.done() {
-        let (action, log_prob, value) = match frozen {
+    let mut now: Vec<Option<Obs>> = (0..n).map(|k| Some(observe(&mut env, k))).collect();
+    // Per agent, the decision whose reward is still to come: what it saw and did.
+    let mut pending: Vec<Option<(Obs, u32, f32, f32)>> = (0..n).map(|_| None).collect();
+    let mut due = env.due();
+    loop {
+        // One batched forward pass over the agents due, in agent order.
+        let seen: Vec<Obs> = due
+            .iter()
+            .map(|&k| now[k].take().expect("an agent due has been observed"))
+            .collect();
+        let batch: Vec<f32> = seen.iter().flat_map(|o| o.x.iter().copied()).collect();
+        let mut actions = Vec::with_capacity(due.len());
+        match frozen {
             Frozen::Ppo(a) => {
-                let (probs, values) = a.policy(&x)?;
-                let (act, lp) = PpoAgent::sample(&probs[0], &mut act_rng);
-                (act, lp, values[0])
+                let (probs, values) = a.policy(&batch)?;
+                for (j, &k) in due.iter().enumerate() {
+                    let (act, lp) = PpoAgent::sample(&probs[j], &mut act_rng);
+                    actions.push((k, act, lp, values[j]));
+                }
             }
             Frozen::Dqn(a) => {
-                let q = vclight_rl::infer::rows(a, &x)?;
-                (DqnAgent::act(&q[0], eps, &mut act_rng), 0.0, 0.0)
+                let q = vclight_rl::infer::rows(a, &batch)?;
+                for (j, &k) in due.iter().enumerate() {
+                    actions.push((k, DqnAgent::act(&q[j], eps, &mut act_rng), 0.0, 0.0));
+                }
             }
-        };
-        let outcome = env
-            .step(&[(0, action as usize)])
-            .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
-        let reward = outcome.first().map_or(0.0, |o| o.reward);
-        out.reward_sum += reward;
-        out.decisions += 1;
-        let (s2, side2, x2) = input(&mut env);
-        match frozen {
-            Frozen::Ppo(_) => out.steps.push(Step {
-                state: std::mem::take(&mut x),
-                action,
-                log_prob,
-                value,
-                reward: reward as f32,
-                done: false,
-            }),
-            Frozen::Dqn(_) => out.transitions.push((
-                [state.data.as_slice(), &side].concat(),
-                action,
-                reward as f32,
-                [s2.data.as_slice(), &side2].concat(),
-            )),
         }
-        out.raw.push(std::mem::replace(&mut state, s2));
-        (side, x) = (side2, x2);
+        let chosen: Vec<(usize, usize)> = actions.iter().map(|a| (a.0, a.1 as usize)).collect();
+        for ((k, act, lp, v), seen) in actions.into_iter().zip(seen) {
+            pending[k] = Some((seen, act, lp, v));
+        }
+        let outcomes = env
+            .step(&chosen)
+            .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
+        let done = outcomes.iter().any(|o| o.done);
+        due.clear();
+        for o in outcomes {
+            let k = o.agent;
+            let next = observe(&mut env, k);
+            if let Some((seen, action, log_prob, value)) = pending[k].take() {
+                out.reward_sum += o.reward;
+                out.decisions += 1;
+                match frozen {
+                    Frozen::Ppo(_) => out.steps[k].push(Step {
+                        state: seen.x,
+                        action,
+                        log_prob,
+                        value,
+                        reward: o.reward as f32,
+                        done: false,
+                    }),
+                    Frozen::Dqn(_) => out.transitions[k].push((
+                        [seen.state.data.as_slice(), &seen.side].concat(),
+                        action,
+                        o.reward as f32,
+                        [next.state.data.as_slice(), &next.side].concat(),
+                    )),
+                }
+                out.raw.push(seen.state);
+            }
+            now[k] = Some(next);
+            due.push(k);
+        }
+        if done {
+            break;
+        }
     }
     if let Frozen::Ppo(a) = frozen {
-        out.last_value = a.policy(&x)?.1[0];
+        // At the end every agent has been observed once more (the last outcomes are
+        // everyone's).
+        let batch: Vec<f32> = now
+            .iter()
+            .flatten()
+            .flat_map(|o| o.x.iter().copied())
+            .collect();
+        out.last_values = a.policy(&batch)?.1;
     }
+    out.raw.extend(now.into_iter().flatten().map(|o| o.state));
     // The run's end: SUMO's tripinfo is not needed for training.
     drop(env);
     Ok(out)

@@ -346,6 +346,12 @@ fn run<B: Backend + Send>(
     observer: &mut dyn Observer,
 ) -> Result<Vec<CurveRow>> {
     cfg.validate()?;
+    if let Some(s) = &cfg.scenario {
+        return Err(Error::Input(format!(
+            "the configuration trains at {}: run it with vclight_train::scenario::train_scenario",
+            s.path.display()
+        )));
+    }
     observer.begin(cfg);
     std::fs::create_dir_all(out).ctx(|| format!("creating {}", out.display()))?;
     let lanes = vclight_core::junction::N_CONTROLLED_LANES;

@@ -33,7 +33,7 @@ fn cfg(algo: Algo, episodes: usize) -> TrainConfig {
     c.scenario = Some(ScenarioTraining {
         path: std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../scenarios/tjunction/tjunction.sumocfg"),
-        tls: None,
+        tls: Vec::new(),
         begin: Some(60.0),
         end: Some(300.0),
         scale: [0.8, 1.5],
@@ -90,4 +90,39 @@ fn resumed_scenario_training_equals_uninterrupted() {
         assert_eq!(meta["layout"]["tls"], "C");
         assert_eq!(meta["layout"]["rows"].as_array().unwrap().len(), 5);
     }
+}
+
+/// One policy over the 4×4 grid's 16 lights (one layout): every light decides (at
+/// least every 63 s: the maximum green plus a yellow, so ≥ 16 × 3 decisions in the
+/// 180 s window), each light's transitions a trajectory, and the same seed gives the
+/// same weights twice over. Lights of different layouts (the spider's) are refused,
+/// naming the difference.
+#[test]
+fn one_policy_over_a_grid_of_lights() {
+    if !sumo_present() {
+        return;
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let grid = |c: &mut TrainConfig| {
+        let s = c.scenario.as_mut().unwrap();
+        s.path = root.join("grid4/grid4.sumocfg");
+        s.begin = Some(0.0);
+        s.end = Some(180.0);
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let mut c = cfg(Algo::Ppo, 2);
+    grid(&mut c);
+    let a = train_scenario(&c, &tmp.path().join("a"), false, &mut Quiet).unwrap();
+    let b = train_scenario(&c, &tmp.path().join("b"), false, &mut Quiet).unwrap();
+    assert!(a.iter().all(|r| r.decisions >= 16 * 3), "{a:?}");
+    assert_eq!(a, b);
+    assert!(weights(&tmp.path().join("a")) == weights(&tmp.path().join("b")));
+    let meta = std::fs::read_to_string(tmp.path().join("a/checkpoint/checkpoint.json")).unwrap();
+    assert!(meta.contains("\"lanes\": 8"), "{meta}");
+    let mut c = cfg(Algo::Ppo, 1);
+    c.scenario.as_mut().unwrap().path = root.join("spider/spider.sumocfg");
+    let e = train_scenario(&c, &tmp.path().join("c"), false, &mut Quiet)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("one layout") && e.contains("rows"), "{e}");
 }

@@ -23,19 +23,17 @@ pub struct Args {
     /// Evaluate only the models, no classical controller.
     #[arg(long)]
     models_only: bool,
-    /// Demand levels (veh/h), comma-separated.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "500,1000,1500,2000,2500,3000"
-    )]
+    /// Demand levels (veh/h), comma-separated [default: 500,1000,1500,2000,2500,3000;
+    /// the testbed only: a scenario's demand is its own, scaled by --scale]
+    #[arg(long, value_delimiter = ',')]
     flows: Vec<f64>,
     /// Runs per flow.
     #[arg(long, default_value_t = 10)]
     runs: usize,
-    /// Simulated seconds per run.
-    #[arg(long, default_value_t = 7200.0)]
-    duration: f64,
+    /// Simulated seconds per run [default: 7200; the testbed only: a scenario runs its
+    /// window, --begin to --end]
+    #[arg(long)]
+    duration: Option<f64>,
     /// Warm-up (s) before measuring, under the same controller [default: 1800 on the
     /// testbed, 0 on a scenario]
     #[arg(long)]
@@ -53,8 +51,8 @@ pub struct Args {
     /// On a scenario: end (s; default: the file's).
     #[arg(long)]
     end: Option<f64>,
-    /// On a scenario: demand scales, comma-separated (as SUMO's `--scale`).
-    #[arg(long, value_delimiter = ',', default_value = "1")]
+    /// On a scenario: demand scales, comma-separated (as SUMO's `--scale`) [default: 1]
+    #[arg(long, value_delimiter = ',')]
     scale: Vec<f64>,
     /// Base seed (evaluation seeds are derived from it and disjoint from training seeds).
     #[arg(long, default_value_t = 0)]
@@ -70,9 +68,10 @@ pub struct Args {
     /// Simulation backend: native or sumo.
     #[arg(long, default_value = "native")]
     backend: String,
-    /// Heavy-vehicle share of the demand.
-    #[arg(long, default_value_t = 0.1)]
-    heavy_share: f64,
+    /// Heavy-vehicle share of the demand [default: 0.1; the testbed only: a scenario's
+    /// vTypes are its own]
+    #[arg(long)]
+    heavy_share: Option<f64>,
     /// Degrade what controllers see like a real sensor: `position=σ,speed=σ,miss=p`
     /// (distance and speed errors in m and m/s, probability of missing a vehicle).
     #[arg(long)]
@@ -104,13 +103,26 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if a.scenario != "testbed" {
         return scenario(a);
     }
+    for (given, flag) in [
+        (!a.tls.is_empty(), "--tls"),
+        (a.begin.is_some(), "--begin"),
+        (a.end.is_some(), "--end"),
+        (!a.scale.is_empty(), "--scale"),
+    ] {
+        if given {
+            return Err(InputError(format!(
+                "{flag}: only with --scenario PATH (the testbed's demand is --flows, its length --duration)"
+            ))
+            .into());
+        }
+    }
     let guard = vclight_core::guard::GuardConfig::by_name(&a.guard)
         .ok_or_else(|| InputError(format!("--guard {:?}: comparison or paper", a.guard)))?;
     let mut env = EnvConfig {
         partition: PartitionSpec::default(),
         guard,
         range_m: a.range,
-        horizon_s: a.duration,
+        horizon_s: a.duration.unwrap_or(7200.0),
         warmup_s: a.warmup.unwrap_or(1800.0),
         ..EnvConfig::default()
     };
@@ -126,11 +138,15 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     controllers.extend(a.model.iter().map(|m| format!("model:{}", m.display())));
     let cfg = EvalConfig {
         controllers,
-        flows: a.flows.clone(),
+        flows: if a.flows.is_empty() {
+            vec![500.0, 1000.0, 1500.0, 2000.0, 2500.0, 3000.0]
+        } else {
+            a.flows.clone()
+        },
         runs: a.runs,
         seed: a.seed,
         backend: a.backend.clone(),
-        heavy_share: a.heavy_share,
+        heavy_share: a.heavy_share.unwrap_or(0.1),
         env,
         models: Default::default(),
     };
@@ -161,12 +177,40 @@ fn scenario(a: Args) -> anyhow::Result<()> {
         a.controller.clone()
     };
     controllers.extend(a.model.iter().map(|m| format!("model:{}", m.display())));
-    if a.shard.is_some() {
-        return Err(InputError(
-            "--shard: not on a scenario (a rerun skips the runs already done)".into(),
-        )
-        .into());
+    // Testbed-only flags are refused rather than silently ignored.
+    for (given, flag, why) in [
+        (
+            a.shard.is_some(),
+            "--shard",
+            "a rerun skips the runs already done",
+        ),
+        (
+            !a.flows.is_empty(),
+            "--flows",
+            "the demand is the scenario's, scaled by --scale",
+        ),
+        (
+            a.duration.is_some(),
+            "--duration",
+            "a scenario runs from --begin to --end",
+        ),
+        (
+            a.heavy_share.is_some(),
+            "--heavy-share",
+            "the vTypes are the scenario's",
+        ),
+        (
+            a.sensor_noise.is_some(),
+            "--sensor-noise",
+            "not built for scenarios yet",
+        ),
+    ] {
+        if given {
+            return Err(InputError(format!("{flag}: not on a scenario ({why})")).into());
+        }
     }
+    let guard = vclight_core::guard::GuardConfig::by_name(&a.guard)
+        .ok_or_else(|| InputError(format!("--guard {:?}: comparison or paper", a.guard)))?;
     let cfg = vclight_eval::scenario_grid::ScenarioEvalConfig {
         scenario: a.scenario.clone().into(),
         tls: a.tls.clone(),
@@ -174,11 +218,16 @@ fn scenario(a: Args) -> anyhow::Result<()> {
         end: a.end,
         warmup_s: a.warmup.unwrap_or(0.0),
         controllers,
-        scales: a.scale.clone(),
+        scales: if a.scale.is_empty() {
+            vec![1.0]
+        } else {
+            a.scale.clone()
+        },
         runs: a.runs,
         seed: a.seed,
         range_m: a.range,
         backend: a.backend.clone(),
+        guard,
     };
     cfg.validate().map_err(|e| InputError(e.to_string()))?;
     let t = std::time::Instant::now();

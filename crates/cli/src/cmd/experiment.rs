@@ -158,15 +158,9 @@ fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
         None => CompareConfig::paper(),
     };
     let sa = &a.scenario;
-    if sa.tls.len() > 1 {
-        return Err(InputError(
-            "--tls: one traffic light (one policy over many lights is not built yet)".into(),
-        )
-        .into());
-    }
     let st = vclight_train::scenario::ScenarioTraining {
         path: sa.scenario.clone().into(),
-        tls: sa.tls.first().cloned(),
+        tls: sa.tls.clone(),
         begin: sa.begin,
         end: sa.end,
         scale: [sa.scale, sa.scale],

@@ -96,9 +96,10 @@ pub struct Args {
     /// layout, recorded in the model; SUMO backend.
     #[arg(long)]
     scenario: Option<String>,
-    /// On a scenario: the traffic light to train at (default: its only controllable one).
-    #[arg(long)]
-    tls: Option<String>,
+    /// On a scenario: the traffic lights one shared policy drives, comma-separated, all
+    /// of one layout (default: every controllable one).
+    #[arg(long, value_delimiter = ',')]
+    tls: Vec<String>,
     /// On a scenario: begin (s; default: the file's).
     #[arg(long)]
     begin: Option<f64>,
@@ -106,7 +107,7 @@ pub struct Args {
     #[arg(long)]
     end: Option<f64>,
     /// On a scenario: each episode's demand scale, drawn from [A, B] (`A` or `A,B`) [default: 1]
-    #[arg(long, value_delimiter = ',', num_args = 1..=2)]
+    #[arg(long, value_delimiter = ',')]
     scale: Vec<f64>,
 }
 
@@ -145,6 +146,36 @@ impl Args {
         }
     }
 
+    /// Refuses flags that would be ignored: the testbed's demand and horizon on a
+    /// scenario, the scenario's lights, window and scale without one.
+    fn check_scenario_flags(&self) -> Result<(), InputError> {
+        let on_scenario = self.scenario.as_deref().is_some_and(|p| p != "testbed");
+        let flags: Vec<(bool, &str)> = if on_scenario {
+            vec![
+                (self.flow.is_some(), "--flow"),
+                (self.stochastic, "--stochastic"),
+                (self.horizon.is_some(), "--horizon"),
+                (self.scale.len() > 2, "--scale (A or A,B)"),
+            ]
+        } else {
+            vec![
+                (!self.tls.is_empty(), "--tls"),
+                (self.begin.is_some(), "--begin"),
+                (self.end.is_some(), "--end"),
+                (!self.scale.is_empty(), "--scale"),
+            ]
+        };
+        match flags.iter().find(|f| f.0) {
+            Some((_, f)) if on_scenario => Err(InputError(format!(
+                "{f}: not on a scenario (its demand is its own, scaled by --scale A,B; an episode is its window, --begin to --end)"
+            ))),
+            Some((_, f)) => Err(InputError(format!(
+                "{f}: only with --scenario PATH (a SUMO scenario)"
+            ))),
+            None => Ok(()),
+        }
+    }
+
     /// The scenario these flags name (`None`: the testbed).
     fn scenario_training(&self) -> Option<vclight_train::scenario::ScenarioTraining> {
         let path = self.scenario.as_deref().filter(|p| *p != "testbed")?;
@@ -165,6 +196,7 @@ impl Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    a.check_scenario_flags()?;
     let cfg = resolve_config(&a.out, a.resume, a.config.as_deref(), &a.overrides())?;
     cfg.validate()?;
     // An unknown backend is refused before anything is written.

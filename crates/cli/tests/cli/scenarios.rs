@@ -142,8 +142,8 @@ fn sumo_evaluation_into_a_relative_folder() {
 /// classical controllers through the same guard and writes NETWORKS §8's
 /// `<metric>_mean`/`_std` columns; a rerun into the folder redoes nothing and gives the
 /// same table. The model at the 4×4 grid's first light (another layout), the native
-/// backend, an unknown `--tls` and a multi-light scenario without `--tls` are clear
-/// errors (exit 2). `export --scenario` writes the run both backends would run.
+/// backend, an unknown `--tls` and training one policy over the spider's lights of
+/// different layouts are clear errors (exit 2). `export --scenario` writes the run both backends would run.
 #[test]
 fn learned_controller_on_a_scenario() {
     let t = scenario_file("tjunction");
@@ -228,6 +228,7 @@ fn learned_controller_on_a_scenario() {
     assert!(again.status.success());
     assert_eq!(std::fs::read_to_string(ev.join("runs.csv")).unwrap(), runs);
     let g = scenario_file("grid4");
+    let sp = scenario_file("spider");
     let e2 = tmp.path().join("ev2");
     for (args, want) in [
         (
@@ -269,13 +270,42 @@ fn learned_controller_on_a_scenario() {
             vec![
                 "train",
                 "--scenario",
-                &g,
+                &sp,
                 "--backend",
                 "sumo",
                 "--out",
                 e2.to_str().unwrap(),
             ],
-            "name the one to train at with --tls",
+            "one policy drives lights of one layout",
+        ),
+        (
+            vec![
+                "evaluate",
+                "--scenario",
+                &t,
+                "--backend",
+                "sumo",
+                "--flows",
+                "1000",
+            ],
+            "--flows: not on a scenario",
+        ),
+        (
+            vec!["train", "--tls", "C", "--out", e2.to_str().unwrap()],
+            "only with --scenario",
+        ),
+        (
+            vec![
+                "evaluate",
+                "--models-only",
+                "--model",
+                m,
+                "--runs",
+                "1",
+                "--out",
+                e2.to_str().unwrap(),
+            ],
+            "evaluate it with --scenario",
         ),
         (
             vec!["train", "--scenario", &t, "--out", e2.to_str().unwrap()],
