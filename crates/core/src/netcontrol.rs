@@ -204,12 +204,20 @@ pub struct NetActuated {
 impl NetActuated {
     /// SPEC §8's defaults over `layout`'s stages.
     pub fn new(layout: &JunctionLayout) -> Result<Self, GuardError> {
+        Self::with(layout, &crate::controllers::ActuatedConfig::default())
+    }
+
+    /// The testbed controller's settings `c` over `layout`'s stages.
+    pub fn with(
+        layout: &JunctionLayout,
+        c: &crate::controllers::ActuatedConfig,
+    ) -> Result<Self, GuardError> {
         Ok(Self {
             stages: ActionSet::new(&layout.stages)?,
-            startup_s: 2.0,
-            headway_s: 2.0,
-            min_green_s: 10.0,
-            max_green_s: 60.0,
+            startup_s: c.startup_s,
+            headway_s: c.headway_s,
+            min_green_s: c.min_green_s,
+            max_green_s: c.max_green_s,
             next: 0,
         })
     }
@@ -245,16 +253,27 @@ impl LinkController for NetActuated {
 #[derive(Debug, Clone)]
 pub struct NetMaxPressure {
     actions: ActionSet,
-    /// Decision interval (s).
+    /// Decision interval (s): keeping the running action extends it by this much.
     pub interval_s: f64,
+    /// Green of a newly chosen action (s) before the next decision.
+    pub min_green_s: f64,
 }
 
 impl NetMaxPressure {
-    /// Over `layout`'s actions, every 15 s.
+    /// Over `layout`'s actions, SPEC §8's defaults (every 15 s).
     pub fn new(layout: &JunctionLayout) -> Result<Self, GuardError> {
+        Self::with(layout, &crate::controllers::MaxPressure::default())
+    }
+
+    /// The testbed controller's settings `c` over `layout`'s actions.
+    pub fn with(
+        layout: &JunctionLayout,
+        c: &crate::controllers::MaxPressure,
+    ) -> Result<Self, GuardError> {
         Ok(Self {
             actions: ActionSet::new(&layout.actions)?,
-            interval_s: 15.0,
+            interval_s: c.interval_s,
+            min_green_s: c.min_green_s,
         })
     }
 
@@ -290,7 +309,15 @@ impl LinkController for NetMaxPressure {
                 best_p = p;
             }
         }
-        (best, self.interval_s)
+        let keep = v.running.is_some_and(|r| r.action == best);
+        (
+            best,
+            if keep {
+                self.interval_s
+            } else {
+                self.min_green_s
+            },
+        )
     }
 }
 
@@ -314,12 +341,20 @@ pub struct NetSotl {
 impl NetSotl {
     /// SPEC §8's defaults (θ = 50 veh·s, μ = 3, ω = 25 m, minimum green 10 s).
     pub fn new(layout: &JunctionLayout) -> Result<Self, GuardError> {
+        Self::with(layout, &crate::controllers::SotlConfig::default())
+    }
+
+    /// The testbed controller's settings `c` over `layout`'s stages.
+    pub fn with(
+        layout: &JunctionLayout,
+        c: &crate::controllers::SotlConfig,
+    ) -> Result<Self, GuardError> {
         Ok(Self {
             stages: ActionSet::new(&layout.stages)?,
-            theta: 50.0,
-            mu: 3,
-            omega_m: 25.0,
-            min_green_s: 10.0,
+            theta: c.theta,
+            mu: c.mu as usize,
+            omega_m: c.omega_m,
+            min_green_s: c.min_green_s,
             kappa: 0.0,
             last_s: None,
             stage: 0,
@@ -463,7 +498,12 @@ pub fn run<B: NetworkBackend>(
 }
 
 /// The controller called `name` at `layout` (`webster` timed from the scenario's
-/// demand in `[from, to)`), or `None` for `fixed` (the program replayed).
+/// demand in `[from, to)`), or `None` for `fixed` (the program replayed), with the
+/// settings the testbed's controllers take under the same guard
+/// ([`crate::controllers::ClassicalConfig::for_guard`]: tuned under the comparison
+/// guard, SPEC §8's otherwise) — so a learned controller on a scenario meets the same
+/// versions of them as on the testbed. Webster keeps NETWORKS §5's own settings
+/// ([`NetWebsterConfig`]: its lost time is each stage's yellow and all-red).
 pub fn controller(
     name: &str,
     s: &Scenario,
@@ -471,6 +511,19 @@ pub fn controller(
     guard: &PhaseGuard,
     from: f64,
     to: f64,
+) -> Result<Control, String> {
+    let c = crate::controllers::ClassicalConfig::for_guard(guard.config());
+    controller_with(name, s, layout, guard, (from, to), &c)
+}
+
+/// [`controller`] with the settings `c` (a tuning search's candidate).
+pub fn controller_with(
+    name: &str,
+    s: &Scenario,
+    layout: &JunctionLayout,
+    guard: &PhaseGuard,
+    (from, to): (f64, f64),
+    c: &crate::controllers::ClassicalConfig,
 ) -> Result<Control, String> {
     let g = |e: GuardError| format!("traffic light {}: {e}", layout.id);
     Ok(match name {
@@ -484,9 +537,13 @@ pub fn controller(
                 StageCycle::new("webster", layout, greens).map_err(g)?,
             ))
         }
-        "actuated" => Control::Guarded(Box::new(NetActuated::new(layout).map_err(g)?)),
-        "max-pressure" => Control::Guarded(Box::new(NetMaxPressure::new(layout).map_err(g)?)),
-        "sotl" => Control::Guarded(Box::new(NetSotl::new(layout).map_err(g)?)),
+        "actuated" => {
+            Control::Guarded(Box::new(NetActuated::with(layout, &c.actuated).map_err(g)?))
+        }
+        "max-pressure" => Control::Guarded(Box::new(
+            NetMaxPressure::with(layout, &c.max_pressure).map_err(g)?,
+        )),
+        "sotl" => Control::Guarded(Box::new(NetSotl::with(layout, &c.sotl).map_err(g)?)),
         other => {
             return Err(format!(
                 "controller {other:?} on a scenario: fixed, webster, actuated, max-pressure or sotl"
@@ -557,6 +614,51 @@ mod tests {
                 }],
                 ..Default::default()
             })
+        }
+    }
+
+    /// Max-pressure with the tuned settings' shape (keep: `interval_s`, switch:
+    /// `min_green_s`), on the T junction's two actions (links 0–7; action 0 greens
+    /// 0,1,2,5,6,7, action 1 greens 3,4,5). 4 halting on link 3 and 1 on link 0, none
+    /// out: pressures 1 and 4 → action 1. Running action 1: keep it for 5 s; running
+    /// action 0: switch, 12 s.
+    #[test]
+    fn max_pressure_keeps_for_the_interval_and_switches_for_the_minimum_green() {
+        let s = Scenario::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../scenarios/tjunction/tjunction.sumocfg"),
+        )
+        .unwrap();
+        let layouts =
+            JunctionLayout::all(&s.net, &Default::default(), &Default::default()).unwrap();
+        let c = crate::controllers::MaxPressure {
+            interval_s: 5.0,
+            min_green_s: 12.0,
+        };
+        let mut mp = NetMaxPressure::with(&layouts[0], &c).unwrap();
+        assert_eq!(mp.actions.state(1).iter().collect::<String>(), "rrrGGGrr");
+        let mut halting = vec![0; 8];
+        halting[3] = 4;
+        halting[0] = 1;
+        let view = TlsView {
+            link_in_halting: halting,
+            link_out_vehicles: vec![0; 8],
+            ..Default::default()
+        };
+        let running = |action| LinkRunning {
+            action,
+            green_elapsed_s: 20.0,
+            red_s: Vec::new(),
+        };
+        for (now, want) in [(1, (1, 5.0)), (0, (1, 12.0))] {
+            let r = running(now);
+            let v = LinkView {
+                time_s: 100.0,
+                layout: &layouts[0],
+                view: &view,
+                running: Some(&r),
+            };
+            assert_eq!(mp.decide(&v), want);
         }
     }
 

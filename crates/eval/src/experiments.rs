@@ -218,6 +218,7 @@ impl CompareConfig {
             range_m: self.train.env.range_m,
             backend: "sumo".into(),
             guard: self.guard,
+            classical: vclight_core::controllers::ClassicalConfig::for_guard(&self.guard),
         }
     }
 }

@@ -25,9 +25,10 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use vclight_core::controllers::ClassicalConfig;
 use vclight_core::fsio::write_atomic;
 use vclight_core::guard::{GuardConfig, PhaseGuard};
-use vclight_core::netcontrol::{controller, Control};
+use vclight_core::netcontrol::{controller_with, Control};
 use vclight_rl::link_policy::LinkModelController;
 use vclight_rl::policy::ModelPolicy;
 use vclight_sumo::simulate::{simulate_controls, ScenarioSummary, Window};
@@ -85,6 +86,12 @@ pub struct ScenarioEvalConfig {
     /// The guard every controller runs under.
     #[serde(default = "GuardConfig::comparison")]
     pub guard: GuardConfig,
+    /// The classical controllers' settings (actuated, max-pressure, SOTL; Webster keeps
+    /// NETWORKS §5's): [`ClassicalConfig::for_guard`], as on the testbed, unless a
+    /// search says otherwise. Recorded, so a folder of runs under other settings is
+    /// refused.
+    #[serde(default)]
+    pub classical: ClassicalConfig,
 }
 
 impl ScenarioEvalConfig {
@@ -237,7 +244,7 @@ fn controls(
     spec: &str,
     r: &crate::simulate::ResolvedRun,
     guard: &PhaseGuard,
-    range_m: f64,
+    (range_m, classical): (f64, &ClassicalConfig),
 ) -> Result<Vec<Control>> {
     let input = |e: String| Error::Input(e);
     r.layouts
@@ -252,7 +259,8 @@ fn controls(
                 Ok(Control::Guarded(Box::new(c)))
             }
             Some(_) => Ok(Control::Program),
-            None => controller(spec, &r.scenario, l, guard, r.begin, r.end).map_err(input),
+            None => controller_with(spec, &r.scenario, l, guard, (r.begin, r.end), classical)
+                .map_err(input),
         })
         .collect()
 }
@@ -261,7 +269,7 @@ fn controls(
 pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSummary> {
     let r = cfg.run_of(job).resolve()?;
     let guard = PhaseGuard::new(cfg.guard)?;
-    let ctl = controls(&job.controller, &r, &guard, cfg.range_m)?;
+    let ctl = controls(&job.controller, &r, &guard, (cfg.range_m, &cfg.classical))?;
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
     let dir = temp_dir(&format!("vclight-eval-{}", job.stem()));
     let window = Window {
@@ -309,7 +317,7 @@ pub fn evaluate_scenario(
         let r = cfg.run_of(first).resolve()?;
         let guard = PhaseGuard::new(cfg.guard)?;
         for c in &cfg.controllers {
-            controls(c, &r, &guard, cfg.range_m)?;
+            controls(c, &r, &guard, (cfg.range_m, &cfg.classical))?;
         }
     }
     let runs = out.join("runs");
@@ -402,11 +410,12 @@ fn refuse_other(cfg: &ScenarioEvalConfig, out: &Path) -> Result<()> {
             c.range_m.to_bits(),
             c.seed,
             c.guard.describe(),
+            serde_json::to_string(&c.classical).unwrap_or_default(),
         )
     };
     if key(&old) != key(cfg) {
         return Err(Error::Input(format!(
-            "{} holds an evaluation of another scenario, lights, window, range, seed or guard; use another --out",
+            "{} holds an evaluation of another scenario, lights, window, range, seed, guard or classical settings; use another --out",
             out.display()
         )));
     }
@@ -498,14 +507,21 @@ pub fn markdown(cfg: &ScenarioEvalConfig, table: &ScenarioSummaryTable) -> Strin
     let guard = cfg.guard;
     writeln!(
         s,
-        "{} on SUMO, [{}, {}) s, warm-up {} s, {} run(s) each (SUMO seeds {}…), guard: {}\n",
+        "{} on SUMO, [{}, {}) s, warm-up {} s, {} run(s) each (SUMO seeds {}…), guard: {}; classical settings: {}\n",
         cfg.scenario.display(),
         cfg.begin.map_or("file".into(), |b| b.to_string()),
         cfg.end.map_or("file".into(), |e| e.to_string()),
         cfg.warmup_s,
         cfg.runs,
         FIRST_EVAL_SEED + cfg.seed,
-        guard.describe()
+        guard.describe(),
+        if cfg.classical == ClassicalConfig::tuned() {
+            "tuned on the testbed (docs/classical-tuning.md)"
+        } else if cfg.classical == ClassicalConfig::default() {
+            "SPEC §8's"
+        } else {
+            "as in config.json"
+        }
     )
     .expect("a String takes writes");
     let col = |name: &str| METRICS.iter().position(|m| *m == name).expect("a metric");
@@ -553,6 +569,7 @@ mod tests {
             range_m: 500.0,
             backend: "sumo".into(),
             guard: GuardConfig::comparison(),
+            classical: ClassicalConfig::tuned(),
         }
     }
 

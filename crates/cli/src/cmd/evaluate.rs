@@ -228,6 +228,7 @@ fn scenario(a: Args) -> anyhow::Result<()> {
         range_m: a.range,
         backend: a.backend.clone(),
         guard,
+        classical: vclight_core::controllers::ClassicalConfig::for_guard(&guard),
     };
     cfg.validate().map_err(|e| InputError(e.to_string()))?;
     let t = std::time::Instant::now();
