@@ -617,13 +617,8 @@ mod tests {
         }
     }
 
-    /// Max-pressure with the tuned settings' shape (keep: `interval_s`, switch:
-    /// `min_green_s`), on the T junction's two actions (links 0–7; action 0 greens
-    /// 0,1,2,5,6,7, action 1 greens 3,4,5). 4 halting on link 3 and 1 on link 0, none
-    /// out: pressures 1 and 4 → action 1. Running action 1: keep it for 5 s; running
-    /// action 0: switch, 12 s.
-    #[test]
-    fn max_pressure_keeps_for_the_interval_and_switches_for_the_minimum_green() {
+    /// The checked-in T junction and its layouts (upstream detection, 500 m).
+    fn tjunction() -> (Scenario, Vec<JunctionLayout>) {
         let s = Scenario::load(
             &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join("../../scenarios/tjunction/tjunction.sumocfg"),
@@ -631,6 +626,17 @@ mod tests {
         .unwrap();
         let layouts =
             JunctionLayout::all(&s.net, &Default::default(), &Default::default()).unwrap();
+        (s, layouts)
+    }
+
+    /// Max-pressure with the tuned settings' shape (keep: `interval_s`, switch:
+    /// `min_green_s`), on the T junction's two actions (links 0–7; action 0 greens
+    /// 0,1,2,5,6,7, action 1 greens 3,4,5). 4 halting on link 3 and 1 on link 0, none
+    /// out: pressures 1 and 4 → action 1. Running action 1: keep it for 5 s; running
+    /// action 0: switch, 12 s.
+    #[test]
+    fn max_pressure_keeps_for_the_interval_and_switches_for_the_minimum_green() {
+        let (_, layouts) = tjunction();
         let c = crate::controllers::MaxPressure {
             interval_s: 5.0,
             min_green_s: 12.0,
@@ -668,13 +674,7 @@ mod tests {
     /// junction: stage 0 green from 0, yellow at 10, stage 1 green at 13.
     #[test]
     fn sotl_switches_after_its_minimum_green() {
-        let s = Scenario::load(
-            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../../scenarios/tjunction/tjunction.sumocfg"),
-        )
-        .unwrap();
-        let layouts =
-            JunctionLayout::all(&s.net, &Default::default(), &Default::default()).unwrap();
+        let (s, layouts) = tjunction();
         let guard = PhaseGuard::new(GuardConfig::default()).unwrap();
         let mut b = Queued {
             t: 0.0,
