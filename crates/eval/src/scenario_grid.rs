@@ -313,12 +313,15 @@ pub fn evaluate_scenario(
     cfg.validate()?;
     // Every controller is checked once, before any run: a model at the wrong layout,
     // an unknown light, a bad window.
+    // The report states the window run, the file's bounds included.
+    let mut shown = cfg.clone();
     if let Some(first) = cfg.jobs().first() {
         let r = cfg.run_of(first).resolve()?;
         let guard = PhaseGuard::new(cfg.guard)?;
         for c in &cfg.controllers {
             controls(c, &r, &guard, (cfg.range_m, &cfg.classical))?;
         }
+        (shown.begin, shown.end) = (Some(r.begin), Some(r.end));
     }
     let runs = out.join("runs");
     std::fs::create_dir_all(&runs).ctx(|| format!("creating {}", runs.display()))?;
@@ -386,7 +389,7 @@ pub fn evaluate_scenario(
                 .map_err(|e| Error::Other(format!("{}: {e}", p.display())))?,
         );
     }
-    write_outputs(cfg, out, &results)?;
+    write_outputs(&shown, out, &results)?;
     Ok(results)
 }
 
