@@ -23,6 +23,7 @@ pub mod experiments;
 pub mod grid;
 pub mod range_study;
 pub mod scenario_grid;
+pub mod scenario_tune;
 pub mod simulate;
 pub mod summary;
 pub mod tune;

@@ -271,7 +271,11 @@ pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSu
     let guard = PhaseGuard::new(cfg.guard)?;
     let ctl = controls(&job.controller, &r, &guard, (cfg.range_m, &cfg.classical))?;
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
-    let dir = temp_dir(&format!("vclight-eval-{}", job.stem()));
+    // A folder of its own even when runs of the same name overlap (a tuning search's
+    // candidates).
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = temp_dir(&format!("vclight-eval-{}-{k}", job.stem()));
     let window = Window {
         begin: r.begin,
         end: r.end,

@@ -121,29 +121,39 @@ impl TuneConfig {
     /// Every candidate: the settings (one value per axis, in axis order) and the
     /// controller configuration they make, starting from SPEC §8's.
     pub fn candidates(&self) -> Result<Vec<(Vec<f64>, ClassicalConfig)>> {
-        let mut out: Vec<Vec<f64>> = vec![Vec::new()];
-        for a in &self.grid {
-            out = out
-                .into_iter()
-                .flat_map(|p| {
-                    a.values.iter().map(move |&v| {
-                        let mut q = p.clone();
-                        q.push(v);
-                        q
-                    })
-                })
-                .collect();
-        }
-        out.into_iter()
-            .map(|values| {
-                let mut c = ClassicalConfig::default();
-                for (a, &v) in self.grid.iter().zip(&values) {
-                    set(&mut c, &self.controller, &a.name, v)?;
-                }
-                Ok((values, c))
-            })
-            .collect()
+        candidates(&self.grid, &self.controller, &ClassicalConfig::default())
     }
+}
+
+/// Every combination of `grid`'s values (in grid order, the last axis fastest) applied
+/// to `controller`'s settings over `base`.
+pub fn candidates(
+    grid: &[Axis],
+    controller: &str,
+    base: &ClassicalConfig,
+) -> Result<Vec<(Vec<f64>, ClassicalConfig)>> {
+    let mut out: Vec<Vec<f64>> = vec![Vec::new()];
+    for a in grid {
+        out = out
+            .into_iter()
+            .flat_map(|p| {
+                a.values.iter().map(move |&v| {
+                    let mut q = p.clone();
+                    q.push(v);
+                    q
+                })
+            })
+            .collect();
+    }
+    out.into_iter()
+        .map(|values| {
+            let mut c = *base;
+            for (a, &v) in grid.iter().zip(&values) {
+                set(&mut c, controller, &a.name, v)?;
+            }
+            Ok((values, c))
+        })
+        .collect()
 }
 
 /// The settings issue 15 names for each controller, with the values searched:
@@ -284,6 +294,24 @@ pub struct TuneTable {
     pub wall_s: f64,
 }
 
+/// Each candidate's score from its mean metric per cell (`per_cell[candidate][cell]`,
+/// lower is better): its value relative to the best candidate's in each cell, averaged
+/// over the cells (1 = best in every cell), so every cell counts alike. Returns the
+/// scores and the candidates best first (ties keep grid order).
+pub fn rank(per_cell: &[Vec<f64>]) -> (Vec<f64>, Vec<usize>) {
+    let cells = per_cell.first().map_or(0, Vec::len);
+    let best_at: Vec<f64> = (0..cells)
+        .map(|k| per_cell.iter().map(|r| r[k]).fold(f64::INFINITY, f64::min))
+        .collect();
+    let scores: Vec<f64> = per_cell
+        .iter()
+        .map(|r| (0..cells).map(|k| r[k] / best_at[k].max(1e-9)).sum::<f64>() / cells.max(1) as f64)
+        .collect();
+    let mut order: Vec<usize> = (0..scores.len()).collect();
+    order.sort_by(|&a, &b| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)));
+    (scores, order)
+}
+
 /// Runs the search with `workers` threads on the native testbed.
 pub fn tune(cfg: &TuneConfig, workers: usize) -> Result<TuneTable> {
     cfg.validate()?;
@@ -356,24 +384,11 @@ pub fn tune(cfg: &TuneConfig, workers: usize) -> Result<TuneTable> {
             }
         })
         .collect();
-    let best_at: Vec<f64> = (0..nf)
-        .map(|f| {
-            rows.iter()
-                .map(|r| r.waiting_by_flow[f])
-                .fold(f64::INFINITY, f64::min)
-        })
-        .collect();
-    for r in &mut rows {
-        r.score = (0..nf)
-            .map(|f| r.waiting_by_flow[f] / best_at[f].max(1e-9))
-            .sum::<f64>()
-            / nf as f64;
+    let per_cell: Vec<Vec<f64>> = rows.iter().map(|r| r.waiting_by_flow.clone()).collect();
+    let (scores, order) = rank(&per_cell);
+    for (r, s) in rows.iter_mut().zip(scores) {
+        r.score = s;
     }
-    let order: Vec<usize> = {
-        let mut o: Vec<usize> = (0..rows.len()).collect();
-        o.sort_by(|&a, &b| rows[a].score.total_cmp(&rows[b].score).then(a.cmp(&b)));
-        o
-    };
     let best = cands[order[0]].1;
     let mut sorted: Vec<TuneRow> = order.iter().map(|&i| rows[i].clone()).collect();
     for (k, r) in sorted.iter_mut().enumerate() {
@@ -437,6 +452,16 @@ impl TuneTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Three candidates over two cells: delays [10, 40], [20, 20], [10, 20]. Best per
+    /// cell 10 and 20; scores (1 + 2)/2 = 1.5, (2 + 1)/2 = 1.5, (1 + 1)/2 = 1 → the third
+    /// first, then the tie in grid order.
+    #[test]
+    fn rank_by_hand() {
+        let (scores, order) = rank(&[vec![10.0, 40.0], vec![20.0, 20.0], vec![10.0, 20.0]]);
+        assert_eq!(scores, vec![1.5, 1.5, 1.0]);
+        assert_eq!(order, vec![2, 0, 1]);
+    }
 
     #[test]
     fn candidates_are_the_grid_product_applied_to_the_controller() {

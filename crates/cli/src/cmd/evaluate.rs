@@ -51,6 +51,10 @@ pub struct Args {
     /// On a scenario: end (s; default: the file's).
     #[arg(long)]
     end: Option<f64>,
+    /// On a scenario: the classical controllers' settings (a classical_*.toml from
+    /// `tune --scenario`) [default: the testbed's for the guard]
+    #[arg(long)]
+    classical: Option<PathBuf>,
     /// On a scenario: demand scales, comma-separated (as SUMO's `--scale`) [default: 1]
     #[arg(long, value_delimiter = ',')]
     scale: Vec<f64>,
@@ -108,6 +112,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         (a.begin.is_some(), "--begin"),
         (a.end.is_some(), "--end"),
         (!a.scale.is_empty(), "--scale"),
+        (a.classical.is_some(), "--classical"),
     ] {
         if given {
             return Err(InputError(format!(
@@ -228,7 +233,10 @@ fn scenario(a: Args) -> anyhow::Result<()> {
         range_m: a.range,
         backend: a.backend.clone(),
         guard,
-        classical: vclight_core::controllers::ClassicalConfig::for_guard(&guard),
+        classical: match &a.classical {
+            Some(p) => vclight_eval::experiments::read_toml(p)?,
+            None => vclight_core::controllers::ClassicalConfig::for_guard(&guard),
+        },
     };
     cfg.validate().map_err(|e| InputError(e.to_string()))?;
     let t = std::time::Instant::now();

@@ -27,13 +27,37 @@ pub struct Args {
     /// Parallel workers (default: all cores)
     #[arg(long)]
     pub jobs: Option<usize>,
-    /// Output folder (tune_<controller>.csv and .json)
+    /// Output folder (tune_<controller>.csv and .json; on a scenario also
+    /// classical_<controller>.toml, the winner's settings)
     #[arg(long, default_value = "runs/tune")]
     pub out: std::path::PathBuf,
+    /// Search on a SUMO scenario (a `.sumocfg`) instead of the testbed, scored by mean
+    /// delay; its SUMO seeds are --seeds
+    #[arg(long)]
+    pub scenario: Option<String>,
+    /// On a scenario: the lights (default: every controllable one)
+    #[arg(long, value_delimiter = ',')]
+    pub tls: Vec<String>,
+    /// On a scenario: begin (s; default: the file's)
+    #[arg(long)]
+    pub begin: Option<f64>,
+    /// On a scenario: end (s; default: the file's)
+    #[arg(long)]
+    pub end: Option<f64>,
+    /// On a scenario: demand scales, comma-separated [default: 1]
+    #[arg(long, value_delimiter = ',')]
+    pub scale: Vec<f64>,
+    /// On a scenario: the settings the search starts from (a classical_*.toml of an
+    /// earlier search) [default: the testbed's tuned ones]
+    #[arg(long)]
+    pub classical: Option<std::path::PathBuf>,
 }
 
 /// Runs the search and prints the best rows.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    if let Some(path) = &a.scenario {
+        return scenario(&a, path);
+    }
     let mut cfg = TuneConfig::new(&a.controller)?;
     if !a.flows.is_empty() {
         cfg.flows = a.flows;
@@ -76,6 +100,87 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         "{} candidates in {:.1} s; table in {}",
         table.rows.len(),
         table.wall_s,
+        a.out.display()
+    );
+    Ok(())
+}
+
+/// `tune --scenario`: the search in SUMO on a scenario ([`vclight_eval::scenario_tune`]).
+fn scenario(a: &Args, path: &str) -> anyhow::Result<()> {
+    use vclight_eval::scenario_tune::{tune_scenario, ScenarioTuneConfig};
+    if !a.flows.is_empty() {
+        return Err(crate::InputError("--flows: not on a scenario (use --scale)".into()).into());
+    }
+    let guard = vclight_core::guard::GuardConfig::comparison();
+    let classical = match &a.classical {
+        Some(p) => vclight_eval::experiments::read_toml(p)?,
+        None => vclight_core::controllers::ClassicalConfig::for_guard(&guard),
+    };
+    let base = vclight_eval::scenario_grid::ScenarioEvalConfig {
+        scenario: path.into(),
+        tls: a.tls.clone(),
+        begin: a.begin,
+        end: a.end,
+        warmup_s: 0.0,
+        controllers: vec![a.controller.clone()],
+        scales: if a.scale.is_empty() {
+            vec![1.0]
+        } else {
+            a.scale.clone()
+        },
+        runs: 1,
+        seed: 0,
+        range_m: 500.0,
+        backend: "sumo".into(),
+        guard,
+        classical,
+    };
+    let grid = if a.grid.is_empty() {
+        vclight_eval::tune::default_grid(&a.controller)?
+    } else {
+        a.grid
+            .iter()
+            .map(|s| parse_axis(s))
+            .collect::<Result<_, _>>()?
+    };
+    let cfg = ScenarioTuneConfig {
+        base,
+        controller: a.controller.clone(),
+        seeds: if a.seeds.is_empty() {
+            vec![1, 2, 3]
+        } else {
+            a.seeds.clone()
+        },
+        grid,
+    };
+    let jobs = a.jobs.unwrap_or_else(rayon::current_num_threads);
+    let table = tune_scenario(&cfg, jobs)?;
+    table.write(&a.out)?;
+    let names: Vec<&str> = cfg.grid.iter().map(|x| x.name.as_str()).collect();
+    println!(
+        "{} on {path} in SUMO under the comparison guard: mean delay relative to the best candidate per scale, averaged",
+        cfg.controller
+    );
+    for r in table.rows.iter().take(5) {
+        let set: Vec<String> = names
+            .iter()
+            .zip(&r.values)
+            .map(|(n, v)| format!("{n}={v}"))
+            .collect();
+        let d: Vec<String> = r.delay_by_scale.iter().map(|d| format!("{d:.1}")).collect();
+        println!(
+            "#{} {}: score {:.3}, mean delay {} s",
+            r.rank,
+            set.join(" "),
+            r.score,
+            d.join(" / ")
+        );
+    }
+    println!(
+        "{} candidates in {:.1} s; table and classical_{}.toml in {}",
+        table.rows.len(),
+        table.wall_s,
+        cfg.controller,
         a.out.display()
     );
     Ok(())

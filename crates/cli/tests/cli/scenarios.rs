@@ -343,3 +343,98 @@ fn learned_controller_on_a_scenario() {
         .unwrap()
         .contains("<vehicle"));
 }
+
+/// `tune --scenario` ranks a grid by mean delay in SUMO and writes the winner's
+/// settings, which `evaluate --scenario --classical` then runs (and records); Webster
+/// (NETWORKS §5's own settings), an evaluation seed and `--flows` are refused.
+#[test]
+fn tune_on_a_scenario() {
+    let t = scenario_file("tjunction");
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("tune");
+    let o = out.to_str().unwrap();
+    let base = [
+        "tune",
+        "--scenario",
+        &t,
+        "--end",
+        "300",
+        "--seeds",
+        "1,2",
+        "--jobs",
+        "1",
+        "--out",
+        o,
+    ];
+    let mut args = base.to_vec();
+    args.extend(["--controller", "max-pressure", "--grid", "interval_s=5,15"]);
+    let r = vclight(&args);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let csv = std::fs::read_to_string(out.join("tune_max-pressure.csv")).unwrap();
+    assert!(
+        csv.starts_with("rank,interval_s,score,delay_x1,teleports\n"),
+        "{csv}"
+    );
+    assert_eq!(csv.lines().count(), 3, "{csv}");
+    // The winner scores 1 (best at the only scale), the other at least 1.
+    let scores: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().parse().unwrap())
+        .collect();
+    assert!((scores[0] - 1.0).abs() < 1e-9 && scores[1] >= 1.0, "{csv}");
+    let best: f64 = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    let toml = std::fs::read_to_string(out.join("classical_max-pressure.toml")).unwrap();
+    assert!(toml.contains(&format!("interval_s = {best:?}")), "{toml}");
+    let ev = tmp.path().join("ev");
+    let r = vclight(&[
+        "evaluate",
+        "--scenario",
+        &t,
+        "--backend",
+        "sumo",
+        "--controller",
+        "max-pressure",
+        "--runs",
+        "1",
+        "--end",
+        "300",
+        "--classical",
+        out.join("classical_max-pressure.toml").to_str().unwrap(),
+        "--out",
+        ev.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let cfg = std::fs::read_to_string(ev.join("config.json")).unwrap();
+    assert!(cfg.contains(&format!("\"interval_s\": {best:?}")), "{cfg}");
+    for (extra, want) in [
+        (
+            vec!["--controller", "webster"],
+            "keeps NETWORKS §5's settings",
+        ),
+        (
+            vec!["--controller", "actuated", "--seeds", "10000"],
+            "not a training seed",
+        ),
+        (
+            vec!["--controller", "actuated", "--flows", "1000"],
+            "--flows: not on a scenario",
+        ),
+    ] {
+        let mut args = base.to_vec();
+        args.retain(|a| *a != "--seeds" && *a != "1,2");
+        args.extend(extra);
+        let r = vclight(&args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+    }
+}
