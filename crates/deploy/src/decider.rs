@@ -259,8 +259,10 @@ impl Decider {
     /// Loads the model in `dir` to serve `sites` (each an intersection id and a site
     /// file's layout; [`crate::site`]). A testbed model (no layout in its checkpoint)
     /// serves node 9 and takes no site; a model trained at a traffic light's layout
-    /// serves only sites of that layout: another layout is refused here with
-    /// [`Meta::check_layout`]'s message naming the first difference.
+    /// serves only sites of that layout, a shared model over several layouts sites of
+    /// any of them (each padded to the model; [`vclight_core::padding`]): another
+    /// layout is refused here with [`Meta::check_layout`]'s message naming the first
+    /// difference.
     pub fn load_sites(
         dir: &Path,
         cfg: DeployConfig,
@@ -269,7 +271,7 @@ impl Decider {
         cfg.validate()?;
         let model = ModelPolicy::load(dir).map_err(|e| DeployError::Model(e.to_string()))?;
         let meta = model.meta();
-        if meta.layout.is_none() && meta.lanes != N_CONTROLLED_LANES {
+        if meta.layout.is_none() && meta.layouts.is_empty() && meta.lanes != N_CONTROLLED_LANES {
             return Err(DeployError::Model(format!(
                 "the model has {} lane rows; the testbed junction has {N_CONTROLLED_LANES}",
                 meta.lanes

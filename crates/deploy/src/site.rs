@@ -341,6 +341,15 @@ impl SiteSpec {
         Ok(rows)
     }
 
+    /// How the site's input fits `meta`'s model (padded when the model is shared over
+    /// larger layouts); a site larger than the model is refused.
+    pub(crate) fn padding(&self, meta: &Meta) -> Result<vclight_core::padding::Padding, String> {
+        vclight_core::padding::Padding::new(
+            (self.site.layout.rows.len(), self.actions.len()),
+            (meta.lanes, meta.actions()),
+        )
+    }
+
     /// The raw state `[3, rows, cells]` of a lane-id frame under `partition` (its
     /// range the frame's, [`SiteSpec::range`]): the environment's encoder on
     /// [`SiteSpec::rows`].
@@ -357,7 +366,10 @@ pub(crate) fn check_sites(
     meta: &Meta,
     sites: Vec<SiteSpec>,
 ) -> Result<BTreeMap<String, Arc<SiteSpec>>, DeployError> {
-    if let (Some(sig), true) = (&meta.layout, sites.is_empty()) {
+    if let (Some(sig), true) = (
+        meta.layout.as_ref().or(meta.layouts.first()),
+        sites.is_empty(),
+    ) {
         return Err(DeployError::Model(format!(
             "the model was trained at traffic light {:?} of a scenario ({} rows, {} actions): \
              serve it with that junction's site file (vclight scenario site PATH --tls ID; \
@@ -380,6 +392,7 @@ pub(crate) fn check_sites(
     for s in sites {
         meta.check_layout(&s.site.layout.signature())
             .map_err(|m| s.refuse(m))?;
+        s.padding(meta).map_err(|m| s.refuse(m))?;
         if let Err(e) = meta.partition.build(s.site.range_m) {
             return Err(s.refuse(format!(
                 "the model's partition cannot be built for the site's range {} m: {e}",
@@ -509,10 +522,13 @@ impl Decider {
                     &mut phase,
                 );
             }
-            let act = self
-                .model
-                .act_state(state, &phase, &mut Vec::new())
-                .map_err(|e| e.to_string())
+            let act = site
+                .padding(self.model.meta())
+                .and_then(|pad| {
+                    self.model
+                        .act_padded(state.clone(), phase, &pad, &mut Vec::new())
+                        .map_err(|e| e.to_string())
+                })
                 .and_then(|(a, scores)| {
                     if a as usize >= n || scores.iter().any(|s| !s.is_finite()) {
                         Err(format!(

@@ -28,6 +28,7 @@ pub(crate) fn model(dir: &std::path::Path) -> (Agent, Meta) {
         range_interval_m: None,
         phase_obs: false,
         layout: None,
+        layouts: Vec::new(),
         green_s: 15.0,
         lanes: 12,
         cells: 10,

@@ -36,6 +36,7 @@ fn site_and_model(dir: &std::path::Path) -> SiteSpec {
         range_interval_m: None,
         phase_obs: false,
         layout: Some(sig),
+        layouts: Vec::new(),
         green_s: 15.0,
         lanes: rows,
         cells: 10,

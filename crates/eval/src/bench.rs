@@ -215,7 +215,11 @@ pub fn rl_steps(runs: usize) -> Result<RlBench> {
     let adv = Tensor::from_vec(wave(64, 0.9, true), 64, &d)?;
     let ret = Tensor::from_vec((0..64).map(|i| ((i as f32) * 0.5).cos()).collect(), 64, &d)?;
     let ppo_train_b64_ms = median_ms(
-        || Ok(ppo.train_minibatch(&x, &acts, &olp, &adv, &ret).map(drop)?),
+        || {
+            Ok(ppo
+                .train_minibatch(&x, (&acts, None), &olp, &adv, &ret)
+                .map(drop)?)
+        },
         iters,
     )?;
     let cfg = DqnConfig {

@@ -152,6 +152,11 @@ pub struct Meta {
     /// acts on (left out: the testbed's node 9, 12 rows, 8 phases).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub layout: Option<vclight_core::layout::LayoutSignature>,
+    /// A shared model over junctions of different layouts (NETWORKS.md §6): the
+    /// layouts it was trained at, each junction's rows padded to `lanes` and its
+    /// actions to the largest count, the rest masked (left out: one layout, `layout`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub layouts: Vec<vclight_core::layout::LayoutSignature>,
     /// State normaliser (per-channel maxima).
     pub normaliser: Normaliser,
     /// Episodes completed.
@@ -175,25 +180,50 @@ pub struct Meta {
 impl Meta {
     /// Side features per state the networks take (the phase features' count, or 0).
     pub fn extra(&self) -> usize {
-        match &self.layout {
-            Some(l) if self.phase_obs => vclight_core::phase_obs::n_phase_features(l.actions.len()),
-            _ => vclight_core::phase_obs::side_inputs(self.phase_obs),
+        if self.layout.is_some() || !self.layouts.is_empty() {
+            if self.phase_obs {
+                return vclight_core::phase_obs::n_phase_features(self.actions());
+            }
+            return 0;
         }
+        vclight_core::phase_obs::side_inputs(self.phase_obs)
     }
 
-    /// Actions the policy chooses between: its layout's, or the testbed's 8 phases.
+    /// Actions the policy chooses between: its layout's, the most of its layouts' (a
+    /// padded shared model), or the testbed's 8 phases.
     pub fn actions(&self) -> usize {
+        if let Some(a) = self.layouts.iter().map(|l| l.actions.len()).max() {
+            return a;
+        }
         self.layout
             .as_ref()
             .map_or(vclight_core::junction::N_PHASES, |l| l.actions.len())
     }
 
     /// Checks that the model can run at a junction whose layout has signature `at`: a
-    /// model without a recorded layout is the testbed's and runs only there.
+    /// model without a recorded layout is the testbed's and runs only there; a padded
+    /// shared model runs at any of the layouts it was trained at (the error names the
+    /// difference to the nearest: one with `at`'s row count if any).
     pub fn check_layout(
         &self,
         at: &vclight_core::layout::LayoutSignature,
     ) -> std::result::Result<(), String> {
+        if !self.layouts.is_empty() {
+            if self.layouts.iter().any(|l| l.check(at).is_ok()) {
+                return Ok(());
+            }
+            let near = self
+                .layouts
+                .iter()
+                .find(|l| l.rows.len() == at.rows.len())
+                .unwrap_or(&self.layouts[0]);
+            let e = near.check(at).expect_err("no layout matches");
+            return Err(format!(
+                "none of the model's {} layouts matches {:?}; nearest: {e}",
+                self.layouts.len(),
+                at.tls
+            ));
+        }
         match &self.layout {
             Some(l) => l.check(at),
             None => Err(format!(
@@ -360,6 +390,10 @@ pub fn save(dir: &Path, agent: &Agent, meta: &Meta) -> Result<()> {
             "truncated".to_string(),
             Tensor::from_slice(&r.truncated, r.cap, &dev)?,
         );
+        rm.insert(
+            "next_valid".to_string(),
+            Tensor::from_slice(&r.next_valid, r.cap, &dev)?,
+        );
         save_tensors(&rm, &new.join("replay.safetensors"))?;
     }
     write_json(&new.join("checkpoint.json"), meta)?;
@@ -518,7 +552,12 @@ pub fn load(dir: &Path) -> Result<(Agent, Meta)> {
             Some(t) => t.to_vec1::<f32>()?,
             None => vec![0.0; r.cap],
         };
-        if r.terminal.len() != r.cap || r.truncated.len() != r.cap {
+        // Checkpoints from before masks existed: every next state has every action.
+        r.next_valid = match rm.get("next_valid") {
+            Some(t) => t.to_vec1::<u32>()?,
+            None => vec![crate::dqn::ALL_VALID; r.cap],
+        };
+        if r.terminal.len() != r.cap || r.truncated.len() != r.cap || r.next_valid.len() != r.cap {
             return Err(corrupt(&rp, "replay flags differ from its capacity"));
         }
         let (len, pos) = meta.replay.unwrap_or((0, 0));
@@ -548,6 +587,7 @@ mod tests {
             range_interval_m: None,
             phase_obs: false,
             layout: None,
+            layouts: Vec::new(),
             green_s: 15.0,
             lanes,
             cells,

@@ -47,7 +47,14 @@ pub struct Replay {
     /// 1 when the horizon cut the episode after this transition: its target
     /// bootstraps unless [`DqnConfig::truncation`] says otherwise.
     pub truncated: Vec<f32>,
+    /// The actions valid at the next state — its first ones, a junction under a padded
+    /// shared model (NETWORKS.md §6) — whose maximum the target takes; [`ALL_VALID`]:
+    /// every action.
+    pub next_valid: Vec<u32>,
 }
+
+/// [`Replay::next_valid`] of a transition whose next state has every action.
+pub const ALL_VALID: u32 = u32::MAX;
 
 impl Replay {
     /// An empty ring of `cap` transitions of `per` values.
@@ -63,11 +70,26 @@ impl Replay {
             rewards: vec![0.0; cap],
             terminal: vec![0.0; cap],
             truncated: vec![0.0; cap],
+            next_valid: vec![ALL_VALID; cap],
         }
     }
 
-    /// Adds a transition, overwriting the oldest when full.
+    /// Adds a transition whose next state has every action, overwriting the oldest
+    /// when full.
     pub fn push(&mut self, s: &[f32], a: u32, r: f32, s2: &[f32], end: Ending) {
+        self.push_valid(s, a, r, s2, end, ALL_VALID);
+    }
+
+    /// [`Replay::push`] with the next state's valid actions (its first `next_valid`).
+    pub fn push_valid(
+        &mut self,
+        s: &[f32],
+        a: u32,
+        r: f32,
+        s2: &[f32],
+        end: Ending,
+        next_valid: u32,
+    ) {
         let (p, per) = (self.pos, self.per);
         self.states[p * per..(p + 1) * per].copy_from_slice(s);
         self.next[p * per..(p + 1) * per].copy_from_slice(s2);
@@ -75,6 +97,7 @@ impl Replay {
         self.rewards[p] = r;
         self.terminal[p] = f32::from(u8::from(end == Ending::Terminal));
         self.truncated[p] = f32::from(u8::from(end == Ending::Truncated));
+        self.next_valid[p] = next_valid;
         self.pos = (p + 1) % self.cap;
         self.len = (self.len + 1).min(self.cap);
     }
@@ -231,13 +254,36 @@ impl DqnAgent {
     /// the target must not bootstrap. Both networks run on frozen copies (no graph,
     /// no gradient), the online one only for Double DQN's argmax.
     pub fn targets(&self, r: &Tensor, s2: &Tensor, done: &Tensor) -> Result<Tensor> {
+        self.targets_valid(r, (s2, None), done)
+    }
+
+    /// [`DqnAgent::targets`] where next state `k` has only its first `next_valid[k]`
+    /// actions: the others' Q-values are −∞ in both networks' rows, so neither the
+    /// maximum nor Double DQN's argmax takes a masked action.
+    pub fn targets_valid(
+        &self,
+        r: &Tensor,
+        (s2, next_valid): (&Tensor, Option<&[u32]>),
+        done: &Tensor,
+    ) -> Result<Tensor> {
         let next = s2.flatten_all()?.to_vec1::<f32>()?;
-        let q_target = self.target_frozen.forward(&next)?;
-        let q_online = if self.cfg.double {
+        let mut q_target = self.target_frozen.forward(&next)?;
+        let mut q_online = if self.cfg.double {
             self.freeze()?.forward(&next)?
         } else {
             Vec::new()
         };
+        if let Some(nv) = next_valid {
+            let na = q_target.len() / nv.len().max(1);
+            for (k, &v) in nv.iter().enumerate() {
+                for j in (v as usize).min(na)..na {
+                    q_target[k * na + j] = f32::NEG_INFINITY;
+                    if let Some(q) = q_online.get_mut(k * na + j) {
+                        *q = f32::NEG_INFINITY;
+                    }
+                }
+            }
+        }
         let bootstrap: Vec<f32> = done.to_vec1::<f32>()?.iter().map(|d| 1.0 - d).collect();
         let y = td_targets(
             &r.to_vec1::<f32>()?,
@@ -295,6 +341,7 @@ impl DqnAgent {
             Vec::with_capacity(b),
             Vec::with_capacity(b),
         );
+        let mut nv = Vec::with_capacity(b);
         for k in 0..b {
             let i = rng.random_range(0..self.replay.len);
             norm.normalise_input(
@@ -309,6 +356,7 @@ impl DqnAgent {
             );
             a.push(self.replay.actions[i]);
             r.push(self.replay.rewards[i]);
+            nv.push(self.replay.next_valid[i]);
             let boot = self.cfg.bootstraps(
                 self.replay.terminal[i] > 0.0,
                 self.replay.truncated[i] > 0.0,
@@ -331,11 +379,14 @@ impl DqnAgent {
             None
         };
         let dev = &self.dev;
-        let loss = self.train_batch(
+        // Masks only where a next state has fewer actions (a run without padding
+        // computes exactly what it did before masks existed).
+        let nv = nv.iter().any(|&v| v != ALL_VALID).then_some(nv.as_slice());
+        let loss = self.train_batch_valid(
             &self.input(&s)?,
             &Tensor::from_vec(a, b, dev)?,
             &Tensor::from_vec(r, b, dev)?,
-            &self.input(&s2)?,
+            (&self.input(&s2)?, nv),
             &Tensor::from_vec(d, b, dev)?,
             mask.as_ref(),
         )?;
@@ -353,6 +404,20 @@ impl DqnAgent {
         a: &Tensor,
         r: &Tensor,
         s2: &Tensor,
+        done: &Tensor,
+        mask: Option<&Tensor>,
+    ) -> Result<f32> {
+        self.train_batch_valid(s, a, r, (s2, None), done, mask)
+    }
+
+    /// [`DqnAgent::train_batch`] with the next states' valid actions
+    /// ([`DqnAgent::targets_valid`]).
+    pub fn train_batch_valid(
+        &mut self,
+        s: &Tensor,
+        a: &Tensor,
+        r: &Tensor,
+        s2: (&Tensor, Option<&[u32]>),
         done: &Tensor,
         mask: Option<&Tensor>,
     ) -> Result<f32> {
@@ -381,12 +446,12 @@ impl DqnAgent {
         s: &Tensor,
         a: &Tensor,
         r: &Tensor,
-        s2: &Tensor,
+        s2: (&Tensor, Option<&[u32]>),
         done: &Tensor,
         mask: Option<&Tensor>,
     ) -> Result<(f32, Vec<GradStore>)> {
         let b = a.dim(0)?;
-        let y = self.targets(r, s2, done)?;
+        let y = self.targets_valid(r, s2, done)?;
         let part = |lo: usize, n: usize| -> Result<(f32, GradStore)> {
             let pick = |t: &Tensor| t.narrow(0, lo, n);
             let m = mask.map(pick).transpose()?;
@@ -441,6 +506,65 @@ mod tests {
             assert!((g - w).abs() < 1e-4, "{y:?} vs {want:?}");
         }
         assert_eq!(y[2], 3.0);
+    }
+
+    /// Masked targets (a junction with the first `v` of a padded model's 8 actions):
+    /// each row's target is [`td_targets`] over its first `v` Q-values only — computed
+    /// here from the two networks' rows cut to those — for Double DQN and plain max
+    /// alike; with every action valid it is the unmasked target.
+    #[test]
+    fn masked_targets_take_the_junctions_own_actions() {
+        for double in [true, false] {
+            let cfg = DqnConfig {
+                double,
+                ..Default::default()
+            };
+            let mut agent = DqnAgent::new(cfg, 12, 10, 6).unwrap();
+            let d = Device::Cpu;
+            let b = 3;
+            let xs: Vec<f32> = (0..b * 360)
+                .map(|j| (j as f32 * 0.21).sin().abs())
+                .collect();
+            let x = Tensor::from_slice(&xs, (b, 3, 12, 10), &d).unwrap();
+            let a = Tensor::from_vec(vec![0u32, 1, 0], b, &d).unwrap();
+            let r = Tensor::from_vec(vec![1.0f32, 2.0, 3.0], b, &d).unwrap();
+            let done = Tensor::zeros(b, candle_core::DType::F32, &d).unwrap();
+            for _ in 0..2 {
+                agent.train_batch(&x, &a, &r, &x, &done, None).unwrap();
+            }
+            let q_online: Vec<f32> = agent.q_values(&xs).unwrap().concat();
+            let q_target = agent.target_frozen.forward(&xs).unwrap();
+            let valid = [2u32, 3, 8];
+            let y = agent
+                .targets_valid(&r, (&x, Some(&valid)), &done)
+                .unwrap()
+                .to_vec1::<f32>()
+                .unwrap();
+            for k in 0..b {
+                let v = valid[k] as usize;
+                let row = |q: &[f32]| q[k * 8..k * 8 + v].to_vec();
+                let on = if double { row(&q_online) } else { Vec::new() };
+                let rk = [1.0f32, 2.0, 3.0][k];
+                let want = td_targets(&[rk], &[1.0], &on, &row(&q_target), 0.99, double);
+                assert!(
+                    (y[k] - want[0]).abs() < 1e-5,
+                    "{double} {k}: {} vs {}",
+                    y[k],
+                    want[0]
+                );
+            }
+            let all = agent
+                .targets_valid(&r, (&x, Some(&[ALL_VALID; 3])), &done)
+                .unwrap()
+                .to_vec1::<f32>()
+                .unwrap();
+            let plain = agent
+                .targets(&r, &x, &done)
+                .unwrap()
+                .to_vec1::<f32>()
+                .unwrap();
+            assert_eq!(all, plain);
+        }
     }
 
     /// A transition the horizon cut bootstraps from s′ (the loss of the sampled batch
@@ -675,7 +799,7 @@ mod tests {
         let l = whole.loss(&x, &a, &r, &x2, &done, Some(&mask)).unwrap();
         let g = l.backward().unwrap();
         let (l2, parts) = whole
-            .split_gradients(&x, &a, &r, &x2, &done, Some(&mask))
+            .split_gradients(&x, &a, &r, (&x2, None), &done, Some(&mask))
             .unwrap();
         assert_eq!(parts.len(), 2);
         assert!((l.to_scalar::<f32>().unwrap() - l2).abs() < 1e-6);

@@ -336,10 +336,26 @@ impl ActorCritic {
     /// Action probabilities and values of a batch of normalised states, as
     /// `PpoAgent::policy` gives them.
     pub fn policy(&self, states: &[f32]) -> Result<(Vec<Vec<f32>>, Vec<f32>)> {
+        self.policy_valid(states, &[])
+    }
+
+    /// [`ActorCritic::policy`] where state `j` has only its first `valid[j]` actions
+    /// (a junction under a padded shared model, NETWORKS.md §6; a state beyond `valid`'s
+    /// end has all its actions): its probabilities are
+    /// the softmax over those logits alone — `valid[j]` of them, what masking the rest
+    /// with −∞ gives — so sampling never picks a masked action.
+    pub fn policy_valid(
+        &self,
+        states: &[f32],
+        valid: &[usize],
+    ) -> Result<(Vec<Vec<f32>>, Vec<f32>)> {
         let logits = self.actor.forward(states)?;
         let probs = logits
             .chunks(self.actor.outputs())
-            .map(softmax_row)
+            .enumerate()
+            .map(|(j, row)| {
+                softmax_row(&row[..valid.get(j).map_or(row.len(), |&v| v.min(row.len()))])
+            })
             .collect();
         Ok((probs, self.critic.forward(states)?))
     }

@@ -7,7 +7,10 @@
 //!
 //! A model runs only at a junction of its layout: the checkpoint records the rows'
 //! movement sets and the actions it was trained on ([`Meta::check_layout`]); another
-//! layout is refused when the controller is built, with the first difference named.
+//! layout is refused when the controller is built, with the first difference named. A
+//! shared model over several layouts runs at any of them, the junction's input padded
+//! to the model's shape and its choice among the junction's own actions
+//! ([`vclight_core::padding`], as in training).
 
 use crate::checkpoint::Meta;
 use crate::policy::{ModelError, ModelPolicy};
@@ -15,6 +18,7 @@ use vclight_core::guard::ActionSet;
 use vclight_core::layout::JunctionLayout;
 use vclight_core::netcontrol::{LinkController, LinkView};
 use vclight_core::netenv::LayoutEncoder;
+use vclight_core::padding::Padding;
 use vclight_core::phase_obs::link_phase_features;
 
 /// A loaded model at one junction of a scenario.
@@ -23,6 +27,7 @@ pub struct LinkModelController {
     model: ModelPolicy,
     actions: ActionSet,
     encoder: LayoutEncoder,
+    pad: Padding,
     buf: Vec<f32>,
     phase: Vec<f32>,
 }
@@ -46,7 +51,13 @@ impl LinkModelController {
         })?;
         let actions = ActionSet::new(&layout.actions)
             .map_err(|e| ModelError::Layout(format!("traffic light {}: {e}", layout.id)))?;
+        let pad = Padding::new(
+            (layout.rows.len(), layout.actions.len()),
+            (meta.lanes, meta.actions()),
+        )
+        .map_err(|e| ModelError::Layout(format!("traffic light {}: {e}", layout.id)))?;
         Ok(Self {
+            pad,
             name: name.to_string(),
             encoder: LayoutEncoder::new(layout, partition),
             model,
@@ -84,7 +95,7 @@ impl LinkController for LinkModelController {
         }
         let (a, _) = self
             .model
-            .act_state(&state, &self.phase, &mut self.buf)
+            .act_padded(state, self.phase.clone(), &self.pad, &mut self.buf)
             .map_err(|e| format!("model {}: {e}", self.name))?;
         let a = a as usize;
         if a >= self.actions.len() {

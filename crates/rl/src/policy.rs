@@ -104,6 +104,40 @@ impl ModelPolicy {
     }
 }
 
+impl ModelPolicy {
+    /// [`ModelPolicy::act_state`] at a junction fitted to the model by `pad` (a shared
+    /// model over several layouts, NETWORKS.md §6): the junction's own state
+    /// `[3, pad.rows, cells]` and phase features (`2·pad.actions + 1`, or none) padded
+    /// to the model's, the greedy action among the junction's `pad.actions` (the first
+    /// maximum) and their scores — PPO's probabilities renormalised over them, which is
+    /// the masked softmax; DQN's Q-values as they are. Without padding it is
+    /// `act_state` exactly.
+    pub fn act_padded(
+        &self,
+        t: StateTensor,
+        phase: Vec<f32>,
+        pad: &vclight_core::padding::Padding,
+        buf: &mut Vec<f32>,
+    ) -> candle_core::Result<(u32, Vec<f32>)> {
+        let t = pad.state(t);
+        let phase = if phase.is_empty() {
+            phase
+        } else {
+            pad.phase(phase)
+        };
+        let (a, mut scores) = self.act_state(&t, &phase, buf)?;
+        if !pad.pads() {
+            return Ok((a, scores));
+        }
+        scores.truncate(pad.actions);
+        if self.meta.algo == checkpoint::Algo::Ppo {
+            let s: f32 = scores.iter().sum();
+            scores.iter_mut().for_each(|p| *p /= s);
+        }
+        Ok((crate::infer::argmax(&scores), scores))
+    }
+}
+
 /// Why a model cannot drive a run.
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {

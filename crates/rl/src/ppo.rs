@@ -85,7 +85,16 @@ pub struct Step {
     pub reward: f32,
     /// Whether the episode ended after it.
     pub done: bool,
+    /// The actions valid at this state: slots `0..valid` (a junction with fewer
+    /// actions than a padded shared model, NETWORKS.md §6; the others are masked out of
+    /// the loss as they were out of the sampling). The agent's action count when
+    /// nothing is masked.
+    pub valid: u32,
 }
+
+/// What a masked action's logit gets added (finite, so the entropy's `p·log p` of a
+/// masked action is 0, not NaN; its probability is `exp(−1e9) = 0` in `f32`).
+pub const MASKED: f32 = -1e9;
 
 /// Statistics of one update.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -119,6 +128,8 @@ pub struct PpoAgent {
     pub cells: usize,
     /// Side features per state (the phase features; 0: none).
     pub extra: usize,
+    /// Actions (the actor's outputs).
+    pub actions: usize,
     dev: Device,
 }
 
@@ -197,6 +208,7 @@ impl PpoAgent {
             lanes,
             cells,
             extra,
+            actions,
             dev,
         })
     }
@@ -267,7 +279,8 @@ impl PpoAgent {
         advantages: &Tensor,
         returns: &Tensor,
     ) -> Result<PpoLoss> {
-        let (actor, policy, entropy) = self.actor_loss(x, actions, old_log_prob, advantages)?;
+        let (actor, policy, entropy) =
+            self.actor_loss(x, (actions, None), old_log_prob, advantages)?;
         let (critic, value) = self.critic_loss(x, returns)?;
         Ok(PpoLoss {
             total: (actor + critic)?,
@@ -279,16 +292,22 @@ impl PpoAgent {
 
     /// The actor's part of the loss, `policy − entropy_coef·entropy`, with both terms.
     /// It depends on the actor's parameters only, so its backward pass can run beside
-    /// the critic's.
+    /// the critic's. `mask` (`[b, actions]`: 0 for a valid action, [`MASKED`] for a
+    /// masked one) is added to the logits, so a masked action has no probability, no
+    /// entropy and no gradient.
     fn actor_loss(
         &self,
         x: &Tensor,
-        actions: &Tensor,
+        (actions, mask): (&Tensor, Option<&Tensor>),
         old_log_prob: &Tensor,
         advantages: &Tensor,
     ) -> Result<(Tensor, Tensor, Tensor)> {
         let c = &self.cfg;
-        let logp_all = candle_nn::ops::log_softmax(&self.actor.forward(x)?, D::Minus1)?;
+        let mut logits = self.actor.forward(x)?;
+        if let Some(m) = mask {
+            logits = (logits + m)?;
+        }
+        let logp_all = candle_nn::ops::log_softmax(&logits, D::Minus1)?;
         let logp = logp_all.gather(&actions.unsqueeze(1)?, 1)?.squeeze(1)?;
         let ratio = (logp - old_log_prob)?.exp()?;
         let s1 = (&ratio * advantages)?;
@@ -311,7 +330,7 @@ impl PpoAgent {
     pub fn train_minibatch(
         &mut self,
         x: &Tensor,
-        actions: &Tensor,
+        actions: (&Tensor, Option<&Tensor>),
         old_log_prob: &Tensor,
         advantages: &Tensor,
         returns: &Tensor,
@@ -353,6 +372,7 @@ impl PpoAgent {
         let mut old = Vec::new();
         let mut adv = Vec::new();
         let mut ret = Vec::new();
+        let mut valid = Vec::new();
         for (k, tr) in trajectories.iter().enumerate() {
             let r: Vec<f32> = tr.iter().map(|s| s.reward).collect();
             let v: Vec<f32> = tr.iter().map(|s| s.value).collect();
@@ -371,6 +391,7 @@ impl PpoAgent {
                 old.push(s.log_prob);
                 adv.push(a[i]);
                 ret.push(rt[i]);
+                valid.push(s.valid as usize);
             }
         }
         let n = actions.len();
@@ -392,6 +413,9 @@ impl PpoAgent {
             }
         }
         let per = 3 * self.lanes * self.cells + self.extra;
+        // Masks only where some action is masked (a run without padding computes
+        // exactly what it did before masks existed).
+        let masked = valid[skip..].iter().any(|&v| v < self.actions);
         let mut idx: Vec<usize> = (skip..n).collect();
         let mut stats = UpdateStats::default();
         for _ in 0..self.cfg.epochs {
@@ -411,7 +435,20 @@ impl PpoAgent {
                 let o = Tensor::from_vec(pick(&old), chunk.len(), &self.dev)?;
                 let ad = Tensor::from_vec(pick(&adv), chunk.len(), &self.dev)?;
                 let rt = Tensor::from_vec(pick(&ret), chunk.len(), &self.dev)?;
-                let l = self.train_minibatch(&x, &a, &o, &ad, &rt)?;
+                let mask = if masked {
+                    let m: Vec<f32> = chunk
+                        .iter()
+                        .flat_map(|&i| {
+                            let v = valid[i];
+                            (0..self.actions).map(move |j| (j, v))
+                        })
+                        .map(|(j, v)| if j < v { 0.0 } else { MASKED })
+                        .collect();
+                    Some(Tensor::from_vec(m, (chunk.len(), self.actions), &self.dev)?)
+                } else {
+                    None
+                };
+                let l = self.train_minibatch(&x, (&a, mask.as_ref()), &o, &ad, &rt)?;
                 stats.loss += l.total.to_scalar::<f32>()? as f64;
                 stats.policy_loss += l.policy.to_scalar::<f32>()? as f64;
                 stats.value_loss += l.value.to_scalar::<f32>()? as f64;
@@ -507,7 +544,7 @@ mod tests {
         // same steps as the whole loss's backward pass.
         let mut split = PpoAgent::new(PpoConfig::default(), 12, 10, 2).unwrap();
         for _ in 0..3 {
-            split.train_minibatch(&x, &a, &o, &ad, &rt).unwrap();
+            split.train_minibatch(&x, (&a, None), &o, &ad, &rt).unwrap();
         }
         for ((name, p), (_, q)) in agent.params.vars.iter().zip(&split.params.vars) {
             let diff = (p.as_tensor() - q.as_tensor())
@@ -520,6 +557,59 @@ mod tests {
                 .unwrap();
             assert!(diff < 1e-6, "{name}: {diff}");
         }
+    }
+
+    /// A padded model's junction with 2 of its 4 actions: the masked loss's entropy is
+    /// that of the softmax over the first two logits alone (computed here from the
+    /// frozen actor's logits), the frozen rollout's probabilities cover the valid
+    /// actions only and sum to 1, and an update on such steps stays finite.
+    #[test]
+    fn masked_actions_have_no_probability_in_the_loss() {
+        let agent = PpoAgent::with_actions(PpoConfig::default(), 2, 10, 0, 4, 5).unwrap();
+        let b = 6;
+        let xs: Vec<f32> = (0..b * 60).map(|i| ((i * 37) % 11) as f32 / 11.0).collect();
+        let frozen = agent.freeze().unwrap();
+        let logits = frozen.actor.forward(&xs).unwrap();
+        let mut h = 0.0f64;
+        for row in logits.chunks(4) {
+            let p = crate::infer::softmax_row(&row[..2]);
+            h -= p.iter().map(|&q| q as f64 * (q as f64).ln()).sum::<f64>();
+        }
+        h /= b as f64;
+        let d = Device::Cpu;
+        let x = agent.input(&xs).unwrap();
+        let a = Tensor::from_vec(vec![0u32, 1, 0, 1, 1, 0], b, &d).unwrap();
+        let m: Vec<f32> = (0..b).flat_map(|_| [0.0, 0.0, MASKED, MASKED]).collect();
+        let m = Tensor::from_vec(m, (b, 4), &d).unwrap();
+        let o = Tensor::full(-(2f32.ln()), b, &d).unwrap();
+        let ad = Tensor::full(1f32, b, &d).unwrap();
+        let (_, _, ent) = agent.actor_loss(&x, (&a, Some(&m)), &o, &ad).unwrap();
+        let ent = ent.to_scalar::<f32>().unwrap() as f64;
+        assert!((ent - h).abs() < 1e-5, "{ent} vs {h}");
+        assert!(h < 2f64.ln() + 1e-9, "at most ln 2 over two actions: {h}");
+        let (probs, _) = frozen.policy_valid(&xs, &[2; 6]).unwrap();
+        for p in &probs {
+            assert_eq!(p.len(), 2);
+            assert!((p.iter().sum::<f32>() - 1.0).abs() < 1e-6);
+        }
+        let mut agent = agent;
+        let mut rng = init_rng(1);
+        let steps: Vec<Step> = (0..b)
+            .map(|i| Step {
+                state: xs[i * 60..(i + 1) * 60].to_vec(),
+                action: (i % 2) as u32,
+                log_prob: probs[i][i % 2].ln(),
+                value: 0.0,
+                reward: 1.0,
+                done: i + 1 == b,
+                valid: 2,
+            })
+            .collect();
+        let st = agent.update(&[steps], &[0.0], &mut rng).unwrap();
+        assert!(
+            st.loss.is_finite() && st.entropy < 2f64.ln() + 1e-6,
+            "{st:?}"
+        );
     }
 
     #[test]
@@ -544,6 +634,7 @@ mod tests {
                 value: 0.0,
                 reward: 0.1,
                 done: i == 39,
+                valid: 8,
             })
             .collect();
         let st = agent.update(&[steps], &[0.0], &mut rng).unwrap();

@@ -5,12 +5,18 @@
 //! junction's layout and are recorded in the checkpoint, so the model runs only at
 //! junctions of that layout.
 //!
-//! - **Lights**: one, or several of one layout under one shared policy (independent
-//!   learners with shared parameters: every light is an agent with its own decision
-//!   times, its decisions batched with the others' in one forward pass, its
-//!   transitions a trajectory of its own in the same update). Lights of different
-//!   layouts are refused (padding and masking, NETWORKS §6, are not built yet). The
-//!   other lights replay their programs.
+//! - **Lights**: one, or several under one shared policy (independent learners with
+//!   shared parameters: every light is an agent with its own decision times, its
+//!   decisions batched with the others' in one forward pass, its transitions a
+//!   trajectory of its own in the same update). Lights of different layouts share one
+//!   PPO model padded to the most rows and actions (NETWORKS §6,
+//!   [`vclight_core::padding`]): each light's rows first, the rest zero, its actions
+//!   the first slots, the rest masked in sampling and in the loss; the checkpoint
+//!   records every layout. The DQN's ε-greedy choice and its targets' maximum
+//!   (Double DQN's argmax included) run over each junction's own actions. The other
+//!   lights replay their programs.
+//! - **Several scenarios at once** (`--scenario A,B,…`): episodes take them in turn,
+//!   one model shaped over every agent of every scenario.
 //! - **Episodes**: the scenario's window `[begin, end)`; each episode's demand is the
 //!   scenario's scaled by a factor drawn uniformly from `scale` (the scale's thinning
 //!   and SUMO's seed from the episode's own training seed, so no evaluation seed of
@@ -24,7 +30,8 @@
 //! - **Nothing lost**: checkpoints, learning curve and `config.toml` are written as on
 //!   the testbed ([`crate::trainer`]); `--resume` continues from the last one.
 
-use crate::trainer::{dqn_episode, resume_from, round_done, save_all, ModelShape, Run};
+pub use crate::trainer::ModelShape;
+use crate::trainer::{dqn_episode, resume_from, round_done, save_all, Run};
 use crate::{
     check_loss, train_seed, Context, CurveRow, Error, Observer, Result, Timing, TrainConfig,
 };
@@ -37,6 +44,7 @@ use std::time::Instant;
 use vclight_core::fsio::write_atomic;
 use vclight_core::layout::{JunctionLayout, LayoutConfig};
 use vclight_core::netenv::{NetEnv, NetEnvConfig};
+use vclight_core::padding::Padding;
 use vclight_core::state::Normaliser;
 use vclight_net::Scenario;
 use vclight_rl::checkpoint::{Agent, Algo};
@@ -49,9 +57,8 @@ use vclight_rl::ppo::{PpoAgent, Step};
 pub struct ScenarioTraining {
     /// The `.sumocfg`.
     pub path: PathBuf,
-    /// The traffic lights the policy drives (empty: every controllable one); they must
-    /// share one layout (shared parameters; padding for mixed layouts is not built
-    /// yet).
+    /// The traffic lights the policy drives (empty: every controllable one); lights of
+    /// different layouts share one padded model (PPO only).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub tls: Vec<String>,
     /// Begin (s; `None`: the file's).
@@ -62,6 +69,12 @@ pub struct ScenarioTraining {
     pub end: Option<f64>,
     /// Each episode's demand scale is drawn uniformly from `[min, max]`.
     pub scale: [f64; 2],
+    /// Further scenarios trained on at once (`--scenario A,B,…`): episode `e` runs
+    /// scenario `e mod (1 + also.len())` — `path` first — every controllable light of
+    /// each an agent of the one shared model, the window (`begin`, `end`) and `scale`
+    /// applied to each.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub also: Vec<PathBuf>,
 }
 
 impl ScenarioTraining {
@@ -73,12 +86,22 @@ impl ScenarioTraining {
                 "scenario scale [{lo}, {hi}]: factors in (0, 20], the first at most the second"
             )));
         }
+        if !self.also.is_empty() && !self.tls.is_empty() {
+            return Err(Error::Input(
+                "--tls names lights of one scenario; with several scenarios every controllable light of each is an agent".into(),
+            ));
+        }
         Ok(())
+    }
+
+    /// The scenarios, `path` first.
+    pub fn paths(&self) -> impl Iterator<Item = &PathBuf> {
+        std::iter::once(&self.path).chain(&self.also)
     }
 }
 
 /// A scenario loaded for training: the network, the window, every light's layout (only
-/// only the agents' controllable) and the agents'.
+/// the agents' controllable), the agents' and the shared model's shape.
 pub struct Prepared {
     /// The scenario as the file gives it.
     pub scenario: Scenario,
@@ -88,14 +111,48 @@ pub struct Prepared {
     pub agents: Vec<usize>,
     /// Begin and end (s).
     pub window: (f64, f64),
+    /// The shared model's shape over the agents' layouts.
+    pub shape: ModelShape,
+    /// Per agent, how its input fits the shape.
+    pub pads: Vec<Padding>,
 }
 
-/// Loads `t`'s scenario with sensors of range `range_m` and picks the agents' lights
-/// (`--tls`, or every controllable one); a missing file, a bad window, an unknown or
-/// uncontrollable light, or lights of different layouts are [`Error::Input`]s naming
-/// the problem.
-pub fn prepare(t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
-    let s = Scenario::load(&t.path).map_err(|e| Error::Input(e.to_string()))?;
+/// Loads `t`'s scenarios (`path`, then `also`) with sensors of range `range_m` and
+/// picks the agents' lights (`--tls`, or every controllable one) for one model with the
+/// phase features or not, shaped over every agent of every scenario; a missing file, a
+/// bad window, an unknown or uncontrollable light are [`Error::Input`]s naming the
+/// problem.
+pub fn prepare(t: &ScenarioTraining, range_m: f64, phase_obs: bool) -> Result<Vec<Prepared>> {
+    let mut preps = t
+        .paths()
+        .map(|p| load(p, t, range_m))
+        .collect::<Result<Vec<_>>>()?;
+    let mine: Vec<&JunctionLayout> = preps
+        .iter()
+        .flat_map(|p| p.agents.iter().map(|&i| &p.layouts[i]))
+        .collect();
+    let shape = ModelShape::of_layouts(&mine, phase_obs);
+    for p in &mut preps {
+        p.pads = p
+            .agents
+            .iter()
+            .map(|&i| {
+                let l = &p.layouts[i];
+                Padding::new(
+                    (l.rows.len(), l.actions.len()),
+                    (shape.lanes, shape.actions),
+                )
+            })
+            .collect::<std::result::Result<_, _>>()
+            .map_err(Error::Other)?;
+        p.shape = shape.clone();
+    }
+    Ok(preps)
+}
+
+/// One scenario of `t`, its shape and padding still to be set.
+fn load(path: &Path, t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
+    let s = Scenario::load(path).map_err(|e| Error::Input(e.to_string()))?;
     let (begin, end) = s.window(t.begin, t.end).map_err(Error::Input)?;
     let cfg = LayoutConfig::from_names(None, range_m, false).map_err(Error::Input)?;
     let mut layouts = JunctionLayout::all(&s.net, &cfg, &Default::default())
@@ -104,26 +161,19 @@ pub fn prepare(t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
     let agents: Vec<usize> = (0..layouts.len())
         .filter(|&i| layouts[i].controllable)
         .collect();
-    let Some(&first) = agents.first() else {
+    if agents.is_empty() {
         return Err(Error::Input(format!(
             "{}: no controllable traffic light to train at",
-            t.path.display()
+            path.display()
         )));
-    };
-    let sig = layouts[first].signature();
-    for &i in &agents[1..] {
-        sig.check(&layouts[i].signature()).map_err(|e| {
-            Error::Input(format!(
-                "{}: one policy drives lights of one layout (padding for mixed layouts is not built yet); {e}; pick lights of one layout with --tls",
-                t.path.display()
-            ))
-        })?;
     }
     Ok(Prepared {
         scenario: s,
         layouts,
         agents,
         window: (begin, end),
+        shape: ModelShape::of_layouts(&[], false),
+        pads: Vec::new(),
     })
 }
 
@@ -141,6 +191,8 @@ struct Episode {
     raw: Vec<vclight_core::state::StateTensor>,
     /// Per agent, the value of its last state (PPO's bootstrap).
     last_values: Vec<f32>,
+    /// Per agent, its valid actions (the first ones; all of them without padding).
+    valid: Vec<u32>,
     reward_sum: f64,
     decisions: usize,
     flow_veh_h: f64,
@@ -171,10 +223,9 @@ pub fn train_scenario(
     let Some(st) = &cfg.scenario else {
         return Err(Error::Other("train_scenario without a scenario".into()));
     };
-    let prep = prepare(st, cfg.env.range_m)?;
+    let preps = prepare(st, cfg.env.range_m, cfg.phase_obs)?;
+    let shape = &preps[0].shape;
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
-    let layout = &prep.layouts[prep.agents[0]];
-    let shape = ModelShape::of_layout(layout, cfg.phase_obs);
     observer.begin(cfg);
     std::fs::create_dir_all(out).ctx(|| format!("creating {}", out.display()))?;
     let resume = if resume && !crate::config::has_checkpoint(out) {
@@ -188,11 +239,11 @@ pub fn train_scenario(
     };
     let mut earlier = Timing::default();
     let (mut agent, mut norm, mut rng, mut curve, start) = if resume {
-        let r = resume_from(cfg, out, &shape)?;
+        let r = resume_from(cfg, out, shape)?;
         earlier = r.earlier;
         (r.agent, r.norm, r.rng, r.curve, r.episode)
     } else {
-        let (agent, norm) = crate::trainer::initial_agent_for(cfg, &shape)?;
+        let (agent, norm) = crate::trainer::initial_agent_for(cfg, shape)?;
         let rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 3, 0));
         (agent, norm, rng, Vec::new(), 0)
     };
@@ -227,7 +278,8 @@ pub fn train_scenario(
                 let e = e0 + k;
                 let eps = cfg.dqn.epsilon_at(e, cfg.episodes, cfg.regenerate_every);
                 let dir = out.join("sumo-runs").join(format!("episode-{e}"));
-                let r = episode(cfg, &prep, &tools, &env_cfg, &frozen, &norm, e, eps, &dir);
+                let prep = &preps[e % preps.len()];
+                let r = episode(cfg, prep, &tools, &env_cfg, &frozen, &norm, e, eps, &dir);
                 let _ = std::fs::remove_dir_all(&dir);
                 r
             })
@@ -257,15 +309,22 @@ pub fn train_scenario(
             }
             Agent::Dqn(a) => {
                 for ep in &round {
-                    for agent in &ep.transitions {
+                    for (agent, &valid) in ep.transitions.iter().zip(&ep.valid) {
                         let m = agent.len();
+                        // A padded model's junction: its next state's actions are its
+                        // own (the target's maximum is over them); unpadded, all.
+                        let valid = if shape.layouts.len() > 1 {
+                            valid
+                        } else {
+                            vclight_rl::dqn::ALL_VALID
+                        };
                         for (i, (s, act, r, s2)) in agent.iter().enumerate() {
                             let end = if i + 1 == m {
                                 Ending::Truncated
                             } else {
                                 Ending::Continues
                             };
-                            a.replay.push(s, *act, *r, s2, end);
+                            a.replay.push_valid(s, *act, *r, s2, end, valid);
                         }
                     }
                     dqn_episode(a, &norm, &mut rng, &mut timing, (e0 + n, out, last_saved))?;
@@ -306,7 +365,7 @@ pub fn train_scenario(
                 agent: &agent,
                 norm: &norm,
                 rng: &rng,
-                layout: shape.layout.as_ref(),
+                layouts: &shape.layouts,
             };
             save_all(&run, e0, &curve, &timing, &earlier, observer)?;
             last_save = Instant::now();
@@ -371,6 +430,7 @@ fn episode(
         transitions: vec![Vec::new(); n],
         raw: Vec::new(),
         last_values: vec![0.0; n],
+        valid: prep.pads.iter().map(|p| p.actions as u32).collect(),
         reward_sum: 0.0,
         decisions: 0,
         flow_veh_h,
@@ -381,9 +441,10 @@ fn episode(
     let mut local = norm.clone();
     // What agent `k` sees now: raw state, side features, normalised input.
     let mut observe = |env: &mut NetEnv<'_, _>, k: usize| {
-        let state = env.state(k);
+        let pad = prep.pads[k];
+        let state = pad.state(env.state(k));
         let side = if cfg.phase_obs {
-            env.phase_features(k)
+            pad.phase(env.phase_features(k))
         } else {
             Vec::new()
         };
@@ -406,7 +467,8 @@ fn episode(
         let mut actions = Vec::with_capacity(due.len());
         match frozen {
             Frozen::Ppo(a) => {
-                let (probs, values) = a.policy(&batch)?;
+                let valid: Vec<usize> = due.iter().map(|&k| prep.pads[k].actions).collect();
+                let (probs, values) = a.policy_valid(&batch, &valid)?;
                 for (j, &k) in due.iter().enumerate() {
                     let (act, lp) = PpoAgent::sample(&probs[j], &mut act_rng);
                     actions.push((k, act, lp, values[j]));
@@ -415,7 +477,8 @@ fn episode(
             Frozen::Dqn(a) => {
                 let q = vclight_rl::infer::rows(a, &batch)?;
                 for (j, &k) in due.iter().enumerate() {
-                    actions.push((k, DqnAgent::act(&q[j], eps, &mut act_rng), 0.0, 0.0));
+                    let q = &q[j][..prep.pads[k].actions];
+                    actions.push((k, DqnAgent::act(q, eps, &mut act_rng), 0.0, 0.0));
                 }
             }
         }
@@ -442,6 +505,7 @@ fn episode(
                         value,
                         reward: o.reward as f32,
                         done: false,
+                        valid: prep.pads[k].actions as u32,
                     }),
                     Frozen::Dqn(_) => out.transitions[k].push((
                         [seen.state.data.as_slice(), &seen.side].concat(),

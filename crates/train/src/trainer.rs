@@ -221,7 +221,8 @@ pub fn initial_agent(cfg: &TrainConfig) -> Result<(Agent, Normaliser)> {
 }
 
 /// What the networks take and give: rows, actions and side inputs per state, and the
-/// junction layout they come from (`None`: the testbed's node 9).
+/// junction layouts they come from (none: the testbed's node 9; several: a shared
+/// model padded to the most rows and actions, NETWORKS.md §6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelShape {
     /// Input rows.
@@ -230,8 +231,8 @@ pub struct ModelShape {
     pub actions: usize,
     /// Side inputs per state (the phase features, or 0).
     pub extra: usize,
-    /// The layout (a SUMO scenario's traffic light), or `None` for the testbed.
-    pub layout: Option<vclight_core::layout::LayoutSignature>,
+    /// The distinct layouts (a SUMO scenario's traffic lights), none for the testbed.
+    pub layouts: Vec<vclight_core::layout::LayoutSignature>,
 }
 
 impl ModelShape {
@@ -241,22 +242,36 @@ impl ModelShape {
             lanes: vclight_core::junction::N_CONTROLLED_LANES,
             actions: vclight_core::junction::N_PHASES,
             extra: vclight_core::phase_obs::side_inputs(phase_obs),
-            layout: None,
+            layouts: Vec::new(),
         }
     }
 
     /// A scenario junction's.
     pub fn of_layout(layout: &vclight_core::layout::JunctionLayout, phase_obs: bool) -> Self {
-        let actions = layout.actions.len();
+        Self::of_layouts(&[layout], phase_obs)
+    }
+
+    /// One shared model's over junctions `layouts` (at least one): the most rows and
+    /// actions among them, each distinct layout (rows and actions; the first light of
+    /// each names it) recorded once.
+    pub fn of_layouts(layouts: &[&vclight_core::layout::JunctionLayout], phase_obs: bool) -> Self {
+        let mut distinct: Vec<vclight_core::layout::LayoutSignature> = Vec::new();
+        for l in layouts {
+            let s = l.signature();
+            if !distinct.iter().any(|d| d.check(&s).is_ok()) {
+                distinct.push(s);
+            }
+        }
+        let actions = layouts.iter().map(|l| l.actions.len()).max().unwrap_or(0);
         Self {
-            lanes: layout.rows.len(),
+            lanes: layouts.iter().map(|l| l.rows.len()).max().unwrap_or(0),
             actions,
             extra: if phase_obs {
                 vclight_core::phase_obs::n_phase_features(actions)
             } else {
                 0
             },
-            layout: Some(layout.signature()),
+            layouts: distinct,
         }
     }
 }
@@ -303,19 +318,25 @@ pub(crate) fn state_difference(
     cfg: &TrainConfig,
     shape: &ModelShape,
 ) -> Option<String> {
-    match (&meta.layout, &shape.layout) {
-        (None, None) => {}
-        (_, Some(at)) => {
-            if let Err(e) = meta.check_layout(at) {
-                return Some(e);
-            }
-        }
-        (Some(l), None) => {
+    if shape.layouts.is_empty() {
+        if let Some(l) = meta.layout.as_ref().or(meta.layouts.first()) {
             return Some(format!(
                 "the model was trained at traffic light {:?} of a scenario, this run trains on the testbed",
                 l.tls
-            ))
+            ));
         }
+    }
+    for at in &shape.layouts {
+        if let Err(e) = meta.check_layout(at) {
+            return Some(e);
+        }
+    }
+    if meta.actions() != shape.actions {
+        return Some(format!(
+            "the model chooses between {} actions, this run's junctions need {}",
+            meta.actions(),
+            shape.actions
+        ));
     }
     let lanes = shape.lanes;
     let cells = cfg.env.partition.n_cells();
@@ -509,6 +530,7 @@ fn run<B: Backend + Send>(
                         value: extra[j].1,
                         reward: t.reward as f32,
                         done: false,
+                        valid: vclight_core::junction::N_PHASES as u32,
                     }),
                     // The horizon truncates the episode, it does not end it: the last
                     // transition is stored as truncated, not terminal, and the target
@@ -585,7 +607,7 @@ fn run<B: Backend + Send>(
                 agent: &agent,
                 norm: &norm,
                 rng: &rng,
-                layout: None,
+                layouts: &[],
             };
             save_all(&run, e0, &curve, &timing, &earlier, observer)?;
             last_save = Instant::now();
@@ -669,8 +691,9 @@ pub(crate) struct Run<'a> {
     pub(crate) agent: &'a Agent,
     pub(crate) norm: &'a Normaliser,
     pub(crate) rng: &'a ChaCha8Rng,
-    /// The scenario junction's layout (`None`: the testbed).
-    pub(crate) layout: Option<&'a vclight_core::layout::LayoutSignature>,
+    /// The scenario junctions' layouts (one, or several under a padded shared model;
+    /// none: the testbed).
+    pub(crate) layouts: &'a [vclight_core::layout::LayoutSignature],
 }
 
 /// Writes the learning curve, lets the observer draw it, then the checkpoint and
@@ -689,7 +712,7 @@ pub(crate) fn save_all(
         agent,
         norm,
         rng,
-        layout,
+        layouts,
     } = *run;
     let mut csv = String::from(CURVE_HEADER);
     csv.push('\n');
@@ -722,7 +745,12 @@ pub(crate) fn save_all(
         range_m: cfg.env.range_m,
         range_interval_m: cfg.range_interval_m,
         phase_obs: cfg.phase_obs,
-        layout: layout.cloned(),
+        layout: (layouts.len() == 1).then(|| layouts[0].clone()),
+        layouts: if layouts.len() > 1 {
+            layouts.to_vec()
+        } else {
+            Vec::new()
+        },
         green_s: cfg.env.green_s,
         lanes,
         cells,

@@ -37,6 +37,7 @@ fn cfg(algo: Algo, episodes: usize) -> TrainConfig {
         begin: Some(60.0),
         end: Some(300.0),
         scale: [0.8, 1.5],
+        also: Vec::new(),
     });
     c
 }
@@ -95,8 +96,7 @@ fn resumed_scenario_training_equals_uninterrupted() {
 /// One policy over the 4×4 grid's 16 lights (one layout): every light decides (at
 /// least every 63 s: the maximum green plus a yellow, so ≥ 16 × 3 decisions in the
 /// 180 s window), each light's transitions a trajectory, and the same seed gives the
-/// same weights twice over. Lights of different layouts (the spider's) are refused,
-/// naming the difference.
+/// same weights twice over.
 #[test]
 fn one_policy_over_a_grid_of_lights() {
     if !sumo_present() {
@@ -119,10 +119,136 @@ fn one_policy_over_a_grid_of_lights() {
     assert!(weights(&tmp.path().join("a")) == weights(&tmp.path().join("b")));
     let meta = std::fs::read_to_string(tmp.path().join("a/checkpoint/checkpoint.json")).unwrap();
     assert!(meta.contains("\"lanes\": 8"), "{meta}");
-    let mut c = cfg(Algo::Ppo, 1);
-    c.scenario.as_mut().unwrap().path = root.join("spider/spider.sumocfg");
-    let e = train_scenario(&c, &tmp.path().join("c"), false, &mut Quiet)
-        .unwrap_err()
+}
+
+/// One PPO over the spider's 11 lights of 9 layouts (4–5 rows, 2–3 actions; NETWORKS
+/// §6): the model is padded to 5 rows and 3 actions, the checkpoint records the 9
+/// layouts, every light decides, and the model then drives every spider light — a
+/// 2-action light choosing between its own 2 (probabilities over them summing to 1) —
+/// while a grid light, a layout it never saw, is refused naming the difference. The
+/// DQN trains over the same lights with masked targets.
+#[test]
+fn one_padded_policy_over_mixed_layouts() {
+    if !sumo_present() {
+        return;
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let spider = |c: &mut TrainConfig| {
+        let s = c.scenario.as_mut().unwrap();
+        s.path = root.join("spider/spider.sumocfg");
+        s.begin = Some(0.0);
+        s.end = Some(180.0);
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let mut c = cfg(Algo::Ppo, 2);
+    spider(&mut c);
+    let curve = train_scenario(&c, &tmp.path().join("a"), false, &mut Quiet).unwrap();
+    assert!(curve.iter().all(|r| r.decisions >= 11 * 3), "{curve:?}");
+    let dir = tmp.path().join("a");
+    let meta: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("checkpoint/checkpoint.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(meta["lanes"], 5);
+    assert!(meta.get("layout").is_none(), "{meta}");
+    assert_eq!(meta["layouts"].as_array().unwrap().len(), 9);
+    let prep = vclight_train::scenario::prepare(c.scenario.as_ref().unwrap(), 500.0, true)
+        .unwrap()
+        .remove(0);
+    assert_eq!((prep.shape.lanes, prep.shape.actions), (5, 3));
+    let model = vclight_rl::policy::ModelPolicy::load(&dir).unwrap();
+    for l in &prep.layouts {
+        vclight_rl::link_policy::LinkModelController::new("m", model.clone(), l, 500.0)
+            .unwrap_or_else(|e| panic!("{}: {e}", l.id));
+    }
+    let two = prep.layouts.iter().find(|l| l.actions.len() == 2).unwrap();
+    let pad = vclight_core::padding::Padding::new((two.rows.len(), 2), (5, 3)).unwrap();
+    let cells = c.env.partition.n_cells();
+    let (a, p) = model
+        .act_padded(
+            vclight_core::state::StateTensor::zeros(two.rows.len(), cells),
+            vec![1.0, 0.0, 0.5, 0.0, 0.3],
+            &pad,
+            &mut Vec::new(),
+        )
+        .unwrap();
+    assert!(a < 2 && p.len() == 2, "{a} {p:?}");
+    assert!((p.iter().sum::<f32>() - 1.0).abs() < 1e-5, "{p:?}");
+    let mut g = cfg(Algo::Ppo, 1);
+    g.scenario.as_mut().unwrap().path = root.join("grid4/grid4.sumocfg");
+    let grid = vclight_train::scenario::prepare(g.scenario.as_ref().unwrap(), 500.0, true)
+        .unwrap()
+        .remove(0);
+    let e = vclight_rl::link_policy::LinkModelController::new("m", model, &grid.layouts[0], 500.0)
+        .err()
+        .expect("a grid light is not a spider layout")
         .to_string();
-    assert!(e.contains("one layout") && e.contains("rows"), "{e}");
+    assert!(e.contains("none of the model's 9 layouts"), "{e}");
+    // The DQN over the same lights: its replay records each transition's next-state
+    // actions (2 or 3; the targets' maximum runs over them), and the model runs at
+    // every spider light.
+    let mut d = cfg(Algo::Dqn, 2);
+    d.dqn.replay = 4096;
+    spider(&mut d);
+    let dd = tmp.path().join("d");
+    train_scenario(&d, &dd, false, &mut Quiet).unwrap();
+    let (agent, meta) = vclight_rl::checkpoint::load(&dd.join("checkpoint")).unwrap();
+    assert_eq!(meta.layouts.len(), 9);
+    let vclight_rl::checkpoint::Agent::Dqn(q) = agent else {
+        panic!("a DQN")
+    };
+    let seen = &q.replay.next_valid[..q.replay.len];
+    assert!(seen.contains(&2) && seen.contains(&3), "{seen:?}");
+    assert!(seen.iter().all(|&v| v == 2 || v == 3), "{seen:?}");
+    let model = vclight_rl::policy::ModelPolicy::load(&dd).unwrap();
+    for l in &prep.layouts {
+        vclight_rl::link_policy::LinkModelController::new("q", model.clone(), l, 500.0)
+            .unwrap_or_else(|e| panic!("{}: {e}", l.id));
+    }
+}
+
+/// One PPO over two scenarios at once (`--scenario A,B`): episodes take them in turn
+/// (episode 0 the T junction's one light, episode 1 the spider's 11), the model is
+/// shaped over both (5 rows, 3 actions) and records the T junction's layout beside the
+/// spider's 9, and it runs at the lights of both.
+#[test]
+fn one_model_over_several_scenarios() {
+    if !sumo_present() {
+        return;
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let mut c = cfg(Algo::Ppo, 2);
+    {
+        let s = c.scenario.as_mut().unwrap();
+        s.also = vec![root.join("spider/spider.sumocfg")];
+        s.begin = Some(0.0);
+        s.end = Some(180.0);
+        s.scale = [1.0, 1.0];
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("m");
+    let curve = train_scenario(&c, &dir, false, &mut Quiet).unwrap();
+    // The T junction's 1 light decides at most every 5 s plus a switch: ≤ 36 + 1 in
+    // 180 s; the spider's 11 lights at least 11 × 3.
+    assert!(curve[0].decisions <= 37, "{curve:?}");
+    assert!(curve[1].decisions >= 11 * 3, "{curve:?}");
+    // 1 200 veh/h (T junction) and 1 200 veh/h (spider) scheduled per hour.
+    assert!(curve.iter().all(|r| r.flow > 0.0), "{curve:?}");
+    let meta: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("checkpoint/checkpoint.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(meta["lanes"], 5);
+    assert_eq!(meta["layouts"].as_array().unwrap().len(), 10);
+    let model = vclight_rl::policy::ModelPolicy::load(&dir).unwrap();
+    let preps =
+        vclight_train::scenario::prepare(c.scenario.as_ref().unwrap(), 500.0, true).unwrap();
+    assert_eq!(preps.len(), 2);
+    for p in &preps {
+        for &i in &p.agents {
+            let l = &p.layouts[i];
+            vclight_rl::link_policy::LinkModelController::new("m", model.clone(), l, 500.0)
+                .unwrap_or_else(|e| panic!("{}: {e}", l.id));
+        }
+    }
 }

@@ -164,6 +164,7 @@ fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
         begin: sa.begin,
         end: sa.end,
         scale: [sa.scale, sa.scale],
+        also: Vec::new(),
     };
     let models_dir = save_experiment(a, out, &cfg)?;
     let t0 = std::time::Instant::now();

@@ -91,13 +91,15 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
-    /// Train at a traffic light of a SUMO scenario (a `.sumocfg`; `testbed`, the
-    /// default, is the paper's network): its rows and actions from the junction's
-    /// layout, recorded in the model; SUMO backend.
-    #[arg(long)]
-    scenario: Option<String>,
-    /// On a scenario: the traffic lights one shared policy drives, comma-separated, all
-    /// of one layout (default: every controllable one).
+    /// Train at the traffic lights of a SUMO scenario (a `.sumocfg`; `testbed`, the
+    /// default, is the paper's network): rows and actions from the junctions' layouts,
+    /// recorded in the model; SUMO backend. Several, comma-separated, train one shared
+    /// model on all of them at once (episodes take them in turn).
+    #[arg(long, value_delimiter = ',')]
+    scenario: Vec<String>,
+    /// On a scenario: the traffic lights one shared policy drives, comma-separated
+    /// (default: every controllable one); lights of different layouts share one PPO
+    /// padded to the most rows and actions.
     #[arg(long, value_delimiter = ',')]
     tls: Vec<String>,
     /// On a scenario: begin (s; default: the file's).
@@ -149,7 +151,12 @@ impl Args {
     /// Refuses flags that would be ignored: the testbed's demand and horizon on a
     /// scenario, the scenario's lights, window and scale without one.
     fn check_scenario_flags(&self) -> Result<(), InputError> {
-        let on_scenario = self.scenario.as_deref().is_some_and(|p| p != "testbed");
+        if self.scenario.len() > 1 && self.scenario.iter().any(|p| p == "testbed") {
+            return Err(InputError(
+                "--scenario: the testbed trains on its own (its environment is the paper's); list only .sumocfg files to train on several at once".into(),
+            ));
+        }
+        let on_scenario = self.scenario.iter().any(|p| p != "testbed");
         let flags: Vec<(bool, &str)> = if on_scenario {
             vec![
                 (self.flow.is_some(), "--flow"),
@@ -176,9 +183,12 @@ impl Args {
         }
     }
 
-    /// The scenario these flags name (`None`: the testbed).
+    /// The scenarios these flags name (`None`: the testbed).
     fn scenario_training(&self) -> Option<vclight_train::scenario::ScenarioTraining> {
-        let path = self.scenario.as_deref().filter(|p| *p != "testbed")?;
+        let (path, also) = self.scenario.split_first()?;
+        if self.scenario == ["testbed"] {
+            return None;
+        }
         let scale = match self.scale.as_slice() {
             [] => [1.0, 1.0],
             [a] => [*a, *a],
@@ -190,6 +200,7 @@ impl Args {
             begin: self.begin,
             end: self.end,
             scale,
+            also: also.iter().map(Into::into).collect(),
         })
     }
 }

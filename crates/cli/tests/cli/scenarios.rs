@@ -270,13 +270,27 @@ fn learned_controller_on_a_scenario() {
             vec![
                 "train",
                 "--scenario",
-                &sp,
+                &format!("testbed,{t}"),
                 "--backend",
                 "sumo",
                 "--out",
                 e2.to_str().unwrap(),
             ],
-            "one policy drives lights of one layout",
+            "the testbed trains on its own",
+        ),
+        (
+            vec![
+                "train",
+                "--scenario",
+                &format!("{t},{sp}"),
+                "--backend",
+                "sumo",
+                "--tls",
+                "C",
+                "--out",
+                e2.to_str().unwrap(),
+            ],
+            "--tls names lights of one scenario",
         ),
         (
             vec![

@@ -311,6 +311,36 @@ fn upstream_coverage_divides_occupancy_by_the_road_covered() {
     assert_eq!(x.data, y.data);
 }
 
+/// The testbed with all nine junctions signalised (`scenarios/testbed9`, netconvert's
+/// `--tls.set` over the testbed's net): node 9 keeps SPEC §3's 12 rows in order (the
+/// right turns, green in every phase of SUMO's program, drop out as on the testbed)
+/// with the program's 4 green stages; the four middle junctions of the outer sides
+/// (6, 8, 10, 12) are 4-way lights of 8 rows and 2 stages; the corners (5, 7, 11, 13),
+/// whose programs have one green stage, are not agents.
+#[test]
+fn testbed_with_nine_lights() {
+    let s = Scenario::load(&scenarios().join("testbed9/testbed9.sumocfg")).unwrap();
+    let all = JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default()).unwrap();
+    assert_eq!(all.len(), 9);
+    for l in &all {
+        let (rows, stages, agent) = match l.id.as_str() {
+            "9" => (12, 4, true),
+            "6" | "8" | "10" | "12" => (8, 2, true),
+            _ => (0, 1, false),
+        };
+        assert_eq!(
+            (l.rows.len(), l.stages.len(), l.controllable),
+            (rows, stages, agent),
+            "{}",
+            l.id
+        );
+    }
+    let nine = all.iter().find(|l| l.id == "9").unwrap();
+    for (row, r) in nine.rows.iter().enumerate() {
+        assert_eq!(r.lane, SPEC_ROWS[row].0, "row {row}");
+    }
+}
+
 /// The spider net's signalised centre has five legs: five approaches, ordered by
 /// bearing from the one nearest 180° clockwise, every incoming lane a row.
 #[test]

@@ -63,6 +63,7 @@ fn model_with(dir: &Path, sig: Option<LayoutSignature>, seed: u64, phase_obs: bo
         range_interval_m: None,
         phase_obs,
         layout: sig,
+        layouts: Vec::new(),
         green_s: 15.0,
         lanes: rows,
         cells: 10,
