@@ -44,9 +44,25 @@ fn model(dir: &Path, sig: Option<LayoutSignature>, seed: u64) {
 
 /// [`model`], taking the phase features when `phase_obs`.
 fn model_with(dir: &Path, sig: Option<LayoutSignature>, seed: u64, phase_obs: bool) {
-    let (rows, actions) = sig
-        .as_ref()
-        .map_or((12, 8), |s| (s.rows.len(), s.actions.len()));
+    model_over(dir, (sig, Vec::new()), seed, phase_obs)
+}
+
+/// [`model_with`] at one layout, or shared over several (`layouts`: padded to the most
+/// rows and actions).
+fn model_over(
+    dir: &Path,
+    (sig, layouts): (Option<LayoutSignature>, Vec<LayoutSignature>),
+    seed: u64,
+    phase_obs: bool,
+) {
+    let (rows, actions) = match (&sig, layouts.is_empty()) {
+        (Some(s), _) => (s.rows.len(), s.actions.len()),
+        (None, false) => (
+            layouts.iter().map(|l| l.rows.len()).max().unwrap(),
+            layouts.iter().map(|l| l.actions.len()).max().unwrap(),
+        ),
+        (None, true) => (12, 8),
+    };
     let extra = if phase_obs {
         vclight_core::phase_obs::n_phase_features(actions)
     } else {
@@ -63,7 +79,7 @@ fn model_with(dir: &Path, sig: Option<LayoutSignature>, seed: u64, phase_obs: bo
         range_interval_m: None,
         phase_obs,
         layout: sig,
-        layouts: Vec::new(),
+        layouts,
         green_s: 15.0,
         lanes: rows,
         cells: 10,
@@ -125,6 +141,49 @@ fn field_of(e: DeployError) -> (String, String) {
         DeployError::BadFrame { field, message } => (field, message),
         other => panic!("expected a bad frame, got {other}"),
     }
+}
+
+/// A model shared over two layouts — the T junction's C (5 rows, 2 actions) and the
+/// spider's centre A1 (5 rows, 3 actions), padded to 3 actions — serves a site of
+/// each: each answer is one of the site's own actions with a probability per action
+/// summing to 1, with the phase features padded too; a site of a third layout (a grid
+/// light) is refused naming the model's layouts.
+#[test]
+fn a_padded_model_serves_sites_of_each_of_its_layouts() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = site_of("tjunction/tjunction.sumocfg", "C");
+    let a1 = site_of("spider/spider.sumocfg", "A1");
+    let sigs = vec![t.layout.signature(), a1.layout.signature()];
+    model_over(tmp.path(), (None, sigs), 4, true);
+    let a1_rows: Vec<String> = a1.layout.rows.iter().map(|r| r.lane.clone()).collect();
+    let mut d =
+        Decider::load_sites(tmp.path(), DeployConfig::default(), vec![spec(t), spec(a1)]).unwrap();
+    for (at, out) in [
+        (2, d.decide(&t_frame(0.0)).unwrap()),
+        (
+            3,
+            d.decide(&frame(
+                "A1",
+                0.0,
+                &a1_rows
+                    .iter()
+                    .map(|l| (l.as_str(), &[(20.0, 2.0)][..]))
+                    .collect::<Vec<_>>(),
+            ))
+            .unwrap(),
+        ),
+    ] {
+        assert_eq!(out.mode, "model");
+        assert_eq!(out.probabilities.len(), at);
+        assert!((out.probabilities.iter().sum::<f32>() - 1.0).abs() < 1e-5);
+        assert!(usize::from(out.phase) < at);
+    }
+    let grid = site_of("grid4/grid4.sumocfg", "A0");
+    let e = Decider::load_sites(tmp.path(), DeployConfig::default(), vec![spec(grid)])
+        .err()
+        .expect("a grid light is neither layout")
+        .to_string();
+    assert!(e.contains("none of the model's 2 layouts"), "{e}");
 }
 
 /// A site file as `vclight scenario site` writes it loads back to the same layout (its
