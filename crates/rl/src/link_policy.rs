@@ -29,7 +29,6 @@ pub struct LinkModelController {
     encoder: LayoutEncoder,
     pad: Padding,
     buf: Vec<f32>,
-    phase: Vec<f32>,
 }
 
 impl LinkModelController {
@@ -63,7 +62,6 @@ impl LinkModelController {
             model,
             actions,
             buf: Vec::new(),
-            phase: Vec::new(),
         })
     }
 
@@ -89,13 +87,13 @@ impl LinkController for LinkModelController {
     }
     fn try_decide(&mut self, v: &LinkView<'_>) -> Result<(usize, f64), String> {
         let state = self.encoder.encode(&v.view.rows);
-        self.phase.clear();
+        let mut phase = Vec::new();
         if self.model.meta().phase_obs {
-            link_phase_features(&self.actions, v.running, &mut self.phase);
+            link_phase_features(&self.actions, v.running, &mut phase);
         }
         let (a, _) = self
             .model
-            .act_padded(state, self.phase.clone(), &self.pad, &mut self.buf)
+            .act_padded(state, phase, &self.pad, &mut self.buf)
             .map_err(|e| format!("model {}: {e}", self.name))?;
         let a = a as usize;
         if a >= self.actions.len() {
