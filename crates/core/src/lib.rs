@@ -45,6 +45,7 @@ pub mod netcontrol;
 pub mod netenv;
 pub mod netinfo;
 pub mod netmetrics;
+pub mod netsummary;
 pub mod padding;
 pub mod partition;
 pub mod phase_obs;

@@ -461,8 +461,8 @@ pub fn run<B: NetworkBackend>(
     while backend.time_s() < end {
         let t = backend.time_s();
         for (k, (light, layout)) in lights.iter_mut().zip(layouts).enumerate() {
-            let state: String = match &mut light.control {
-                Control::Program => program_at(&s.net.tls[layout.tls.ix()], t).state.to_string(),
+            let state: std::borrow::Cow<'_, str> = match &mut light.control {
+                Control::Program => program_at(&s.net.tls[layout.tls.ix()], t).state.into(),
                 Control::Guarded(c) => {
                     if light.schedule.due(t) {
                         let v = LinkView {
@@ -483,12 +483,12 @@ pub fn run<B: NetworkBackend>(
                                 source,
                             })?;
                     }
-                    light.schedule.show(t)
+                    light.schedule.show(t).into()
                 }
             };
-            if state != light.shown {
+            if *state != light.shown {
                 backend.set_state(k, &state);
-                light.shown = state;
+                light.shown = state.into_owned();
             }
         }
         last = backend.step().map_err(RunError::Backend)?;

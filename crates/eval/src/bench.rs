@@ -4,6 +4,8 @@
 //!
 //! - [`native_sim`]: the native simulator, one hour of the testbed at a flow, fixed
 //!   time, seed 1; [`bare_sumo_testbed`] the same hour in bare `sumo`;
+//! - [`scenario_sim`]: the native simulator on any SUMO scenario, beside bare `sumo` on
+//!   the same files;
 //! - [`sumo_backend`]: the SUMO backend over TraCI (full state each step) beside bare
 //!   `sumo` on the same files;
 //! - [`rl_steps`]: single-state inference and batch-64 training steps of the networks;
@@ -148,6 +150,174 @@ pub fn sumo_backend(
         },
         bare_s,
     })
+}
+
+/// The native simulator on a SUMO scenario beside bare `sumo` on the same files.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioBench {
+    /// The scenario file.
+    pub scenario: String,
+    /// Its window (s).
+    pub window_s: (f64, f64),
+    /// Vehicles scheduled.
+    pub vehicles: usize,
+    /// Native runs (the programs at every light), seconds sorted.
+    pub native_s: Vec<f64>,
+    /// Vehicle-steps of a native run.
+    pub vehicle_steps: u64,
+    /// SUMO's version and its bare runs (s, sorted), when asked for.
+    pub bare_sumo: Option<(String, Vec<f64>)>,
+    /// Peak resident memory of this process after the native runs (MiB; Linux).
+    pub peak_rss_mib: Option<f64>,
+}
+
+impl ScenarioBench {
+    /// Native median (s).
+    pub fn native_median_s(&self) -> f64 {
+        self.native_s[self.native_s.len() / 2]
+    }
+    /// Bare SUMO's median (s).
+    pub fn sumo_median_s(&self) -> Option<f64> {
+        self.bare_sumo.as_ref().map(|(_, w)| w[w.len() / 2])
+    }
+}
+
+/// Peak resident set of this process (MiB), from `/proc/self/status`.
+fn peak_rss_mib() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb: f64 = s
+        .lines()
+        .find(|l| l.starts_with("VmHWM:"))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()?;
+    Some(kb / 1024.0)
+}
+
+/// `runs` native runs of a scenario's window with its programs (seed: the file's; the
+/// simulator alone, no traffic-light views, as bare `sumo` computes none),
+/// then, with `sumo`, as many runs of bare `sumo` on the files the SUMO backend would
+/// write for it (no TraCI, tripinfo to `/dev/null`); `progress` hears each native run.
+pub fn scenario_sim(
+    path: &Path,
+    runs: usize,
+    sumo: bool,
+    progress: &mut dyn FnMut(usize, f64),
+) -> Result<ScenarioBench> {
+    use vclight_core::layout::{JunctionLayout, LayoutConfig};
+    use vclight_core::netcontrol::{run, Control};
+    let s = vclight_net::Scenario::load(path).map_err(|e| Error::Input(e.to_string()))?;
+    let (begin, end) = s.window(None, None).map_err(Error::Input)?;
+    let cfg = LayoutConfig::from_names(None, 300.0, false).map_err(Error::Input)?;
+    let layouts = JunctionLayout::all(&s.net, &cfg, &Default::default())
+        .map_err(|e| Error::Input(e.to_string()))?;
+    let guard = vclight_core::guard::PhaseGuard::new(Default::default())?;
+    let start = || {
+        vclight_sim::NativeRun::start(
+            &s,
+            &layouts,
+            (begin, end, 0.0),
+            s.seed,
+            vclight_sim::SimConfig::default(),
+        )
+        .map_err(Error::Input)
+    };
+    let mut native_s = Vec::new();
+    let mut vehicle_steps = 0;
+    for k in 0..runs.max(1) {
+        let t = Instant::now();
+        let mut sim = start()?.without_views();
+        let controls = layouts.iter().map(|_| Control::Program).collect();
+        run(&mut sim, &s, &layouts, controls, &guard, end, |_| {})
+            .map_err(|e| Error::Other(e.to_string()))?;
+        let _ = sim.finish();
+        let w = t.elapsed().as_secs_f64();
+        progress(k, w);
+        native_s.push(w);
+    }
+    // Vehicle-steps of one run, counted apart from the timed runs.
+    {
+        let mut sim = start()?;
+        let controls = layouts.iter().map(|_| Control::Program).collect();
+        let mut running = 0i64;
+        run(&mut sim, &s, &layouts, controls, &guard, end, |st| {
+            running += st.departed as i64 - st.arrived as i64;
+            vehicle_steps += running.max(0) as u64;
+        })
+        .map_err(|e| Error::Other(e.to_string()))?;
+    }
+    native_s.sort_by(f64::total_cmp);
+    let peak_rss_mib = peak_rss_mib();
+    let bare_sumo = if sumo {
+        let tools = vclight_sumo::locate::SumoTools::find().map_err(Error::other)?;
+        let dir = temp_dir("vclight-bench-scenario");
+        let files =
+            vclight_sumo::scenario::write_run(&s, &dir, begin, end).map_err(Error::other)?;
+        let mut walls = Vec::new();
+        for _ in 0..native_s.len().min(3) {
+            let t = Instant::now();
+            let out = std::process::Command::new(tools.tool("sumo"))
+                .arg("-c")
+                .arg(&files.config)
+                .args(["--no-step-log", "true", "--tripinfo-output", "/dev/null"])
+                .current_dir(&dir)
+                .output()?;
+            if !out.status.success() {
+                let _ = std::fs::remove_dir_all(&dir);
+                return Err(Error::Other(format!(
+                    "bare sumo failed: {}",
+                    String::from_utf8_lossy(&out.stderr)
+                )));
+            }
+            walls.push(t.elapsed().as_secs_f64());
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+        walls.sort_by(f64::total_cmp);
+        Some((tools.version().map_err(Error::other)?, walls))
+    } else {
+        None
+    };
+    Ok(ScenarioBench {
+        scenario: path.display().to_string(),
+        window_s: (begin, end),
+        vehicles: s.vehicles.len(),
+        native_s,
+        vehicle_steps,
+        bare_sumo,
+        peak_rss_mib,
+    })
+}
+
+impl std::fmt::Display for ScenarioBench {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (b, e) = self.window_s;
+        let hours = (e - b) / 3600.0;
+        let med = self.native_median_s();
+        write!(
+            f,
+            "{}: {} vehicles over {:.0} s (programs); native median {:.1} ms over {} runs ({:.1} ms per simulated hour, {} vehicle-steps)",
+            self.scenario,
+            self.vehicles,
+            e - b,
+            med * 1e3,
+            self.native_s.len(),
+            med * 1e3 / hours,
+            self.vehicle_steps
+        )?;
+        if let Some(m) = self.peak_rss_mib {
+            write!(f, "; peak RSS {m:.0} MiB")?;
+        }
+        if let (Some((v, _)), Some(s)) = (&self.bare_sumo, self.sumo_median_s()) {
+            write!(
+                f,
+                "\n  bare sumo ({v}): {:.0} ms: native is {:.0}x faster",
+                s * 1e3,
+                s / med
+            )?;
+        }
+        Ok(())
+    }
 }
 
 /// The median of `iters` timed calls of `f` (ms), after 3 untimed ones.

@@ -170,32 +170,35 @@ impl CompareConfig {
 
 impl CompareConfig {
     /// The comparison at a traffic light of a SUMO scenario (`st`): each method's
-    /// training run there (SUMO backend; a scenario runs only in SUMO so far), with its
-    /// model folder under `models_dir`.
+    /// training run there on `backend` (`sumo` or `native`), with its model folder
+    /// under `models_dir`.
     pub fn scenario_models(
         &self,
         st: &vclight_train::scenario::ScenarioTraining,
         models_dir: &Path,
+        backend: &str,
     ) -> Vec<(String, TrainConfig, PathBuf)> {
         self.methods
             .iter()
             .map(|m| {
                 let mut tc = m.train_config(&self.train);
                 tc.scenario = Some(st.clone());
-                tc.backend = "sumo".into();
+                tc.backend = backend.into();
                 (m.name.clone(), tc, models_dir.join(slug(&m.name)))
             })
             .collect()
     }
 
     /// The evaluation there: the classical controllers and the methods' models at the
-    /// scenario's light, at each demand scale, the experiment's runs and seed.
+    /// scenario's light, at each demand scale, the experiment's runs and seed, on
+    /// `backend`.
     pub fn scenario_eval_config(
         &self,
         st: &vclight_train::scenario::ScenarioTraining,
         scales: Vec<f64>,
         warmup_s: f64,
         models_dir: &Path,
+        backend: &str,
     ) -> crate::scenario_grid::ScenarioEvalConfig {
         let mut controllers = self.classical.clone();
         for m in &self.methods {
@@ -216,7 +219,7 @@ impl CompareConfig {
             runs: self.runs,
             seed: self.seed,
             range_m: self.train.env.range_m,
-            backend: "sumo".into(),
+            backend: backend.into(),
             guard: self.guard,
             classical: vclight_core::controllers::ClassicalConfig::for_guard(&self.guard),
         }

@@ -81,7 +81,7 @@ pub struct ScenarioEvalConfig {
     pub seed: u64,
     /// Sensor range of the trained models (m).
     pub range_m: f64,
-    /// `sumo` (the native simulator runs only the testbed so far).
+    /// `sumo` or `native` (the native simulator on the scenario's own files).
     pub backend: String,
     /// The guard every controller runs under.
     #[serde(default = "GuardConfig::comparison")]
@@ -98,13 +98,7 @@ impl ScenarioEvalConfig {
     /// Checks the settings; a bad one is an [`Error::Input`] naming it.
     pub fn validate(&self) -> Result<()> {
         let bad = |m: String| Err(Error::Input(m));
-        if self.backend == "native" {
-            return bad(format!(
-                "--scenario {}: the native backend runs only the testbed so far (until the native simulator imports SUMO networks); use --backend sumo",
-                self.scenario.display()
-            ));
-        }
-        if self.backend != "sumo" {
+        if self.backend != "sumo" && self.backend != "native" {
             return bad(format!(
                 "unknown backend {:?} (native or sumo)",
                 self.backend
@@ -265,44 +259,47 @@ fn controls(
         .collect()
 }
 
-/// Runs one job in SUMO (its files in a temporary folder, removed afterwards).
+/// Runs one job on the configuration's backend: natively, or in SUMO (its files in a
+/// temporary folder of its own, removed afterwards; SUMO is looked for only then).
 pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSummary> {
     let r = cfg.run_of(job).resolve()?;
     let guard = PhaseGuard::new(cfg.guard)?;
     let ctl = controls(&job.controller, &r, &guard, (cfg.range_m, &cfg.classical))?;
-    let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
-    // A folder of its own even when runs of the same name overlap (a tuning search's
-    // candidates).
-    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let dir = temp_dir(&format!("vclight-eval-{}-{k}", job.stem()));
+    let dir = temp_dir(&format!("vclight-eval-{}", job.stem()));
     let window = Window {
         begin: r.begin,
         end: r.end,
         warmup: cfg.warmup_s,
     };
     let label = display_name(&job.controller);
-    let out = simulate_controls(
-        &tools,
-        &r.scenario,
-        &r.layouts,
-        &label,
-        ctl,
-        &guard,
-        window,
-        &dir,
-    );
-    let _ = std::fs::remove_dir_all(&dir);
-    let mut s = out.map_err(|e| Error::Other(e.to_string()))?;
+    let mut s = if cfg.backend == "native" {
+        crate::simulate::simulate_controls_native(
+            &r.scenario,
+            &r.layouts,
+            &label,
+            ctl,
+            &guard,
+            window,
+        )?
+    } else {
+        let tools =
+            vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
+        let out = simulate_controls(
+            &tools,
+            &r.scenario,
+            &r.layouts,
+            &label,
+            ctl,
+            &guard,
+            window,
+            &dir,
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+        out.map_err(|e| Error::Other(e.to_string()))?
+    };
     // The junction metrics of the lights controlled, not of those replaying programs.
-    let controlled: Vec<&str> = r
-        .layouts
-        .iter()
-        .filter(|l| l.controllable)
-        .map(|l| l.id.as_str())
-        .collect();
     s.junctions
-        .retain(|id, _| controlled.contains(&id.as_str()));
+        .retain(|id, _| r.layouts.iter().any(|l| l.controllable && &l.id == id));
     Ok(s)
 }
 
@@ -514,12 +511,22 @@ pub fn markdown(cfg: &ScenarioEvalConfig, table: &ScenarioSummaryTable) -> Strin
     let guard = cfg.guard;
     writeln!(
         s,
-        "{} on SUMO, [{}, {}) s, warm-up {} s, {} run(s) each (SUMO seeds {}…), guard: {}; classical settings: {}\n",
+        "{} on {}, [{}, {}) s, warm-up {} s, {} run(s) each ({} seeds {}…), guard: {}; classical settings: {}\n",
         cfg.scenario.display(),
+        if cfg.backend == "native" {
+            "the native simulator"
+        } else {
+            "SUMO"
+        },
         cfg.begin.map_or("file".into(), |b| b.to_string()),
         cfg.end.map_or("file".into(), |e| e.to_string()),
         cfg.warmup_s,
         cfg.runs,
+        if cfg.backend == "native" {
+            "engine"
+        } else {
+            "SUMO"
+        },
         FIRST_EVAL_SEED + cfg.seed,
         guard.describe(),
         if cfg.classical == ClassicalConfig::tuned() {
@@ -599,11 +606,13 @@ mod tests {
     fn bad_settings_are_named() {
         let mut c = cfg();
         c.backend = "native".into();
+        c.validate().unwrap();
+        c.backend = "cityflow".into();
         assert!(c
             .validate()
             .unwrap_err()
             .to_string()
-            .contains("only the testbed"));
+            .contains("unknown backend \"cityflow\""));
         let mut c = cfg();
         c.controllers = vec!["greedy".into()];
         assert!(c.validate().unwrap_err().to_string().contains("\"greedy\""));

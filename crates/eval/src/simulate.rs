@@ -19,6 +19,7 @@ use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::guard::{GuardConfig, PhaseGuard};
 use vclight_core::layout::{JunctionLayout, LayoutConfig};
 use vclight_core::metrics::MetricsAccumulator;
+use vclight_core::netsummary::{drive, RunLabels, Window};
 use vclight_core::signals::run_plan;
 use vclight_core::testbed::Testbed;
 
@@ -299,28 +300,50 @@ impl ScenarioRun {
     }
 }
 
-/// Runs a SUMO scenario on `backend` with `controller` at every light asked for,
-/// under [`GuardConfig::comparison`]; SUMO's files go to a temporary folder that is
-/// removed afterwards. Only the SUMO backend runs a scenario other than the testbed
-/// so far: `native` is an [`Error::Input`] saying so.
+/// Runs a SUMO scenario on `backend` (`sumo` or `native`) with `controller` at every
+/// light asked for, under [`GuardConfig::comparison`]; SUMO's files go to a temporary
+/// folder that is removed afterwards.
 pub fn simulate_scenario(
     run: &ScenarioRun,
     backend: &str,
     controller: &str,
 ) -> Result<vclight_sumo::simulate::ScenarioSummary> {
-    match backend {
-        "sumo" => {}
-        "native" => {
-            return Err(Error::Input(format!(
-                "--scenario {}: the native backend runs only the testbed so far (until the native simulator imports SUMO networks); use --backend sumo",
-                run.path.display()
-            )))
-        }
-        other => {
-            return Err(Error::Input(format!(
-                "unknown backend {other:?} (native or sumo)"
-            )))
-        }
+    if !vclight_train::backend::NAMES.contains(&backend) {
+        return Err(Error::Input(format!(
+            "unknown backend {backend:?} (native or sumo)"
+        )));
+    }
+    if backend == "native" {
+        let r = run.resolve()?;
+        let guard = PhaseGuard::new(GuardConfig::comparison())?;
+        let controls = r
+            .layouts
+            .iter()
+            .map(|l| {
+                vclight_core::netcontrol::controller(
+                    controller,
+                    &r.scenario,
+                    l,
+                    &guard,
+                    r.begin,
+                    r.end,
+                )
+            })
+            .collect::<std::result::Result<Vec<_>, String>>()
+            .map_err(Error::Input)?;
+        let window = Window {
+            begin: r.begin,
+            end: r.end,
+            warmup: run.warmup,
+        };
+        return simulate_controls_native(
+            &r.scenario,
+            &r.layouts,
+            controller,
+            controls,
+            &guard,
+            window,
+        );
     }
     let r = run.resolve()?;
     let guard = PhaseGuard::new(GuardConfig::comparison())?;
@@ -341,7 +364,43 @@ pub fn simulate_scenario(
     out.map_err(|e| Error::Input(e.to_string()))
 }
 
-/// A per-process temporary folder named after `what`.
+/// [`simulate_scenario`] on the native simulator with the controls given (one per light
+/// of `layouts`), reported as `label`; the scenario's seed seeds the engine.
+pub fn simulate_controls_native(
+    s: &vclight_net::Scenario,
+    layouts: &[JunctionLayout],
+    label: &str,
+    controls: Vec<vclight_core::netcontrol::Control>,
+    guard: &PhaseGuard,
+    window: Window,
+) -> Result<vclight_sumo::simulate::ScenarioSummary> {
+    let mut sim = vclight_sim::NativeRun::start(
+        s,
+        layouts,
+        (window.begin, window.end, window.warmup),
+        s.seed,
+        vclight_sim::SimConfig::default(),
+    )
+    .map_err(|e| Error::Input(format!("{}: {e}", s.path.display())))?;
+    let driven = drive(&mut sim, s, layouts, controls, guard, window)
+        .map_err(|e| Error::Input(e.to_string()))?;
+    let (network, mean_queue, _) = sim.finish();
+    let labels = RunLabels {
+        backend: "native",
+        scenario: s,
+        layouts,
+        controller: label,
+        guard: guard.config(),
+        window,
+    };
+    Ok(driven.summary(labels, network, mean_queue))
+}
+
+/// A temporary folder named after `what`.
+/// Each call its own (a counter after the process id), so runs in parallel threads
+/// never share SUMO's files.
 pub(crate) fn temp_dir(what: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("{what}-{}", std::process::id()))
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    std::env::temp_dir().join(format!("{what}-{}-{k}", std::process::id()))
 }

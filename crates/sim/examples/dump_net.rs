@@ -5,12 +5,12 @@ fn main() {
     let tb = Testbed::paper();
     let net = Network::build(&tb);
     for l in &net.links {
-        if l.node.0 == 9 || l.node.0 == 6 || l.node.0 == 5 {
+        if l.node == 9 || l.node == 6 || l.node == 5 {
             let via = &net.lanes[l.via as usize];
             let from = tb.edge(net.lanes[l.from_lane as usize].edge);
             println!(
                 "node {} {} lane {} -> {} {:?}: length {:.2} speed {:.2}",
-                l.node.0,
+                l.node,
                 from.name,
                 net.lanes[l.from_lane as usize].index,
                 tb.edge(l.to_edge).name,

@@ -68,6 +68,19 @@ pub struct SimConfig {
     pub sigma: Option<f64>,
     /// Overrides the speed-factor deviation (0: every vehicle drives at the limit).
     pub speed_dev: Option<f64>,
+    /// Whether every vehicle registers its approach at its next link from any distance,
+    /// as SUMO does (its scan of the links ahead always reaches the first one), instead
+    /// of only within its look-ahead. Off by default: the calibration of
+    /// `gap_acceptance_s` was made without it, and with it the generated scenarios
+    /// part further from SUMO (docs/native.md).
+    pub approach_from_afar: bool,
+    /// Whether a link with an internal junction (SUMO's `cont`) is entered without
+    /// yielding at the stop line, its vehicles then waiting inside the junction for the
+    /// links that cross them there, as in SUMO; otherwise they wait at the stop line
+    /// for the whole path. Off by default: it brings the T junction's left turn to
+    /// SUMO's delay, but vehicles waiting inside deadlock other scenarios
+    /// (docs/native.md).
+    pub internal_junctions: bool,
 }
 
 impl Default for SimConfig {
@@ -80,6 +93,8 @@ impl Default for SimConfig {
             time_to_impatience_s: 180.0,
             sigma: None,
             speed_dev: None,
+            approach_from_afar: false,
+            internal_junctions: false,
         }
     }
 }
@@ -104,6 +119,7 @@ struct Veh {
     length: f64,
     min_gap: f64,
     factor: f64,
+    speed_mean: f64,
     speed_dev: f64,
     route_start: u32,
     route_len: u16,
@@ -112,8 +128,13 @@ struct Veh {
     next_lane: LaneIdx,
     wait_consec: f64,
     wait_edge: f64,
+    /// SUMO's tripinfo `waitingTime` so far (s at ≤ 0.1 m/s).
+    wait_total: f64,
+    /// SUMO's tripinfo `timeLoss` so far (s).
+    time_loss: f64,
     depart: f64,
     inserted: f64,
+    arrived: Option<f64>,
     junction_entry: f64,
     /// This step's lane limit (never below comfortable braking), set in phase 1.
     lmax: f64,
@@ -126,6 +147,57 @@ struct ApproachRec {
     arrival: f64,
     arrival_braking: f64,
     leave: f64,
+}
+
+/// One vehicle for [`Engine::with`]: when it departs, its edges, its type.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleSpec {
+    /// Scheduled departure (s).
+    pub depart_s: f64,
+    /// Its edges (each step connected by some lane).
+    pub route: Vec<EdgeId>,
+    /// Krauss parameters (the vType's).
+    pub params: Params,
+    /// Length (m).
+    pub length_m: f64,
+    /// minGap (m).
+    pub min_gap_m: f64,
+    /// Mean speed factor.
+    pub speed_factor: f64,
+    /// Speed-factor deviation.
+    pub speed_dev: f64,
+}
+
+/// A vehicle's trip so far, as SUMO's tripinfo has it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TripState {
+    /// Scheduled departure (s).
+    pub scheduled_s: f64,
+    /// Insertion (s).
+    pub inserted_s: Option<f64>,
+    /// Arrival (s).
+    pub arrived_s: Option<f64>,
+    /// Time lost below the ideal speed (s).
+    pub time_loss_s: f64,
+    /// Seconds at ≤ 0.1 m/s.
+    pub waiting_s: f64,
+}
+
+/// A vehicle on a lane (see [`Engine::lane_vehicles`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LaneVehicle {
+    /// Its index in the engine's vehicles.
+    pub id: u32,
+    /// Distance from its front to the lane end (m).
+    pub to_end_m: f64,
+    /// Speed (m/s).
+    pub speed_mps: f64,
+    /// Length (m).
+    pub length_m: f64,
+    /// Seconds below 0.1 m/s since entering the current edge.
+    pub waiting_s: f64,
+    /// Fuel this step (mL).
+    pub fuel_ml: f64,
 }
 
 /// A read-only view of a running vehicle.
@@ -187,13 +259,19 @@ pub struct Engine {
     routes: Vec<EdgeId>,
     /// Vehicles of each lane, front (nearest the lane end) first.
     lane_q: Vec<Vec<u32>>,
-    signals: [SignalState; N_INCOMING_LANES],
+    /// The lanes that may hold vehicles (every lane a vehicle entered since it was
+    /// last found empty): the step's phases visit only these, in lane order.
+    occupied: LaneSet,
+    /// One state per signal slot ([`Network::signals`]).
+    signals: Vec<SignalState>,
     time: f64,
     rng: ChaCha8Rng,
     next_trip: usize,
     /// Pending trips per source edge, FIFO.
     pending: Vec<(EdgeId, VecDeque<u32>)>,
     teleporting: Vec<u32>,
+    /// Vehicles whose jam teleport started this step.
+    teleported: Vec<u32>,
     approaches: Vec<Vec<ApproachRec>>,
     next_speed: Vec<f64>,
     transfers: Vec<(LaneIdx, f64, u32)>,
@@ -206,9 +284,7 @@ impl Engine {
     /// A fresh simulation of `trips` (sorted by departure) on `tb` with `seed`.
     pub fn new(tb: &Testbed, trips: &[Trip], seed: u64, cfg: SimConfig) -> Result<Self, String> {
         let net = Network::build(tb);
-        let mut routes = Vec::new();
-        let mut vehs = Vec::with_capacity(trips.len());
-        let mut sources: Vec<EdgeId> = Vec::new();
+        let mut specs = Vec::with_capacity(trips.len());
         for (i, t) in trips.iter().enumerate() {
             if t.id as usize != i {
                 return Err(format!(
@@ -216,14 +292,14 @@ impl Engine {
                     t.id
                 ));
             }
-            if i > 0 && trips[i - 1].depart_s > t.depart_s {
-                return Err(format!("trips must be sorted by departure (trip {i})"));
-            }
             let edges = tb
                 .route_edges(&t.route)
                 .ok_or_else(|| format!("trip {i}: route is not a path"))?;
             if edges.len() < 2 {
                 return Err(format!("trip {i}: route needs at least two edges"));
+            }
+            if i > 0 && trips[i - 1].depart_s > t.depart_s {
+                return Err(format!("trips must be sorted by departure (trip {i})"));
             }
             if let Some((k, from, to)) = net.unconnected_step(&edges) {
                 return Err(format!(
@@ -232,28 +308,85 @@ impl Engine {
                     from.0, to.0
                 ));
             }
+            let vt = t.class.params();
+            specs.push(VehicleSpec {
+                depart_s: t.depart_s,
+                route: edges,
+                params: Params {
+                    accel: vt.accel,
+                    decel: vt.decel,
+                    emergency_decel: vt.emergency_decel,
+                    tau: vt.tau,
+                    sigma: vt.sigma,
+                    max_speed: vt.max_speed,
+                },
+                length_m: vt.length_m,
+                min_gap_m: vt.min_gap,
+                speed_factor: 1.0,
+                speed_dev: vt.speed_dev,
+            });
+        }
+        let n_edges = tb.edges.len();
+        let mut e = Self::with(net, n_edges, &specs, 0.0, seed, cfg)?;
+        // Right turns are never signalled; everything else starts red.
+        for (k, s) in e.signals.iter_mut().enumerate() {
+            if k % 4 == 0 {
+                *s = SignalState::GreenYield;
+            }
+        }
+        e.build_observation();
+        Ok(e)
+    }
+
+    /// A fresh simulation of `vehicles` (sorted by departure) on any network (an
+    /// imported one: [`Network::from_net`]) from `begin_s`; every signal starts red.
+    pub fn with(
+        net: Network,
+        n_edges: usize,
+        vehicles: &[VehicleSpec],
+        begin_s: f64,
+        seed: u64,
+        cfg: SimConfig,
+    ) -> Result<Self, String> {
+        let mut routes = Vec::new();
+        let mut vehs = Vec::with_capacity(vehicles.len());
+        let mut sources: Vec<EdgeId> = Vec::new();
+        for (i, t) in vehicles.iter().enumerate() {
+            if i > 0 && vehicles[i - 1].depart_s > t.depart_s {
+                return Err(format!(
+                    "vehicles must be sorted by departure (vehicle {i})"
+                ));
+            }
+            let edges = &t.route;
+            if edges.is_empty() {
+                return Err(format!("vehicle {i}: empty route"));
+            }
+            if edges.len() > u16::MAX as usize {
+                return Err(format!("vehicle {i}: a route of {} edges", edges.len()));
+            }
+            if let Some((k, from, to)) = net.unconnected_step(edges) {
+                return Err(format!(
+                    "vehicle {i}: no lane of edge {} leads to edge {} (step {k} of its route)",
+                    from.0, to.0
+                ));
+            }
             if !sources.contains(&edges[0]) {
                 sources.push(edges[0]);
             }
-            let vt = t.class.params();
+            let mut p = t.params;
+            p.sigma = cfg.sigma.unwrap_or(p.sigma);
             vehs.push(Veh {
                 state: VehState::NotYet,
                 lane: NONE,
                 pos: 0.0,
                 speed: 0.0,
                 accel: 0.0,
-                p: Params {
-                    accel: vt.accel,
-                    decel: vt.decel,
-                    emergency_decel: vt.emergency_decel,
-                    tau: vt.tau,
-                    sigma: cfg.sigma.unwrap_or(vt.sigma),
-                    max_speed: vt.max_speed,
-                },
-                length: vt.length_m,
-                min_gap: vt.min_gap,
+                p,
+                length: t.length_m,
+                min_gap: t.min_gap_m,
                 factor: 1.0,
-                speed_dev: vt.speed_dev,
+                speed_mean: t.speed_factor,
+                speed_dev: t.speed_dev,
                 route_start: routes.len() as u32,
                 route_len: edges.len() as u16,
                 route_idx: 0,
@@ -261,17 +394,21 @@ impl Engine {
                 next_lane: NONE,
                 wait_consec: 0.0,
                 wait_edge: 0.0,
+                wait_total: 0.0,
+                time_loss: 0.0,
                 depart: t.depart_s,
                 inserted: f64::NAN,
+                arrived: None,
                 junction_entry: 0.0,
                 lmax: 0.0,
                 look: 0.0,
             });
-            routes.extend(edges);
+            routes.extend(edges.iter().copied());
         }
         sources.sort();
         let n_lanes = net.lanes.len();
         let n_links = net.links.len();
+        let n_signals = net.signals;
         let mut e = Engine {
             net,
             cfg,
@@ -279,24 +416,20 @@ impl Engine {
             vehs,
             routes,
             lane_q: vec![Vec::new(); n_lanes],
-            signals: [SignalState::Red; N_INCOMING_LANES],
-            time: 0.0,
+            occupied: LaneSet::new(n_lanes),
+            signals: vec![SignalState::Red; n_signals],
+            time: begin_s,
             rng: ChaCha8Rng::seed_from_u64(seed),
             next_trip: 0,
             pending: sources.into_iter().map(|s| (s, VecDeque::new())).collect(),
             teleporting: Vec::new(),
+            teleported: Vec::new(),
             approaches: vec![Vec::new(); n_links],
             transfers: Vec::new(),
             obs: Observation::empty(),
             totals: Totals::default(),
-            edge_stats: vec![EdgeStats::default(); tb.edges.len()],
+            edge_stats: vec![EdgeStats::default(); n_edges],
         };
-        // Right turns are never signalled; everything else starts red.
-        for (k, s) in e.signals.iter_mut().enumerate() {
-            if k % 4 == 0 {
-                *s = SignalState::GreenYield;
-            }
-        }
         e.insert_pending();
         e.build_observation();
         Ok(e)
@@ -329,7 +462,46 @@ impl Engine {
 
     /// Sets node 9's 16 lane signals.
     pub fn set_signals(&mut self, s: &[SignalState; N_INCOMING_LANES]) {
-        self.signals = *s;
+        self.signals[..N_INCOMING_LANES].copy_from_slice(s);
+    }
+
+    /// The vehicles whose jam teleport started in the last step.
+    pub fn teleported_now(&self) -> &[u32] {
+        &self.teleported
+    }
+
+    /// Sets the signal slots from `first` on (an imported traffic light's links).
+    pub fn set_slots(&mut self, first: usize, s: &[SignalState]) {
+        self.signals[first..first + s.len()].copy_from_slice(s);
+    }
+
+    /// Every vehicle's trip as SUMO's tripinfo reports it at this time (running and
+    /// never inserted vehicles included), in the order the engine was given them.
+    pub fn trips(&self) -> impl Iterator<Item = TripState> + '_ {
+        self.vehs.iter().map(|x| TripState {
+            scheduled_s: x.depart,
+            inserted_s: (!x.inserted.is_nan()).then_some(x.inserted),
+            arrived_s: x.arrived,
+            time_loss_s: x.time_loss,
+            waiting_s: x.wait_total,
+        })
+    }
+
+    /// The vehicles on a lane, front first, as `(vehicle, distance to the lane end,
+    /// speed, length, waiting on this edge, fuel this step in mL)`.
+    pub fn lane_vehicles(&self, lane: LaneIdx) -> impl Iterator<Item = LaneVehicle> + '_ {
+        let len = self.net.lanes[lane as usize].length;
+        self.lane_q[lane as usize].iter().map(move |&v| {
+            let x = &self.vehs[v as usize];
+            LaneVehicle {
+                id: v,
+                to_end_m: (len - x.pos).max(0.0),
+                speed_mps: x.speed,
+                length_m: x.length,
+                waiting_s: x.wait_edge,
+                fuel_ml: fuel_ml_per_step(x.speed, x.accel),
+            }
+        })
     }
 
     /// Whether every trip has ended.
@@ -379,6 +551,22 @@ impl Engine {
         c
     }
 
+    /// The first lane from `from` on that holds vehicles, in lane order; lanes of the
+    /// set found empty leave it. Visiting lanes this way is visiting every lane in
+    /// order and skipping the empty ones, a lane filled during a phase included.
+    #[inline]
+    fn next_lane(&mut self, from: usize) -> Option<usize> {
+        let mut at = from;
+        loop {
+            let lane = self.occupied.next_from(at)?;
+            if !self.lane_q[lane].is_empty() {
+                return Some(lane);
+            }
+            self.occupied.remove(lane);
+            at = lane + 1;
+        }
+    }
+
     #[inline]
     fn route_edge(&self, v: &Veh, k: u16) -> Option<EdgeId> {
         (k < v.route_len).then(|| self.routes[(v.route_start + k as u32) as usize])
@@ -421,6 +609,7 @@ impl Engine {
     pub fn step(&mut self) {
         let t_new = self.time + 1.0;
         self.obs.clear();
+        self.teleported.clear();
         self.register_approaches();
         self.plan();
         self.move_all(t_new);
@@ -433,6 +622,50 @@ impl Engine {
 }
 
 use vclight_core::random::standard_normal as normal;
+
+/// A set of lanes, one bit each, visited in order.
+#[derive(Debug, Clone)]
+struct LaneSet {
+    words: Vec<u64>,
+}
+
+impl LaneSet {
+    fn new(n: usize) -> Self {
+        Self {
+            words: vec![0; n.div_ceil(64)],
+        }
+    }
+
+    #[inline]
+    fn insert(&mut self, l: usize) {
+        self.words[l / 64] |= 1 << (l % 64);
+    }
+
+    #[inline]
+    fn remove(&mut self, l: usize) {
+        self.words[l / 64] &= !(1 << (l % 64));
+    }
+
+    /// The smallest member ≥ `from`.
+    #[inline]
+    fn next_from(&self, from: usize) -> Option<usize> {
+        let mut w = from / 64;
+        if w >= self.words.len() {
+            return None;
+        }
+        let mut bits = self.words[w] & (!0u64 << (from % 64));
+        loop {
+            if bits != 0 {
+                return Some(w * 64 + bits.trailing_zeros() as usize);
+            }
+            w += 1;
+            if w >= self.words.len() {
+                return None;
+            }
+            bits = self.words[w];
+        }
+    }
+}
 
 /// The engine shows plans like any backend, through the core's one plan loop.
 impl vclight_core::signals::SignalTarget for Engine {

@@ -7,19 +7,24 @@
 //! fuel and the 300 s jam teleport. It exists to make training fast; its fidelity is
 //! checked against real SUMO by the `vclight-sumo` tests.
 //!
-//! - [`network`]: the static network built from the core testbed;
+//! - [`network`]: the static network built from the core testbed, or ([`import`])
+//!   from any SUMO `.net.xml`;
 //! - [`engine`]: the runtime state and the step function;
+//! - [`scenario`]: any SUMO scenario run natively behind the core's network contract;
 //! - [`krauss`], [`fuel`]: the pure models.
 
 pub mod engine;
 pub mod fuel;
+pub mod import;
 pub mod krauss;
 pub mod network;
+pub mod scenario;
 
 #[cfg(test)]
 mod tests;
 
 pub use engine::{Engine, SimConfig, Totals};
+pub use scenario::NativeRun;
 
 /// Runs the paper's fixed-time plan (SPEC §8: the core's `FixedTime` through the phase
 /// guard, shown by the core's plan loop) on `engine` until `until_s`, calling `on_step`

@@ -21,7 +21,7 @@
 //! turn yields.
 
 use vclight_core::junction::{Approach, IncomingLane, Turn, N_INCOMING_LANES};
-use vclight_core::testbed::{EdgeId, NodeId, NodeKind, Testbed, CONTROLLED_NODE};
+use vclight_core::testbed::{EdgeId, NodeKind, Testbed, CONTROLLED_NODE};
 
 /// netconvert's junction polygon reaches past the crossing road by about its corner
 /// radius on each side, which lengthens straight paths: measured on SUMO 1.28's build
@@ -58,8 +58,10 @@ pub struct Lane {
 /// How a link's right of way is decided.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Control {
-    /// At node 9: the signal of incoming lane `index` (`approach·4 + lane`).
-    Signal(u8),
+    /// Signal-controlled: slot `index` of the engine's signal vector (on the testbed,
+    /// node 9's incoming lane `approach·4 + lane`; on an imported network, the traffic
+    /// light's first slot plus the link index, see [`crate::import`]).
+    Signal(u32),
     /// At a priority junction: `true` for links from the major road.
     Priority(bool),
 }
@@ -87,8 +89,8 @@ pub struct Foe {
 /// A connection across a junction.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Link {
-    /// Junction.
-    pub node: NodeId,
+    /// Junction (the testbed's node number, or the model's junction index).
+    pub node: u32,
     /// Normal lane it leaves from.
     pub from_lane: LaneIdx,
     /// Its internal lane.
@@ -103,6 +105,19 @@ pub struct Link {
     pub control: Control,
     /// Conflicting links at the same junction.
     pub foes: Vec<Foe>,
+    /// Where its path passes an internal junction (SUMO's `cont`: a left turn enters
+    /// and waits inside the junction for the links that cross it there).
+    pub cont: Option<Cont>,
+}
+
+/// An internal junction on a link's path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cont {
+    /// Distance along the path to the internal junction (m): where a vehicle waits.
+    pub at_m: f64,
+    /// The links it yields to there (those from the internal junction's other incoming
+    /// lanes through its internal lanes), and whose paths it then crosses.
+    pub foes: Vec<LinkIdx>,
 }
 
 /// The static network.
@@ -122,6 +137,11 @@ pub struct Network {
     pub node9_incoming: [LaneIdx; N_INCOMING_LANES],
     /// Node 9's exit lanes by `approach·2 + lane`.
     pub node9_exit: [LaneIdx; 8],
+    /// Length of the engine's signal vector (the testbed: node 9's 16 lanes).
+    pub signals: usize,
+    /// Whether this is the testbed (node 9's lanes above are set, and the engine
+    /// reports the testbed's observation).
+    pub testbed: bool,
 }
 
 fn unit(a: Approach) -> (f64, f64) {
@@ -249,7 +269,7 @@ impl Network {
                 Control::Signal(
                     lanes[from_lane as usize]
                         .node9_incoming
-                        .expect("node 9 lane"),
+                        .expect("node 9 lane") as u32,
                 )
             } else {
                 let max_prio = tb
@@ -264,7 +284,7 @@ impl Network {
             lane_links[from_lane as usize].push(link_idx);
             edge_incoming_links[to.id.index()].push(link_idx);
             links.push(Link {
-                node: from.to,
+                node: from.to.0 as u32,
                 from_lane,
                 via,
                 to_edge: to.id,
@@ -272,6 +292,7 @@ impl Network {
                 turn: c.turn,
                 control,
                 foes: Vec::new(),
+                cont: None,
             });
         }
         // Conflicts, junction by junction.
@@ -337,6 +358,8 @@ impl Network {
             lane_links,
             node9_incoming,
             node9_exit,
+            signals: N_INCOMING_LANES,
+            testbed: true,
         }
     }
 
@@ -363,6 +386,7 @@ impl Network {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use vclight_core::testbed::NodeId;
 
     #[test]
     fn node9_links_and_conflicts() {
@@ -371,14 +395,14 @@ mod tests {
         let node9: Vec<&Link> = net
             .links
             .iter()
-            .filter(|l| l.node == CONTROLLED_NODE)
+            .filter(|l| l.node == CONTROLLED_NODE.0 as u32)
             .collect();
         assert_eq!(node9.len(), 16);
         let find = |a: Approach, turn: Turn| {
             net.links
                 .iter()
                 .position(|l| {
-                    l.node == CONTROLLED_NODE
+                    l.node == CONTROLLED_NODE.0 as u32
                         && l.turn == turn
                         && net.lanes[l.from_lane as usize].edge == tb.approach_edge(a)
                 })

@@ -318,7 +318,7 @@ fn native_testbed_matches_the_layout_of_the_checked_in_net() {
             lane.length
         );
         for &l in &native.lane_links[native.node9_incoming[k] as usize] {
-            assert_eq!(native.links[l as usize].control, Control::Signal(k as u8));
+            assert_eq!(native.links[l as usize].control, Control::Signal(k as u32));
         }
     }
 }

@@ -164,12 +164,6 @@ impl TrainConfig {
         }
         if let Some(s) = &self.scenario {
             s.validate()?;
-            if self.backend != "sumo" {
-                return Err(Error::Input(format!(
-                    "--scenario {}: the native backend runs only the testbed so far (until the native simulator imports SUMO networks); use --backend sumo",
-                    s.path.display()
-                )));
-            }
             if self.range_interval_m.is_some() {
                 return bad(
                     "range-randomised training (--range-min/--range-max) runs on the testbed only",

@@ -225,7 +225,12 @@ pub fn train_scenario(
     };
     let preps = prepare(st, cfg.env.range_m, cfg.phase_obs)?;
     let shape = &preps[0].shape;
-    let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
+    // SUMO's tools only where SUMO runs the episodes.
+    let tools = if cfg.backend == "sumo" {
+        Some(vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?)
+    } else {
+        None
+    };
     observer.begin(cfg);
     std::fs::create_dir_all(out).ctx(|| format!("creating {}", out.display()))?;
     let resume = if resume && !crate::config::has_checkpoint(out) {
@@ -279,7 +284,17 @@ pub fn train_scenario(
                 let eps = cfg.dqn.epsilon_at(e, cfg.episodes, cfg.regenerate_every);
                 let dir = out.join("sumo-runs").join(format!("episode-{e}"));
                 let prep = &preps[e % preps.len()];
-                let r = episode(cfg, prep, &tools, &env_cfg, &frozen, &norm, e, eps, &dir);
+                let r = episode(
+                    cfg,
+                    prep,
+                    tools.as_ref(),
+                    &env_cfg,
+                    &frozen,
+                    &norm,
+                    e,
+                    eps,
+                    &dir,
+                );
                 let _ = std::fs::remove_dir_all(&dir);
                 r
             })
@@ -377,12 +392,13 @@ pub fn train_scenario(
     Ok(curve)
 }
 
-/// Runs episode `e` in SUMO in `dir` with the round's frozen networks and normaliser.
+/// Runs episode `e` with the round's frozen networks and normaliser: in SUMO (in
+/// `dir`) when `tools` are given, else on the native simulator.
 #[allow(clippy::too_many_arguments)]
 fn episode(
     cfg: &TrainConfig,
     prep: &Prepared,
-    tools: &vclight_sumo::locate::SumoTools,
+    tools: Option<&vclight_sumo::locate::SumoTools>,
     env_cfg: &NetEnvConfig,
     frozen: &Frozen,
     norm: &Normaliser,
@@ -413,128 +429,197 @@ fn episode(
         .filter(|v| v.depart >= begin && v.depart < end)
         .count();
     let flow_veh_h = scheduled as f64 * 3600.0 / (end - begin);
-    // A SUMO that fails while starting is started once more (a parallel run can take
-    // the free port it was given between the check and SUMO's bind); a second failure
-    // stops the run with SUMO's words.
-    let start =
-        || vclight_sumo::driven::DrivenRun::start(tools, &s, &prep.layouts, dir, begin, end, 0.0);
-    let sim = start()
-        .or_else(|_| start())
-        .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
-    let mut env = NetEnv::new(sim, &s, &prep.layouts, env_cfg.clone(), end)
-        .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
-    let mut act_rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 7, e as u64));
-    let n = prep.agents.len();
-    let mut out = Episode {
-        steps: vec![Vec::new(); n],
-        transitions: vec![Vec::new(); n],
-        raw: Vec::new(),
-        last_values: vec![0.0; n],
-        valid: prep.pads.iter().map(|p| p.actions as u32).collect(),
-        reward_sum: 0.0,
-        decisions: 0,
+    let run = EpisodeRun {
+        cfg,
+        prep,
+        scenario: &s,
+        end,
+        env_cfg,
+        frozen,
+        norm,
+        e,
+        eps,
         flow_veh_h,
     };
-    // The episode's own copy of the normaliser, updated before each normalisation as
-    // on the testbed (the paper features' historical maxima; the physical ones are
-    // fixed); the run's observes every state of the round after it, in episode order.
-    let mut local = norm.clone();
-    // What agent `k` sees now: raw state, side features, normalised input.
-    let mut observe = |env: &mut NetEnv<'_, _>, k: usize| {
-        let pad = prep.pads[k];
-        let state = pad.state(env.state(k));
-        let side = if cfg.phase_obs {
-            pad.phase(env.phase_features(k))
-        } else {
-            Vec::new()
-        };
-        local.observe(&state);
-        let mut x = vec![0.0f32; state.data.len() + side.len()];
-        local.normalise_parts(&state.data, &side, &mut x);
-        Obs { state, side, x }
-    };
-    let mut now: Vec<Option<Obs>> = (0..n).map(|k| Some(observe(&mut env, k))).collect();
-    // Per agent, the decision whose reward is still to come: what it saw and did.
-    let mut pending: Vec<Option<(Obs, u32, f32, f32)>> = (0..n).map(|_| None).collect();
-    let mut due = env.due();
-    loop {
-        // One batched forward pass over the agents due, in agent order.
-        let seen: Vec<Obs> = due
-            .iter()
-            .map(|&k| now[k].take().expect("an agent due has been observed"))
-            .collect();
-        let batch: Vec<f32> = seen.iter().flat_map(|o| o.x.iter().copied()).collect();
-        let mut actions = Vec::with_capacity(due.len());
-        match frozen {
-            Frozen::Ppo(a) => {
-                let valid: Vec<usize> = due.iter().map(|&k| prep.pads[k].actions).collect();
-                let (probs, values) = a.policy_valid(&batch, &valid)?;
-                for (j, &k) in due.iter().enumerate() {
-                    let (act, lp) = PpoAgent::sample(&probs[j], &mut act_rng);
-                    actions.push((k, act, lp, values[j]));
-                }
-            }
-            Frozen::Dqn(a) => {
-                let q = vclight_rl::infer::rows(a, &batch)?;
-                for (j, &k) in due.iter().enumerate() {
-                    let q = &q[j][..prep.pads[k].actions];
-                    actions.push((k, DqnAgent::act(q, eps, &mut act_rng), 0.0, 0.0));
-                }
-            }
+    match tools {
+        Some(tools) => {
+            // A SUMO that fails while starting is started once more (a parallel run can
+            // take the free port it was given between the check and SUMO's bind); a
+            // second failure stops the run with SUMO's words.
+            let start = || {
+                vclight_sumo::driven::DrivenRun::start(
+                    tools,
+                    &s,
+                    &prep.layouts,
+                    dir,
+                    begin,
+                    end,
+                    0.0,
+                )
+            };
+            let sim = start()
+                .or_else(|_| start())
+                .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
+            run.drive(sim)
         }
-        let chosen: Vec<(usize, usize)> = actions.iter().map(|a| (a.0, a.1 as usize)).collect();
-        for ((k, act, lp, v), seen) in actions.into_iter().zip(seen) {
-            pending[k] = Some((seen, act, lp, v));
+        None => {
+            let sim = vclight_sim::NativeRun::start(
+                &s,
+                &prep.layouts,
+                (begin, end, 0.0),
+                seed,
+                vclight_sim::SimConfig::default(),
+            )
+            .map_err(|x| Error::Input(format!("{}: {x}", s.path.display())))?;
+            run.drive(sim)
         }
-        let outcomes = env
-            .step(&chosen)
+    }
+}
+
+/// One episode's settings, whatever the backend.
+struct EpisodeRun<'a> {
+    cfg: &'a TrainConfig,
+    prep: &'a Prepared,
+    scenario: &'a vclight_net::Scenario,
+    end: f64,
+    env_cfg: &'a NetEnvConfig,
+    frozen: &'a Frozen,
+    norm: &'a Normaliser,
+    e: usize,
+    eps: f64,
+    flow_veh_h: f64,
+}
+
+impl EpisodeRun<'_> {
+    /// Runs the episode on `sim` to its end.
+    fn drive<B: vclight_core::netbackend::NetworkBackend>(self, sim: B) -> Result<Episode> {
+        let EpisodeRun {
+            cfg,
+            prep,
+            scenario: s,
+            end,
+            env_cfg,
+            frozen,
+            norm,
+            e,
+            eps,
+            flow_veh_h,
+        } = self;
+        let mut env = NetEnv::new(sim, s, &prep.layouts, env_cfg.clone(), end)
             .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
-        let done = outcomes.iter().any(|o| o.done);
-        due.clear();
-        for o in outcomes {
-            let k = o.agent;
-            let next = observe(&mut env, k);
-            if let Some((seen, action, log_prob, value)) = pending[k].take() {
-                out.reward_sum += o.reward;
-                out.decisions += 1;
-                match frozen {
-                    Frozen::Ppo(_) => out.steps[k].push(Step {
-                        state: seen.x,
-                        action,
-                        log_prob,
-                        value,
-                        reward: o.reward as f32,
-                        done: false,
-                        valid: prep.pads[k].actions as u32,
-                    }),
-                    Frozen::Dqn(_) => out.transitions[k].push((
-                        [seen.state.data.as_slice(), &seen.side].concat(),
-                        action,
-                        o.reward as f32,
-                        [next.state.data.as_slice(), &next.side].concat(),
-                    )),
+        let mut act_rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 7, e as u64));
+        let n = prep.agents.len();
+        let mut out = Episode {
+            steps: vec![Vec::new(); n],
+            transitions: vec![Vec::new(); n],
+            raw: Vec::new(),
+            last_values: vec![0.0; n],
+            valid: prep.pads.iter().map(|p| p.actions as u32).collect(),
+            reward_sum: 0.0,
+            decisions: 0,
+            flow_veh_h,
+        };
+        // The episode's own copy of the normaliser, updated before each normalisation as
+        // on the testbed (the paper features' historical maxima; the physical ones are
+        // fixed); the run's observes every state of the round after it, in episode order.
+        let mut local = norm.clone();
+        // What agent `k` sees now: raw state, side features, normalised input.
+        let mut observe = |env: &mut NetEnv<'_, _>, k: usize| {
+            let pad = prep.pads[k];
+            let state = pad.state(env.state(k));
+            let side = if cfg.phase_obs {
+                pad.phase(env.phase_features(k))
+            } else {
+                Vec::new()
+            };
+            local.observe(&state);
+            let mut x = vec![0.0f32; state.data.len() + side.len()];
+            local.normalise_parts(&state.data, &side, &mut x);
+            Obs { state, side, x }
+        };
+        let mut now: Vec<Option<Obs>> = (0..n).map(|k| Some(observe(&mut env, k))).collect();
+        // Per agent, the decision whose reward is still to come: what it saw and did.
+        let mut pending: Vec<Option<(Obs, u32, f32, f32)>> = (0..n).map(|_| None).collect();
+        let mut due = env.due();
+        loop {
+            // One batched forward pass over the agents due, in agent order.
+            let seen: Vec<Obs> = due
+                .iter()
+                .map(|&k| now[k].take().expect("an agent due has been observed"))
+                .collect();
+            let batch: Vec<f32> = seen.iter().flat_map(|o| o.x.iter().copied()).collect();
+            let mut actions = Vec::with_capacity(due.len());
+            match frozen {
+                Frozen::Ppo(a) => {
+                    let valid: Vec<usize> = due.iter().map(|&k| prep.pads[k].actions).collect();
+                    let (probs, values) = a.policy_valid(&batch, &valid)?;
+                    for (j, &k) in due.iter().enumerate() {
+                        let (act, lp) = PpoAgent::sample(&probs[j], &mut act_rng);
+                        actions.push((k, act, lp, values[j]));
+                    }
                 }
-                out.raw.push(seen.state);
+                Frozen::Dqn(a) => {
+                    let q = vclight_rl::infer::rows(a, &batch)?;
+                    for (j, &k) in due.iter().enumerate() {
+                        let q = &q[j][..prep.pads[k].actions];
+                        actions.push((k, DqnAgent::act(q, eps, &mut act_rng), 0.0, 0.0));
+                    }
+                }
             }
-            now[k] = Some(next);
-            due.push(k);
+            let chosen: Vec<(usize, usize)> = actions.iter().map(|a| (a.0, a.1 as usize)).collect();
+            for ((k, act, lp, v), seen) in actions.into_iter().zip(seen) {
+                pending[k] = Some((seen, act, lp, v));
+            }
+            let outcomes = env
+                .step(&chosen)
+                .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
+            let done = outcomes.iter().any(|o| o.done);
+            due.clear();
+            for o in outcomes {
+                let k = o.agent;
+                let next = observe(&mut env, k);
+                if let Some((seen, action, log_prob, value)) = pending[k].take() {
+                    out.reward_sum += o.reward;
+                    out.decisions += 1;
+                    match frozen {
+                        Frozen::Ppo(_) => out.steps[k].push(Step {
+                            state: seen.x,
+                            action,
+                            log_prob,
+                            value,
+                            reward: o.reward as f32,
+                            done: false,
+                            valid: prep.pads[k].actions as u32,
+                        }),
+                        Frozen::Dqn(_) => out.transitions[k].push((
+                            [seen.state.data.as_slice(), &seen.side].concat(),
+                            action,
+                            o.reward as f32,
+                            [next.state.data.as_slice(), &next.side].concat(),
+                        )),
+                    }
+                    out.raw.push(seen.state);
+                }
+                now[k] = Some(next);
+                due.push(k);
+            }
+            if done {
+                break;
+            }
         }
-        if done {
-            break;
+        if let Frozen::Ppo(a) = frozen {
+            // At the end every agent has been observed once more (the last outcomes are
+            // everyone's).
+            let batch: Vec<f32> = now
+                .iter()
+                .flatten()
+                .flat_map(|o| o.x.iter().copied())
+                .collect();
+            out.last_values = a.policy(&batch)?.1;
         }
+        out.raw.extend(now.into_iter().flatten().map(|o| o.state));
+        // The run's end: SUMO's tripinfo is not needed for training.
+        drop(env);
+        Ok(out)
     }
-    if let Frozen::Ppo(a) = frozen {
-        // At the end every agent has been observed once more (the last outcomes are
-        // everyone's).
-        let batch: Vec<f32> = now
-            .iter()
-            .flatten()
-            .flat_map(|o| o.x.iter().copied())
-            .collect();
-        out.last_values = a.policy(&batch)?.1;
-    }
-    out.raw.extend(now.into_iter().flatten().map(|o| o.state));
-    // The run's end: SUMO's tripinfo is not needed for training.
-    drop(env);
-    Ok(out)
 }

@@ -1,6 +1,7 @@
 //! Training at a SUMO scenario's traffic light: a run resumed from its checkpoint ends
 //! with exactly the weights of the same run uninterrupted (PPO and DQN, two parallel
-//! SUMOs per round), and the checkpoint records the junction's layout.
+//! SUMOs per round, and on the native simulator), and the checkpoint records the
+//! junction's layout.
 
 use vclight_rl::checkpoint::Algo;
 use vclight_train::scenario::{train_scenario, ScenarioTraining};
@@ -90,6 +91,42 @@ fn resumed_scenario_training_equals_uninterrupted() {
         .unwrap();
         assert_eq!(meta["layout"]["tls"], "C");
         assert_eq!(meta["layout"]["rows"].as_array().unwrap().len(), 5);
+    }
+}
+
+/// The same training on the native simulator (no SUMO needed): the grid's 16 lights,
+/// the same seed twice gives the same weights, and a run killed after its checkpoint
+/// and resumed ends with the weights of the run uninterrupted, PPO and DQN.
+#[test]
+fn native_scenario_training_repeats_and_resumes_bit_for_bit() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    for algo in [Algo::Ppo, Algo::Dqn] {
+        let mut c = cfg(algo, 4);
+        c.backend = "native".into();
+        let s = c.scenario.as_mut().unwrap();
+        s.path = root.join("grid4/grid4.sumocfg");
+        s.begin = Some(0.0);
+        s.end = Some(240.0);
+        let tmp = tempfile::tempdir().unwrap();
+        let (a, b, parts) = (
+            tmp.path().join("a"),
+            tmp.path().join("b"),
+            tmp.path().join("p"),
+        );
+        let ca = train_scenario(&c, &a, false, &mut Quiet).unwrap();
+        let cb = train_scenario(&c, &b, false, &mut Quiet).unwrap();
+        assert_eq!(ca, cb, "{algo}");
+        assert!(ca.iter().all(|r| r.decisions >= 16 * 3), "{ca:?}");
+        assert!(
+            weights(&a) == weights(&b),
+            "{algo}: same seed, other weights"
+        );
+        assert!(train_scenario(&c, &parts, false, &mut StopAt(4)).is_err());
+        train_scenario(&c, &parts, true, &mut Quiet).unwrap();
+        assert!(
+            weights(&a) == weights(&parts),
+            "{algo}: resumed run differs"
+        );
     }
 }
 

@@ -17,6 +17,10 @@ pub struct Args {
     /// Also run bare `sumo` on the same scenario, when SUMO is installed.
     #[arg(long)]
     sumo: bool,
+    /// `bench sim` on SUMO scenarios instead of the testbed (`.sumocfg` files, comma
+    /// separated): the file's window with its programs, beside bare `sumo` with `--sumo`.
+    #[arg(long, value_delimiter = ',')]
+    scenario: Vec<std::path::PathBuf>,
     /// Model folder for `bench deploy` (default: a freshly initialised VCL-PPO).
     #[arg(long)]
     model: Option<std::path::PathBuf>,
@@ -31,6 +35,14 @@ pub struct Args {
 pub fn run(a: Args) -> anyhow::Result<()> {
     use vclight_eval::bench;
     match a.target.as_str() {
+        "sim" if !a.scenario.is_empty() => {
+            for p in &a.scenario {
+                let b = bench::scenario_sim(p, a.runs, a.sumo, &mut |k, s| {
+                    eprintln!("{} run {}: {:.1} ms", p.display(), k + 1, s * 1e3)
+                })?;
+                println!("{b}");
+            }
+        }
         "sim" => {
             let w = bench::native_sim(a.flow, a.runs, &mut |k, s| {
                 eprintln!("run {}: {:.1} ms", k + 1, s * 1e3)

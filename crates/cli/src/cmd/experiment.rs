@@ -41,10 +41,14 @@ pub struct Args {
     /// Parallel evaluation workers.
     #[arg(long)]
     jobs: Option<usize>,
-    /// `compare` at a traffic light of a SUMO scenario: the methods trained there in
-    /// SUMO, then evaluated with the classical controllers at demand × `--scale`.
+    /// `compare` at a traffic light of a SUMO scenario: the methods trained there,
+    /// then evaluated with the classical controllers at demand × `--scale`.
     #[command(flatten)]
     scenario: crate::cmd::netsim::ScenarioArgs,
+    /// `compare --scenario`: the backend the methods train and everything is evaluated
+    /// on (sumo or native) [default: sumo].
+    #[arg(long)]
+    backend: Option<String>,
 }
 
 /// Runs the command.
@@ -82,6 +86,12 @@ pub fn run(a: Args) -> Result<()> {
 /// `compare`, or with `sumo` the `sumo-check`: the same evaluation of the same models and
 /// controllers on the SUMO backend, into `sumo-eval/` and `report-sumo.md`.
 fn run_compare(a: &Args, out: &Path, sumo: bool) -> Result<()> {
+    if a.backend.is_some() {
+        return Err(InputError(
+            "--backend applies to `compare --scenario`; on the testbed the backend is the configuration's `backend` (`sumo-check` runs SUMO)".into(),
+        )
+        .into());
+    }
     let mut cfg: CompareConfig = match &a.config {
         Some(p) => read_toml(p)?,
         None if a.quick => CompareConfig::quick(),
@@ -149,7 +159,8 @@ fn save_experiment(a: &Args, out: &Path, cfg: &CompareConfig) -> Result<PathBuf>
     Ok(a.models.clone().unwrap_or_else(|| out.join("models")))
 }
 
-/// `compare --scenario X`: train each method at the scenario's light (SUMO), then
+/// `compare --scenario X`: train each method at the scenario's light (SUMO, or the
+/// native simulator with `--backend native`), then
 /// evaluate them with the classical controllers there; `report.md` is the table.
 fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
     let cfg: CompareConfig = match &a.config {
@@ -158,6 +169,10 @@ fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
         None => CompareConfig::paper(),
     };
     let sa = &a.scenario;
+    let backend = a.backend.clone().unwrap_or_else(|| "sumo".into());
+    if !vclight_train::backend::NAMES.contains(&backend.as_str()) {
+        return Err(InputError(format!("unknown backend {backend:?} (native or sumo)")).into());
+    }
     let st = vclight_train::scenario::ScenarioTraining {
         path: sa.scenario.clone().into(),
         tls: sa.tls.clone(),
@@ -169,7 +184,7 @@ fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
     let models_dir = save_experiment(a, out, &cfg)?;
     let t0 = std::time::Instant::now();
     if a.models.is_none() && (a.stage == "train" || a.stage == "all") {
-        let models = cfg.scenario_models(&st, &models_dir);
+        let models = cfg.scenario_models(&st, &models_dir, &backend);
         train_missing(&models, &mut |m| eprintln!("{m}"), &mut || {
             Box::new(Bar::new(false))
         })?;
@@ -177,7 +192,7 @@ fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
     if a.stage == "train" {
         return Ok(());
     }
-    let ec = cfg.scenario_eval_config(&st, vec![sa.scale], sa.warmup, &models_dir);
+    let ec = cfg.scenario_eval_config(&st, vec![sa.scale], sa.warmup, &models_dir, &backend);
     let eval_dir = out.join("eval");
     vclight_eval::scenario_grid::evaluate_scenario(
         &ec,

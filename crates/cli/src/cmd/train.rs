@@ -93,7 +93,8 @@ pub struct Args {
     quiet: bool,
     /// Train at the traffic lights of a SUMO scenario (a `.sumocfg`; `testbed`, the
     /// default, is the paper's network): rows and actions from the junctions' layouts,
-    /// recorded in the model; SUMO backend. Several, comma-separated, train one shared
+    /// recorded in the model; either backend (native: the scenario's own files in the
+    /// native simulator). Several, comma-separated, train one shared
     /// model on all of them at once (episodes take them in turn).
     #[arg(long, value_delimiter = ',')]
     scenario: Vec<String>,

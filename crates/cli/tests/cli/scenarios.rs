@@ -10,8 +10,8 @@ fn scenario_file(name: &str) -> String {
 }
 
 /// `simulate --scenario` on the T junction in SUMO: NETWORKS §8's fields, the guard
-/// stated, one junction; the native backend, an unknown `--tls` and `--begin` ≥ `--end`
-/// are clear errors (exit 2).
+/// stated, one junction; natively the same fields; an unknown backend, an unknown
+/// `--tls` and `--begin` ≥ `--end` are clear errors (exit 2).
 #[test]
 fn simulate_a_scenario_in_sumo() {
     let t = scenario_file("tjunction");
@@ -61,11 +61,32 @@ fn simulate_a_scenario_in_sumo() {
         v["junctions"]["C"]["throughput"].as_f64().unwrap() > 100.0,
         "{v}"
     );
+    // The same run on the native simulator: the same fields, its own backend name,
+    // the same vehicles scheduled.
+    let mut a: Vec<&str> = vec!["simulate", "--scenario", &t, "--backend", "native"];
+    a.extend([
+        "--controller",
+        "webster",
+        "--end",
+        "600",
+        "--warmup",
+        "100",
+        "--json",
+    ]);
+    let out = vclight(&a);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let n: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(n["backend"], "native");
+    assert_eq!(n["scheduled"], v["scheduled"]);
+    for k in v.as_object().unwrap().keys() {
+        assert!(n.get(k).is_some(), "{k} missing natively: {n}");
+    }
     for (args, want) in [
-        (
-            vec!["--backend", "native"],
-            "native backend runs only the testbed",
-        ),
+        (vec!["--backend", "cityflow"], "unknown backend"),
         (
             vec!["--backend", "sumo", "--tls", "Q"],
             "--tls Q: no such traffic light",
@@ -141,7 +162,7 @@ fn sumo_evaluation_into_a_relative_folder() {
 /// junction's layout in its checkpoint; `evaluate --scenario` runs it beside the
 /// classical controllers through the same guard and writes NETWORKS §8's
 /// `<metric>_mean`/`_std` columns; a rerun into the folder redoes nothing and gives the
-/// same table. The model at the 4×4 grid's first light (another layout), the native
+/// same table. The model at the 4×4 grid's first light (another layout), an unknown
 /// backend, an unknown `--tls` and training one policy over the spider's lights of
 /// different layouts are clear errors (exit 2). `export --scenario` writes the run both backends would run.
 #[test]
@@ -249,8 +270,8 @@ fn learned_controller_on_a_scenario() {
             "rows",
         ),
         (
-            vec!["evaluate", "--scenario", &t, "--backend", "native"],
-            "only the testbed",
+            vec!["evaluate", "--scenario", &t, "--backend", "cityflow"],
+            "unknown backend \"cityflow\"",
         ),
         (
             vec![
@@ -322,8 +343,16 @@ fn learned_controller_on_a_scenario() {
             "evaluate it with --scenario",
         ),
         (
-            vec!["train", "--scenario", &t, "--out", e2.to_str().unwrap()],
-            "use --backend sumo",
+            vec![
+                "train",
+                "--scenario",
+                &t,
+                "--backend",
+                "cityflow",
+                "--out",
+                e2.to_str().unwrap(),
+            ],
+            "unknown backend \"cityflow\"",
         ),
     ] {
         let out = vclight(&args);
@@ -451,4 +480,40 @@ fn tune_on_a_scenario() {
         assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(want), "{args:?}: {err}");
     }
+}
+
+/// The native backend on a scenario needs no SUMO: `evaluate --scenario --backend
+/// native` with SUMO out of reach (no `SUMO_HOME`, a `PATH` without it) runs every
+/// controller and writes the same tables as in SUMO.
+#[test]
+fn native_scenario_evaluation_without_sumo() {
+    let t = scenario_file("spider");
+    let tmp = tempfile::tempdir().unwrap();
+    let out_dir = tmp.path().join("ev");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_vclight"))
+        .args(["evaluate", "--scenario", &t, "--backend", "native"])
+        .args([
+            "--controller",
+            "fixed,max-pressure",
+            "--runs",
+            "2",
+            "--end",
+            "900",
+        ])
+        .arg("--out")
+        .arg(&out_dir)
+        .env_remove("SUMO_HOME")
+        .env("PATH", "/usr/bin:/bin")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary = std::fs::read_to_string(out_dir.join("summary.csv")).unwrap();
+    assert_eq!(summary.lines().count(), 3, "{summary}");
+    assert!(summary.lines().nth(1).unwrap().starts_with("fixed,1,2,"));
+    let runs = std::fs::read_to_string(out_dir.join("runs.csv")).unwrap();
+    assert_eq!(runs.lines().count(), 5, "{runs}");
 }

@@ -7,7 +7,9 @@ impl Engine {
     /// Jam teleport: a lane's front vehicle stuck longer than the threshold is taken off
     /// and re-inserted at the start of its next route edge when there is room.
     pub(super) fn teleport_stuck(&mut self, t_new: f64) {
-        for lane in 0..self.lane_q.len() {
+        let mut at = 0;
+        while let Some(lane) = self.next_lane(at) {
+            at = lane + 1;
             if self.net.lanes[lane].internal.is_some() {
                 continue;
             }
@@ -19,6 +21,7 @@ impl Engine {
             }
             self.lane_q[lane].remove(0);
             self.totals.teleports += 1;
+            self.teleported.push(v);
             self.obs.teleports += 1;
             let x = &mut self.vehs[v as usize];
             x.route_idx += 1;
@@ -49,11 +52,12 @@ impl Engine {
             let src = self.routes[self.vehs[v].route_start as usize];
             // Speed factor ~ N(1, speedDev) truncated to [0.2, 2] by rejection, drawn once.
             let dev = self.cfg.speed_dev.unwrap_or(self.vehs[v].speed_dev);
+            let mean = self.vehs[v].speed_mean;
             let f = if dev == 0.0 {
-                1.0
+                mean
             } else {
                 loop {
-                    let f = 1.0 + dev * normal(&mut self.rng);
+                    let f = mean + dev * normal(&mut self.rng);
                     if (0.2..=2.0).contains(&f) {
                         break f;
                     }
@@ -119,6 +123,7 @@ impl Engine {
         self.set_next_link(v as usize, next_link);
         let x = &mut self.vehs[v as usize];
         self.lane_q[lane as usize].push(v);
+        self.occupied.insert(lane as usize);
         if insertion {
             x.inserted = t;
             self.totals.departed += 1;

@@ -12,7 +12,9 @@ impl Engine {
     /// and follower are secure (SUMO's `getSecureGap`). Speed-gain and keep-right
     /// changes are off (SPEC §9).
     pub(super) fn change_lanes(&mut self) {
-        for lane in 0..self.lane_q.len() {
+        let mut at = 0;
+        while let Some(lane) = self.next_lane(at) {
+            at = lane + 1;
             if self.net.lanes[lane].internal.is_some() {
                 continue;
             }

@@ -8,8 +8,11 @@ impl Engine {
     pub(super) fn move_all(&mut self, t_new: f64) {
         self.transfers.clear();
         let mut fuel = 0.0;
-        for lane in 0..self.lane_q.len() {
+        let mut at = 0;
+        while let Some(lane) = self.next_lane(at) {
+            at = lane + 1;
             let len = self.net.lanes[lane].length;
+            let limit = self.net.lanes[lane].speed;
             let n = self.lane_q[lane].len();
             let mut leaving = 0;
             let mut halting = 0u32;
@@ -23,8 +26,13 @@ impl Engine {
                 if x.pos >= len {
                     leaving += 1;
                 }
+                let vmax = (limit * x.factor).mn(x.p.max_speed);
+                if vmax > 0.0 {
+                    x.time_loss += (vmax - nv).mx(0.0) / vmax;
+                }
                 if nv <= HALTING_SPEED_MPS {
                     x.wait_consec += 1.0;
+                    x.wait_total += 1.0;
                 } else {
                     x.wait_consec = 0.0;
                 }
@@ -67,6 +75,7 @@ impl Engine {
             at -= 1;
         }
         q.insert(at, v);
+        self.occupied.insert(lane as usize);
         self.vehs[v as usize].lane = lane;
     }
 
@@ -132,6 +141,7 @@ impl Engine {
         let x = &mut self.vehs[vi];
         x.state = VehState::Done;
         x.lane = NONE;
+        x.arrived = Some(t_new);
         self.totals.arrived += 1;
         self.obs.arrived.push(Arrival {
             id: vi as u32,

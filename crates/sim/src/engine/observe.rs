@@ -5,6 +5,13 @@ use super::*;
 impl Engine {
     pub(super) fn build_observation(&mut self) {
         self.obs.time_s = self.time;
+        if !self.net.testbed {
+            // Every inserted vehicle not arrived is on a lane but those teleporting.
+            self.obs.running =
+                (self.totals.departed - self.totals.arrived) as u32 - self.teleporting.len() as u32;
+            self.obs.waiting_to_insert = self.pending.iter().map(|(_, q)| q.len() as u32).sum();
+            return;
+        }
         for k in 0..N_INCOMING_LANES {
             let lane = self.net.node9_incoming[k];
             let len = self.net.lanes[lane as usize].length;

@@ -10,7 +10,9 @@ impl Engine {
 
     /// Phase 2: every vehicle's next speed.
     pub(super) fn plan(&mut self) {
-        for lane in 0..self.lane_q.len() {
+        let mut at = 0;
+        while let Some(lane) = self.next_lane(at) {
+            at = lane + 1;
             let n = self.lane_q[lane].len();
             for qi in 0..n {
                 let v = self.lane_q[lane][qi] as usize;
@@ -39,9 +41,20 @@ impl Engine {
             }
         }
         let seen = info.length - x.pos;
-        if info.internal.is_some() {
+        if let Some(link) = info.internal {
             if qi == 0 {
                 v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen, v));
+            }
+            if self.cfg.internal_junctions {
+                if let Some(c) = &self.net.links[link as usize].cont {
+                    let to_wait = c.at_m - x.pos;
+                    let can_brake =
+                        to_wait > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
+                    if to_wait > 0.0 && can_brake && self.blocked_inside(x, link, to_wait) {
+                        v_pos =
+                            v_pos.mn(krauss::stop_speed(&x.p, x.speed, (to_wait - 0.1).mx(0.0)));
+                    }
+                }
             }
             return v_pos;
         }
@@ -58,6 +71,9 @@ impl Engine {
         let lk = &self.net.links[x.next_link as usize];
         let can_brake = seen > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
         let mut stop: Option<f64> = None;
+        // A link with an internal junction is open at the stop line (SUMO's `cont`):
+        // its vehicles yield inside.
+        let cont = self.cfg.internal_junctions && lk.cont.is_some();
         let minor = match lk.control {
             Control::Signal(k) => match self.signals[k as usize] {
                 SignalState::Red => {
@@ -75,6 +91,7 @@ impl Engine {
             },
             Control::Priority(_) => lk.foes.iter().any(|f| f.yields),
         };
+        let minor = minor && !cont;
         if stop.is_none() && can_brake {
             let offset = if minor {
                 0.1

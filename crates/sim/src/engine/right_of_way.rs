@@ -9,7 +9,9 @@ impl Engine {
         for a in &mut self.approaches {
             a.clear();
         }
-        for lane in 0..self.lane_q.len() {
+        let mut at = 0;
+        while let Some(lane) = self.next_lane(at) {
+            at = lane + 1;
             let info = &self.net.lanes[lane];
             for qi in 0..self.lane_q[lane].len() {
                 let v = self.lane_q[lane][qi] as usize;
@@ -37,7 +39,7 @@ impl Engine {
                 }
                 let seen = info.length - x.pos;
                 let lane_max = x.lmax;
-                if seen > x.look {
+                if seen > x.look && !self.cfg.approach_from_afar {
                     continue;
                 }
                 let link = x.next_link;
@@ -86,8 +88,6 @@ impl Engine {
                 x.p.accel,
                 via.speed * x.factor,
             );
-        let impatience = (x.wait_consec / self.cfg.time_to_impatience_s).clamp(0.0, 1.0);
-        let look = self.cfg.gap_acceptance_s;
         for f in &lk.foes {
             let yields = match (lk.control, self.net.links[f.link as usize].control) {
                 (Control::Signal(_), Control::Signal(k)) => {
@@ -95,30 +95,73 @@ impl Engine {
                 }
                 _ => f.yields,
             };
-            if !yields {
-                continue;
-            }
-            for a in &self.approaches[f.link as usize] {
-                let foe_arrival = (1.0 - impatience) * a.arrival + impatience * a.arrival_braking;
-                let blocked = if a.leave < arrival {
-                    f.kind == ConflictKind::Merge && arrival - a.leave < look
-                } else {
-                    foe_arrival <= leave + look
-                };
-                if blocked {
-                    return true;
-                }
+            if yields && self.foe_due(x, f.link, f.kind == ConflictKind::Merge, (arrival, leave)) {
+                return true;
             }
         }
         false
     }
 
-    /// Whether a vehicle is on a path crossing this link's (it entered first).
+    /// Whether a vehicle of foe link `foe` is due at the conflict too soon for `x`,
+    /// which would be there over `(arrival, leave)`; `merge`: both end on one lane.
+    fn foe_due(&self, x: &Veh, foe: LinkIdx, merge: bool, (arrival, leave): (f64, f64)) -> bool {
+        let impatience = (x.wait_consec / self.cfg.time_to_impatience_s).clamp(0.0, 1.0);
+        let look = self.cfg.gap_acceptance_s;
+        self.approaches[foe as usize].iter().any(|a| {
+            let foe_arrival = (1.0 - impatience) * a.arrival + impatience * a.arrival_braking;
+            if a.leave < arrival {
+                merge && arrival - a.leave < look
+            } else {
+                foe_arrival <= leave + look
+            }
+        })
+    }
+
+    /// Whether a vehicle on `link`'s path, `to_wait` m before its internal junction,
+    /// must wait there: a link crossing it there has a vehicle due too soon.
+    pub(super) fn blocked_inside(&self, x: &Veh, link: LinkIdx, to_wait: f64) -> bool {
+        let lk = &self.net.links[link as usize];
+        let Some(c) = &lk.cont else {
+            return false;
+        };
+        let via = &self.net.lanes[lk.via as usize];
+        let v_link = x.lmax.mn(via.speed * x.factor);
+        let arrival = self.time + arrival_time(to_wait, x.speed, x.p.accel, v_link);
+        let leave = arrival
+            + arrival_time(
+                via.length - c.at_m + x.length,
+                x.speed.mn(v_link),
+                x.p.accel,
+                via.speed * x.factor,
+            );
+        c.foes.iter().any(|&f| {
+            let merge = self.net.links[f as usize].to_lane == lk.to_lane;
+            self.foe_due(x, f, merge, (arrival, leave))
+        })
+    }
+
+    /// Whether a vehicle is on a path crossing this link's (it entered first). With
+    /// internal junctions, a vehicle waiting before the internal junction of its path
+    /// does not occupy the links it yields to there, and a link with an internal
+    /// junction leaves those to the check inside.
     pub(super) fn junction_occupied(&self, link: LinkIdx) -> bool {
         let lk = &self.net.links[link as usize];
+        let inside = self.cfg.internal_junctions;
+        let mine = lk.cont.as_ref().filter(|_| inside);
         lk.foes.iter().any(|f| {
-            f.kind == ConflictKind::Cross
-                && !self.lane_q[self.net.links[f.link as usize].via as usize].is_empty()
+            if f.kind != ConflictKind::Cross || mine.is_some_and(|c| c.foes.contains(&f.link)) {
+                return false;
+            }
+            let fl = &self.net.links[f.link as usize];
+            let q = &self.lane_q[fl.via as usize];
+            match fl
+                .cont
+                .as_ref()
+                .filter(|c| inside && c.foes.contains(&link))
+            {
+                Some(c) => q.iter().any(|&u| self.vehs[u as usize].pos > c.at_m),
+                None => !q.is_empty(),
+            }
         })
     }
 
