@@ -6,9 +6,10 @@
 //! more than twice their spread, the native backend ranks them the same.
 //!
 //! The levels here are the light (× 0.25) and medium ones (the file's demand; the T
-//! junction's × 0.5, its file demand already being saturated: SUMO's delay there is
-//! 3× the light one). The saturated level is measured, not asserted: the native model
-//! parts from SUMO there (`docs/native.md`).
+//! junction's × 0.5), and the T junction's saturated one: its file demand, where
+//! SUMO's delay is 3.3× the light one. The other scenarios' saturated levels (× 2–3)
+//! are measured, not asserted: the native model parts from SUMO there
+//! (`docs/native.md`).
 
 use std::path::PathBuf;
 use vclight_eval::simulate::{simulate_scenario, ScenarioRun};
@@ -79,12 +80,12 @@ fn compare(part: &[(&'static str, f64)]) -> Vec<Compared> {
 }
 
 #[test]
-fn native_matches_sumo_on_every_scenario_at_light_and_medium_demand() {
+fn native_matches_sumo_at_light_and_medium_demand_and_the_t_junction_saturated() {
     if !sumo_present() {
         return;
     }
     let cases: [(&'static str, &[f64]); 6] = [
-        ("tjunction", &[0.25, 0.5]),
+        ("tjunction", &[0.25, 0.5, 1.0]),
         ("spider", &[0.25, 1.0]),
         ("grid4", &[0.25, 1.0]),
         ("arterial", &[1.0]),
@@ -131,16 +132,14 @@ fn native_matches_sumo_on_every_scenario_at_light_and_medium_demand() {
 }
 
 /// The controllers' ranking on the spider (its file demand): fixed, Webster, actuated
-/// and max-pressure by mean delay; a pair SUMO separates by more than twice the larger
-/// spread is in the same order natively — but for one pair, measured and written down
-/// (`docs/native.md`): SUMO has actuated 2 % ahead of max-pressure (24.5 ± 0.04 s
-/// against 25.0 ± 0.2 s), the native backend has it 3 % behind (26.3 against 25.4 s).
+/// and max-pressure by mean delay; every pair SUMO separates by more than twice the
+/// larger spread is in the same order natively. (Before the scenarios ran with
+/// internal junctions, actuated and max-pressure were the other way round natively.)
 #[test]
 fn native_ranks_the_controllers_as_sumo_does() {
     if !sumo_present() {
         return;
     }
-    const KNOWN: [(&str, &str); 1] = [("actuated", "max-pressure")];
     let names = ["fixed", "webster", "actuated", "max-pressure"];
     let nat: Vec<(f64, f64)> = names
         .iter()
@@ -162,7 +161,7 @@ fn native_ranks_the_controllers_as_sumo_does() {
                     names[i], names[j], sumo[i].0, sumo[i].1, sumo[j].0, sumo[j].1, nat[i].0,
                     nat[i].1, nat[j].0, nat[j].1
                 );
-                if (d > 0.0) != (nat[i].0 > nat[j].0) && !KNOWN.contains(&(names[i], names[j])) {
+                if (d > 0.0) != (nat[i].0 > nat[j].0) {
                     reversed.push((names[i], names[j]));
                 }
             }

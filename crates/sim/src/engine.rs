@@ -70,17 +70,31 @@ pub struct SimConfig {
     pub speed_dev: Option<f64>,
     /// Whether every vehicle registers its approach at its next link from any distance,
     /// as SUMO does (its scan of the links ahead always reaches the first one), instead
-    /// of only within its look-ahead. Off by default: the calibration of
-    /// `gap_acceptance_s` was made without it, and with it the generated scenarios
+    /// of only within its look-ahead. Off everywhere: with it the generated scenarios
     /// part further from SUMO (docs/native.md).
     pub approach_from_afar: bool,
     /// Whether a link with an internal junction (SUMO's `cont`) is entered without
     /// yielding at the stop line, its vehicles then waiting inside the junction for the
     /// links that cross them there, as in SUMO; otherwise they wait at the stop line
-    /// for the whole path. Off by default: it brings the T junction's left turn to
-    /// SUMO's delay, but vehicles waiting inside deadlock other scenarios
-    /// (docs/native.md).
+    /// for the whole path. A vehicle inside whose light turns red or yellow clears the
+    /// junction, and the links crossing it wait for it. On for SUMO scenarios
+    /// ([`SimConfig::scenario`]); off on the testbed, whose calibration was made
+    /// without it.
     pub internal_junctions: bool,
+}
+
+impl SimConfig {
+    /// The settings for a SUMO scenario (NETWORKS §7): SUMO's junction model where the
+    /// native one has it — internal junctions, SUMO's `jmTimegapMinor` of 1 s — and
+    /// the defaults otherwise. The testbed keeps [`SimConfig::default`], the
+    /// calibration its tables were measured with.
+    pub fn scenario() -> Self {
+        Self {
+            gap_acceptance_s: 1.0,
+            internal_junctions: true,
+            ..Self::default()
+        }
+    }
 }
 
 impl Default for SimConfig {

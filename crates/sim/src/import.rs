@@ -8,8 +8,10 @@
 //!   the junction is the chain of internal lanes SUMO built (`via`, then the internal
 //!   connections after it), as one internal lane of the chain's total length at the
 //!   first internal lane's speed. Where a chain passes an internal junction (`cont`:
-//!   SUMO lets left turns wait inside the junction) the native model keeps the whole
-//!   path as one and the vehicle waits at the stop line (see `docs/native.md`).
+//!   SUMO lets left turns wait inside the junction), the link records where
+//!   ([`Cont::at_m`]: the first internal lane's length) and the links it yields to
+//!   there, those through the internal junction's lanes; the engine uses them with
+//!   `SimConfig::internal_junctions` (see `docs/native.md`).
 //! - **Conflicts** come from each junction's `<request>` rows: `foes` says which links
 //!   cross or merge (merge: both end on the same lane), `response` which ones a link
 //!   yields to. A junction's link index is SUMO's: its incoming lanes in `incLanes`

@@ -6,8 +6,9 @@
 //! computed from the same lanes as `vclight_sumo::driven`). At the end the trips
 //! give NETWORKS §4's network metrics, as SUMO's tripinfo does.
 //!
-//! Detection lanes inside junctions (SUMO's internal lanes) are not seen natively:
-//! the native model keeps a junction path as one lane of its own.
+//! Callers run scenarios with [`SimConfig::scenario`] (SUMO's junction model where the
+//! native one has it). Detection lanes inside junctions (SUMO's internal lanes) are
+//! not seen natively: the native model keeps a junction path as one lane of its own.
 
 use crate::engine::{Engine, SimConfig, VehicleSpec};
 use crate::import::Imported;
@@ -366,7 +367,7 @@ mod tests {
         seed: u64,
         secs: f64,
     ) -> (Vec<TripRecord>, Vec<NetStep>) {
-        let mut r = NativeRun::start(s, l, (0.0, secs, 0.0), seed, SimConfig::default()).unwrap();
+        let mut r = NativeRun::start(s, l, (0.0, secs, 0.0), seed, SimConfig::scenario()).unwrap();
         let mut steps = Vec::new();
         while r.time_s() < secs {
             let t = r.time_s();

@@ -468,7 +468,7 @@ fn episode(
                 &prep.layouts,
                 (begin, end, 0.0),
                 seed,
-                vclight_sim::SimConfig::default(),
+                vclight_sim::SimConfig::scenario(),
             )
             .map_err(|x| Error::Input(format!("{}: {x}", s.path.display())))?;
             run.drive(sim)

@@ -124,6 +124,10 @@ impl Engine {
         let Some(c) = &lk.cont else {
             return false;
         };
+        if self.clearing(link) {
+            // Its light turned: it clears the junction, the crossing links wait for it.
+            return false;
+        }
         let via = &self.net.lanes[lk.via as usize];
         let v_link = x.lmax.mn(via.speed * x.factor);
         let arrival = self.time + arrival_time(to_wait, x.speed, x.p.accel, v_link);
@@ -138,6 +142,18 @@ impl Engine {
             let merge = self.net.links[f as usize].to_lane == lk.to_lane;
             self.foe_due(x, f, merge, (arrival, leave))
         })
+    }
+
+    /// Whether `link`'s light shows red or yellow: its vehicles still inside the
+    /// junction are clearing it.
+    fn clearing(&self, link: LinkIdx) -> bool {
+        match self.net.links[link as usize].control {
+            Control::Signal(k) => matches!(
+                self.signals[k as usize],
+                SignalState::Red | SignalState::Yellow
+            ),
+            Control::Priority(_) => false,
+        }
     }
 
     /// Whether a vehicle is on a path crossing this link's (it entered first). With
@@ -159,8 +175,10 @@ impl Engine {
                 .as_ref()
                 .filter(|c| inside && c.foes.contains(&link))
             {
-                Some(c) => q.iter().any(|&u| self.vehs[u as usize].pos > c.at_m),
-                None => !q.is_empty(),
+                Some(c) if !self.clearing(f.link) => {
+                    q.iter().any(|&u| self.vehs[u as usize].pos > c.at_m)
+                }
+                _ => !q.is_empty(),
             }
         })
     }
