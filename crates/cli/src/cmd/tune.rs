@@ -51,12 +51,22 @@ pub struct Args {
     /// earlier search) [default: the testbed's tuned ones]
     #[arg(long)]
     pub classical: Option<std::path::PathBuf>,
+    /// On a scenario: the backend the candidates run on, sumo or native (the seeds then
+    /// seed the native engine) [default: sumo]
+    #[arg(long)]
+    pub backend: Option<String>,
 }
 
 /// Runs the search and prints the best rows.
 pub fn run(a: Args) -> anyhow::Result<()> {
     if let Some(path) = &a.scenario {
         return scenario(&a, path);
+    }
+    if a.backend.is_some() {
+        return Err(crate::InputError(
+            "--backend: on a scenario only (the testbed's search runs natively)".into(),
+        )
+        .into());
     }
     let mut cfg = TuneConfig::new(&a.controller)?;
     if !a.flows.is_empty() {
@@ -105,7 +115,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `tune --scenario`: the search in SUMO on a scenario ([`vclight_eval::scenario_tune`]).
+/// `tune --scenario`: the search on a scenario, in SUMO or natively
+/// ([`vclight_eval::scenario_tune`]).
 fn scenario(a: &Args, path: &str) -> anyhow::Result<()> {
     use vclight_eval::scenario_tune::{tune_scenario, ScenarioTuneConfig};
     if !a.flows.is_empty() {
@@ -131,10 +142,11 @@ fn scenario(a: &Args, path: &str) -> anyhow::Result<()> {
         runs: 1,
         seed: 0,
         range_m: 500.0,
-        backend: "sumo".into(),
+        backend: a.backend.clone().unwrap_or_else(|| "sumo".into()),
         guard,
         classical,
     };
+    base.validate()?;
     let grid = if a.grid.is_empty() {
         vclight_eval::tune::default_grid(&a.controller)?
     } else {
@@ -158,8 +170,13 @@ fn scenario(a: &Args, path: &str) -> anyhow::Result<()> {
     table.write(&a.out)?;
     let names: Vec<&str> = cfg.grid.iter().map(|x| x.name.as_str()).collect();
     println!(
-        "{} on {path} in SUMO under the comparison guard: mean delay relative to the best candidate per scale, averaged",
-        cfg.controller
+        "{} on {path} {} under the comparison guard: mean delay relative to the best candidate per scale, averaged",
+        cfg.controller,
+        if cfg.base.backend == "native" {
+            "natively"
+        } else {
+            "in SUMO"
+        }
     );
     for r in table.rows.iter().take(5) {
         let set: Vec<String> = names

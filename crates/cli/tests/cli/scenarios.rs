@@ -517,3 +517,38 @@ fn native_scenario_evaluation_without_sumo() {
     let runs = std::fs::read_to_string(out_dir.join("runs.csv")).unwrap();
     assert_eq!(runs.lines().count(), 5, "{runs}");
 }
+
+/// `tune --scenario --backend native`: the same search on the native simulator (the
+/// same table and winner's file, "natively" in the report); `--backend` without a
+/// scenario is a clear error.
+#[test]
+fn tune_on_a_scenario_natively() {
+    let t = scenario_file("spider");
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("tune");
+    let r = vclight(&[
+        "tune",
+        "--scenario",
+        &t,
+        "--backend",
+        "native",
+        "--end",
+        "600",
+        "--seeds",
+        "1,2",
+        "--controller",
+        "max-pressure",
+        "--grid",
+        "interval_s=5,15",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(String::from_utf8_lossy(&r.stdout).contains("natively"));
+    let csv = std::fs::read_to_string(out.join("tune_max-pressure.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3, "{csv}");
+    assert!(out.join("classical_max-pressure.toml").exists());
+    let r = vclight(&["tune", "--controller", "actuated", "--backend", "native"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("on a scenario only"));
+}
