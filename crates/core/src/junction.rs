@@ -231,6 +231,18 @@ impl SignalState {
         }
     }
 
+    /// The state a SUMO state character shows vehicles: `G` and `O` (off, no signal)
+    /// protected, `g`, `s` and `o` permitted (yield), `y` and `Y` yellow, anything else
+    /// (`r`, `u`, …) red. The inverse of [`SignalState::sumo_char`] on its four.
+    pub fn from_sumo_char(c: char) -> Self {
+        match c {
+            'G' | 'O' => SignalState::Green,
+            'g' | 's' | 'o' => SignalState::GreenYield,
+            'y' | 'Y' => SignalState::Yellow,
+            _ => SignalState::Red,
+        }
+    }
+
     /// Whether vehicles may enter the junction.
     pub fn is_green(self) -> bool {
         matches!(self, SignalState::Green | SignalState::GreenYield)
@@ -379,6 +391,31 @@ pub fn warn_pedestrian_once(green_s: f64, crossing_m: f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// SUMO's state characters as the native simulator shows them: `sumo_char`'s four back,
+    /// `Y` yellow, `u` (red-yellow) red, `s`/`o` permitted, `O` protected.
+    #[test]
+    fn state_characters() {
+        let got: Vec<SignalState> = "GgyYrRusoO"
+            .chars()
+            .map(SignalState::from_sumo_char)
+            .collect();
+        assert_eq!(
+            got,
+            [
+                SignalState::Green,
+                SignalState::GreenYield,
+                SignalState::Yellow,
+                SignalState::Yellow,
+                SignalState::Red,
+                SignalState::Red,
+                SignalState::Red,
+                SignalState::GreenYield,
+                SignalState::GreenYield,
+                SignalState::Green
+            ]
+        );
+    }
 
     #[test]
     fn controlled_rows_follow_spec_order() {

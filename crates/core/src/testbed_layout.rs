@@ -86,14 +86,9 @@ fn turn_of(dir: &str) -> Option<Turn> {
     }
 }
 
+/// The testbed's phase files use only `G`, `g`, `y` and `r`.
 fn signal_of(c: char) -> Option<SignalState> {
-    match c {
-        'G' => Some(SignalState::Green),
-        'g' => Some(SignalState::GreenYield),
-        'y' => Some(SignalState::Yellow),
-        'r' => Some(SignalState::Red),
-        _ => None,
-    }
+    matches!(c, 'G' | 'g' | 'y' | 'r').then(|| SignalState::from_sumo_char(c))
 }
 
 impl TestbedLayout {

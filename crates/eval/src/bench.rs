@@ -229,23 +229,19 @@ pub fn scenario_sim(
         let t = Instant::now();
         let mut sim = start()?.without_views();
         let controls = layouts.iter().map(|_| Control::Program).collect();
-        run(&mut sim, &s, &layouts, controls, &guard, end, |_| {})
-            .map_err(|e| Error::Other(e.to_string()))?;
-        let _ = sim.finish();
-        let w = t.elapsed().as_secs_f64();
-        progress(k, w);
-        native_s.push(w);
-    }
-    // Vehicle-steps of one run, counted apart from the timed runs.
-    {
-        let mut sim = start()?;
-        let controls = layouts.iter().map(|_| Control::Program).collect();
-        let mut running = 0i64;
+        // Vehicle-steps: Σ over steps of the vehicles inserted and not arrived (a few
+        // integer operations a step, nothing beside the timed run).
+        let (mut running, mut steps) = (0i64, 0u64);
         run(&mut sim, &s, &layouts, controls, &guard, end, |st| {
             running += st.departed as i64 - st.arrived as i64;
-            vehicle_steps += running.max(0) as u64;
+            steps += running.max(0) as u64;
         })
         .map_err(|e| Error::Other(e.to_string()))?;
+        let _ = sim.finish();
+        let w = t.elapsed().as_secs_f64();
+        vehicle_steps = steps;
+        progress(k, w);
+        native_s.push(w);
     }
     native_s.sort_by(f64::total_cmp);
     let peak_rss_mib = peak_rss_mib();

@@ -98,7 +98,7 @@ impl ScenarioEvalConfig {
     /// Checks the settings; a bad one is an [`Error::Input`] naming it.
     pub fn validate(&self) -> Result<()> {
         let bad = |m: String| Err(Error::Input(m));
-        if self.backend != "sumo" && self.backend != "native" {
+        if !vclight_train::backend::NAMES.contains(&self.backend.as_str()) {
             return bad(format!(
                 "unknown backend {:?} (native or sumo)",
                 self.backend
@@ -265,7 +265,6 @@ pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSu
     let r = cfg.run_of(job).resolve()?;
     let guard = PhaseGuard::new(cfg.guard)?;
     let ctl = controls(&job.controller, &r, &guard, (cfg.range_m, &cfg.classical))?;
-    let dir = temp_dir(&format!("vclight-eval-{}", job.stem()));
     let window = Window {
         begin: r.begin,
         end: r.end,
@@ -284,6 +283,7 @@ pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSu
     } else {
         let tools =
             vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
+        let dir = temp_dir(&format!("vclight-eval-{}", job.stem()));
         let out = simulate_controls(
             &tools,
             &r.scenario,
@@ -509,24 +509,19 @@ pub fn write_outputs(
 pub fn markdown(cfg: &ScenarioEvalConfig, table: &ScenarioSummaryTable) -> String {
     let mut s = String::new();
     let guard = cfg.guard;
+    let (on, seeds) = if cfg.backend == "native" {
+        ("the native simulator", "engine")
+    } else {
+        ("SUMO", "SUMO")
+    };
     writeln!(
         s,
-        "{} on {}, [{}, {}) s, warm-up {} s, {} run(s) each ({} seeds {}…), guard: {}; classical settings: {}\n",
+        "{} on {on}, [{}, {}) s, warm-up {} s, {} run(s) each ({seeds} seeds {}…), guard: {}; classical settings: {}\n",
         cfg.scenario.display(),
-        if cfg.backend == "native" {
-            "the native simulator"
-        } else {
-            "SUMO"
-        },
         cfg.begin.map_or("file".into(), |b| b.to_string()),
         cfg.end.map_or("file".into(), |e| e.to_string()),
         cfg.warmup_s,
         cfg.runs,
-        if cfg.backend == "native" {
-            "engine"
-        } else {
-            "SUMO"
-        },
         FIRST_EVAL_SEED + cfg.seed,
         guard.describe(),
         if cfg.classical == ClassicalConfig::tuned() {

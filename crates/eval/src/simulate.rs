@@ -313,29 +313,22 @@ pub fn simulate_scenario(
             "unknown backend {backend:?} (native or sumo)"
         )));
     }
+    let r = run.resolve()?;
+    let guard = PhaseGuard::new(GuardConfig::comparison())?;
+    let controls = r
+        .layouts
+        .iter()
+        .map(|l| {
+            vclight_core::netcontrol::controller(controller, &r.scenario, l, &guard, r.begin, r.end)
+        })
+        .collect::<std::result::Result<Vec<_>, String>>()
+        .map_err(Error::Input)?;
+    let window = Window {
+        begin: r.begin,
+        end: r.end,
+        warmup: run.warmup,
+    };
     if backend == "native" {
-        let r = run.resolve()?;
-        let guard = PhaseGuard::new(GuardConfig::comparison())?;
-        let controls = r
-            .layouts
-            .iter()
-            .map(|l| {
-                vclight_core::netcontrol::controller(
-                    controller,
-                    &r.scenario,
-                    l,
-                    &guard,
-                    r.begin,
-                    r.end,
-                )
-            })
-            .collect::<std::result::Result<Vec<_>, String>>()
-            .map_err(Error::Input)?;
-        let window = Window {
-            begin: r.begin,
-            end: r.end,
-            warmup: run.warmup,
-        };
         return simulate_controls_native(
             &r.scenario,
             &r.layouts,
@@ -345,19 +338,16 @@ pub fn simulate_scenario(
             window,
         );
     }
-    let r = run.resolve()?;
-    let guard = PhaseGuard::new(GuardConfig::comparison())?;
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
     let dir = temp_dir("vclight-scenario");
-    let out = vclight_sumo::simulate::simulate_scenario(
+    let out = vclight_sumo::simulate::simulate_controls(
         &tools,
         &r.scenario,
         &r.layouts,
         controller,
+        controls,
         &guard,
-        r.begin,
-        r.end,
-        run.warmup,
+        window,
         &dir,
     );
     let _ = std::fs::remove_dir_all(&dir);

@@ -17,19 +17,8 @@ fn main() {
     let cfg = LayoutConfig::from_names(None, 500.0, false).unwrap();
     let layouts = JunctionLayout::all(&s.net, &cfg, &Default::default()).unwrap();
     let (begin, end) = s.window(None, None).unwrap();
-    let mut sc = if std::env::var("SUMO_JM").is_ok() {
-        SimConfig {
-            gap_acceptance_s: 1.0,
-            approach_from_afar: true,
-            internal_junctions: true,
-            ..Default::default()
-        }
-    } else {
-        SimConfig::default()
-    };
-    if let Ok(a) = std::env::var("AFAR") {
-        sc.approach_from_afar = a == "1";
-    }
+    // The scenario settings vclight runs; INSIDE=0|1 and GAP=s override them.
+    let mut sc = SimConfig::scenario();
     if let Ok(a) = std::env::var("INSIDE") {
         sc.internal_junctions = a == "1";
     }

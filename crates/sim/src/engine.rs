@@ -68,11 +68,6 @@ pub struct SimConfig {
     pub sigma: Option<f64>,
     /// Overrides the speed-factor deviation (0: every vehicle drives at the limit).
     pub speed_dev: Option<f64>,
-    /// Whether every vehicle registers its approach at its next link from any distance,
-    /// as SUMO does (its scan of the links ahead always reaches the first one), instead
-    /// of only within its look-ahead. Off everywhere: with it the generated scenarios
-    /// part further from SUMO (docs/native.md).
-    pub approach_from_afar: bool,
     /// Whether a link with an internal junction (SUMO's `cont`) is entered without
     /// yielding at the stop line, its vehicles then waiting inside the junction for the
     /// links that cross them there, as in SUMO; otherwise they wait at the stop line
@@ -107,7 +102,6 @@ impl Default for SimConfig {
             time_to_impatience_s: 180.0,
             sigma: None,
             speed_dev: None,
-            approach_from_afar: false,
             internal_junctions: false,
         }
     }
@@ -484,9 +478,12 @@ impl Engine {
         &self.teleported
     }
 
-    /// Sets the signal slots from `first` on (an imported traffic light's links).
-    pub fn set_slots(&mut self, first: usize, s: &[SignalState]) {
-        self.signals[first..first + s.len()].copy_from_slice(s);
+    /// Sets the signal slots from `first` on (an imported traffic light's links), as
+    /// many as `states` gives, up to the last slot.
+    pub fn set_slots(&mut self, first: usize, states: impl IntoIterator<Item = SignalState>) {
+        for (slot, s) in self.signals[first..].iter_mut().zip(states) {
+            *slot = s;
+        }
     }
 
     /// Every vehicle's trip as SUMO's tripinfo reports it at this time (running and

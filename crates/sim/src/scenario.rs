@@ -53,20 +53,7 @@ pub struct NativeRun {
     queue_sum: f64,
     queue_steps: u64,
     last: (u64, u64),
-    shown: Vec<SignalState>,
     views: bool,
-}
-
-/// A traffic light's state character as the native engine shows it: `G` protected,
-/// `g`/`s`/`o` permitted (yield), `O` (off, no signal) protected, `y`/`Y` yellow,
-/// anything else red.
-pub fn signal_of(c: char) -> SignalState {
-    match c {
-        'G' | 'O' => SignalState::Green,
-        'g' | 's' | 'o' => SignalState::GreenYield,
-        'y' | 'Y' => SignalState::Yellow,
-        _ => SignalState::Red,
-    }
 }
 
 /// The native vehicles of a scenario (each vehicle's vType and route).
@@ -176,7 +163,6 @@ impl NativeRun {
             cfg.time_to_teleport_s = f64::INFINITY;
         }
         let engine = Engine::with(sim_net, n_edges, &specs, begin, seed, cfg)?;
-        let n = engine.network().signals;
         Ok(Self {
             engine,
             ids: scenario.vehicles.iter().map(|v| v.id.clone()).collect(),
@@ -186,7 +172,6 @@ impl NativeRun {
             queue_sum: 0.0,
             queue_steps: 0,
             last: (0, 0),
-            shown: vec![SignalState::Red; n],
             views: true,
         })
     }
@@ -311,11 +296,8 @@ impl NetworkBackend for NativeRun {
     }
     fn set_state(&mut self, k: usize, state: &str) {
         let first = self.sights[k].first_slot;
-        let n = state.chars().count().min(self.shown.len() - first);
-        for (s, c) in self.shown[first..first + n].iter_mut().zip(state.chars()) {
-            *s = signal_of(c);
-        }
-        self.engine.set_slots(first, &self.shown[first..first + n]);
+        self.engine
+            .set_slots(first, state.chars().map(SignalState::from_sumo_char));
     }
     fn step(&mut self) -> Result<NetStep, Infallible> {
         self.engine.step();
@@ -453,16 +435,5 @@ mod tests {
         };
         assert!(standing_inside(true) > 20);
         assert_eq!(standing_inside(false), 0);
-    }
-
-    /// SUMO's state characters as the engine shows them.
-    #[test]
-    fn state_characters() {
-        let got: Vec<SignalState> = "GgyYrRusoO".chars().map(signal_of).collect();
-        use SignalState::*;
-        assert_eq!(
-            got,
-            [Green, GreenYield, Yellow, Yellow, Red, Red, Red, GreenYield, GreenYield, Green]
-        );
     }
 }

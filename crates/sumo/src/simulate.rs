@@ -1,4 +1,4 @@
-//! One run of any scenario in SUMO under a classical controller at every traffic light
+//! One run of any scenario in SUMO under the controls given at every traffic light
 //! (NETWORKS.md §5, §8): the network metrics of §4, the mean queue, and per junction
 //! SPEC §8's metrics — what `vclight simulate --scenario` prints.
 
@@ -8,46 +8,14 @@ use crate::SumoError;
 use std::path::Path;
 use vclight_core::guard::PhaseGuard;
 use vclight_core::layout::JunctionLayout;
-use vclight_core::netcontrol::{controller, RunError};
+use vclight_core::netcontrol::RunError;
 use vclight_core::netsummary::{drive, RunLabels};
 use vclight_net::Scenario;
 
 pub use vclight_core::netsummary::{ScenarioSummary, Window};
 
-/// Runs `s` in SUMO over `[begin, end)` with `controller_name` at every light of
-/// `layouts` (not controllable ones replay their program), under `guard`, in `dir`.
-#[allow(clippy::too_many_arguments)]
-pub fn simulate_scenario(
-    tools: &SumoTools,
-    s: &Scenario,
-    layouts: &[JunctionLayout],
-    controller_name: &str,
-    guard: &PhaseGuard,
-    begin: f64,
-    end: f64,
-    warmup: f64,
-    dir: &Path,
-) -> Result<ScenarioSummary, SumoError> {
-    let controls = layouts
-        .iter()
-        .map(|l| controller(controller_name, s, l, guard, begin, end))
-        .collect::<Result<Vec<_>, String>>()
-        .map_err(refused)?;
-    let window = Window { begin, end, warmup };
-    simulate_controls(
-        tools,
-        s,
-        layouts,
-        controller_name,
-        controls,
-        guard,
-        window,
-        dir,
-    )
-}
-
-/// What vclight refused before or during a run (a controller that cannot be built, a
-/// plan the guard refuses), in SUMO's error type.
+/// What vclight refused during a run (a controller that failed, a plan the guard
+/// refuses), in SUMO's error type.
 fn refused(m: String) -> SumoError {
     SumoError::Tool {
         tool: "vclight".into(),
@@ -56,8 +24,10 @@ fn refused(m: String) -> SumoError {
     }
 }
 
-/// [`simulate_scenario`] with the controls given (one per light of `layouts`: a
-/// classical controller, a trained model or the program), reported as `label`.
+/// Runs `s` in SUMO over the window with the controls given (one per light of
+/// `layouts`: a classical controller, a trained model or the program; each
+/// classical one from `vclight_core::netcontrol::controller`), under `guard`, in `dir`,
+/// reported as `label`.
 #[allow(clippy::too_many_arguments)]
 pub fn simulate_controls(
     tools: &SumoTools,

@@ -39,7 +39,7 @@ impl Engine {
                 }
                 let seen = info.length - x.pos;
                 let lane_max = x.lmax;
-                if seen > x.look && !self.cfg.approach_from_afar {
+                if seen > x.look {
                     continue;
                 }
                 let link = x.next_link;
