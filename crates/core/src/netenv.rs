@@ -137,9 +137,10 @@ impl LayoutEncoder {
 }
 
 /// The environment.
-pub struct NetEnv<'a, B: NetworkBackend> {
+pub struct NetEnv<B: NetworkBackend> {
     backend: B,
-    scenario: &'a Scenario,
+    /// Per layout, the program a light that is not an agent replays.
+    programs: Vec<Option<vclight_net::TlLogic>>,
     layouts: Vec<JunctionLayout>,
     agents: Vec<Agent>,
     guard: PhaseGuard,
@@ -149,12 +150,12 @@ pub struct NetEnv<'a, B: NetworkBackend> {
     end_s: f64,
 }
 
-impl<'a, B: NetworkBackend> NetEnv<'a, B> {
+impl<B: NetworkBackend> NetEnv<B> {
     /// An environment over a started `backend` running `scenario` with `layouts` (in
     /// the backend's order) until `end_s`.
     pub fn new(
         backend: B,
-        scenario: &'a Scenario,
+        scenario: &Scenario,
         layouts: &[JunctionLayout],
         cfg: NetEnvConfig,
         end_s: f64,
@@ -176,9 +177,13 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
                 encoder: LayoutEncoder::new(l, partition.clone()),
             });
         }
+        let programs = layouts
+            .iter()
+            .map(|l| (!l.controllable).then(|| scenario.net.tls[l.tls.ix()].clone()))
+            .collect();
         Ok(Self {
             backend,
-            scenario,
+            programs,
             layouts: layouts.to_vec(),
             agents,
             guard,
@@ -334,11 +339,12 @@ impl<'a, B: NetworkBackend> NetEnv<'a, B> {
         for (k, a) in self.agents.iter().enumerate() {
             agent_of[a.layout] = Some(k);
         }
-        for (i, l) in self.layouts.iter().enumerate() {
-            let state = match agent_of[i] {
-                None => program_at(&self.scenario.net.tls[l.tls.ix()], t)
-                    .state
-                    .to_string(),
+        for (i, agent) in agent_of.into_iter().enumerate() {
+            let state = match agent {
+                None => {
+                    let prog = self.programs[i].as_ref().expect("a light that is no agent");
+                    program_at(prog, t).state.to_string()
+                }
                 Some(k) => self.agents[k].schedule.show(t),
             };
             if state != self.shown[i] {

@@ -53,7 +53,8 @@ pub struct NativeRun {
     queue_sum: f64,
     queue_steps: u64,
     last: (u64, u64),
-    views: bool,
+    /// Per light, whether its view is built each step.
+    watched: Vec<bool>,
 }
 
 /// The native vehicles of a scenario (each vehicle's vType and route).
@@ -172,7 +173,7 @@ impl NativeRun {
             queue_sum: 0.0,
             queue_steps: 0,
             last: (0, 0),
-            views: true,
+            watched: vec![true; layouts.len()],
         })
     }
 
@@ -180,7 +181,17 @@ impl NativeRun {
     /// the queue metric stays 0 — for measuring the simulator alone (lights replaying
     /// their programs need no view).
     pub fn without_views(mut self) -> Self {
-        self.views = false;
+        self.watched.fill(false);
+        self
+    }
+
+    /// This run with views of the lights marked in `which` (one flag per layout, e.g.
+    /// the agents') only: the others' read empty, and the queue metric averages the
+    /// marked ones. An environment whose other lights replay their programs needs no
+    /// more; building every light's view each second is most of a step's cost.
+    pub fn watching(mut self, which: &[bool]) -> Self {
+        assert_eq!(which.len(), self.watched.len(), "one flag per layout");
+        self.watched = which.to_vec();
         self
     }
 
@@ -310,17 +321,22 @@ impl NetworkBackend for NativeRun {
             tls: Vec::with_capacity(self.sights.len()),
         };
         self.last = (totals.departed, totals.arrived);
-        if !self.views {
+        let watched = self.watched.iter().filter(|&&w| w).count();
+        if watched == 0 {
             return Ok(out);
         }
         let mut halting = 0.0;
         for k in 0..self.sights.len() {
+            if !self.watched[k] {
+                out.tls.push(TlsView::default());
+                continue;
+            }
             let v = self.view(k);
             halting += v.row_halting.iter().sum::<u32>() as f64;
             out.tls.push(v);
         }
-        if out.time_s > self.warmup_end && !self.sights.is_empty() {
-            self.queue_sum += halting / self.sights.len() as f64;
+        if out.time_s > self.warmup_end {
+            self.queue_sum += halting / watched as f64;
             self.queue_steps += 1;
         }
         Ok(out)

@@ -37,8 +37,7 @@ struct Seen {
 }
 
 /// A SUMO run of a scenario, driven step by step.
-pub struct DrivenRun<'a> {
-    scenario: &'a Scenario,
+pub struct DrivenRun {
     layouts: Vec<JunctionLayout>,
     run: Option<Running>,
     dir: PathBuf,
@@ -68,13 +67,13 @@ fn failed(message: impl Into<String>) -> SumoError {
     }
 }
 
-impl<'a> DrivenRun<'a> {
+impl DrivenRun {
     /// Starts SUMO on `scenario` over `[begin, end)` in `dir`, for the traffic lights of
     /// `layouts` (their programs run until a state is set); the queue metric counts from
     /// `begin + warmup`.
     pub fn start(
         tools: &SumoTools,
-        scenario: &'a Scenario,
+        scenario: &Scenario,
         layouts: &[JunctionLayout],
         dir: &Path,
         begin: f64,
@@ -134,7 +133,6 @@ impl<'a> DrivenRun<'a> {
             })
             .collect();
         let mut me = Self {
-            scenario,
             layouts: layouts.to_vec(),
             run: Some(running),
             dir: dir.to_path_buf(),
@@ -359,13 +357,17 @@ impl<'a> DrivenRun<'a> {
 
     /// Ends the run: SUMO writes tripinfo (running vehicles included); the network
     /// metrics over `[begin + warmup, end)` and the mean queue (halting vehicles on
-    /// the controlled rows per step, averaged over traffic lights).
-    pub fn finish(mut self) -> Result<(NetworkMetrics, f64, Vec<TripRecord>), SumoError> {
+    /// the controlled rows per step, averaged over traffic lights). `scenario` is the
+    /// one the run was started with (its vehicles name the trips).
+    pub fn finish(
+        mut self,
+        scenario: &Scenario,
+    ) -> Result<(NetworkMetrics, f64, Vec<TripRecord>), SumoError> {
         if let Some(mut r) = self.run.take() {
             let _ = r.client.close();
             let _ = r.child.wait();
         }
-        let (recs, _) = crate::scenario::records(self.scenario, &self.tripinfo)?;
+        let (recs, _) = crate::scenario::records(scenario, &self.tripinfo)?;
         let m = NetworkMetrics::of(&recs, self.warmup_end, self.end, self.teleports);
         let q = if self.queue_steps > 0 {
             self.queue_sum / self.queue_steps as f64
@@ -376,7 +378,7 @@ impl<'a> DrivenRun<'a> {
     }
 }
 
-impl NetworkBackend for DrivenRun<'_> {
+impl NetworkBackend for DrivenRun {
     type Error = SumoError;
     fn time_s(&self) -> f64 {
         DrivenRun::time_s(self)

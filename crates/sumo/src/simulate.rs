@@ -45,7 +45,7 @@ pub fn simulate_controls(
         RunError::Backend(b) => b,
         g => refused(g.to_string()),
     })?;
-    let (network, mean_queue, _) = sim.finish()?;
+    let (network, mean_queue, _) = sim.finish(s)?;
     let labels = RunLabels {
         backend: "sumo",
         scenario: s,

@@ -379,7 +379,7 @@ fn driven_program_replay_equals_sumos_own_programs() {
                 .map(|t| t.rows.iter().map(Vec::len).sum::<usize>())
                 .sum::<usize>();
         }
-        let (driven, queue, _) = run.finish().unwrap();
+        let (driven, queue, _) = run.finish(&s).unwrap();
         eprintln!("{name}: own programs {own:?}\ndriven replay {driven:?}, mean queue {queue:.2}");
         assert!(seen > 100, "{name}: vehicles were seen on the rows");
         assert_eq!(driven, own, "{name}");
@@ -400,7 +400,7 @@ fn driven_program_replay_equals_sumos_own_programs() {
             }
             red.step().unwrap();
         }
-        let (r, _, _) = red.finish().unwrap();
+        let (r, _, _) = red.finish(&s).unwrap();
         assert!(
             r.arrived < own.arrived / 2.0 && r.mean_delay_s > 2.0 * own.mean_delay_s,
             "{name}: {r:?}"
@@ -430,12 +430,12 @@ fn scenario_layouts(
 }
 
 /// A backend wrapper that records every state set, per traffic light, by time.
-struct Recording<'a> {
-    inner: vclight_sumo::driven::DrivenRun<'a>,
+struct Recording {
+    inner: vclight_sumo::driven::DrivenRun,
     states: Vec<Vec<(f64, String)>>,
 }
 
-impl vclight_core::netbackend::NetworkBackend for Recording<'_> {
+impl vclight_core::netbackend::NetworkBackend for Recording {
     type Error = vclight_sumo::SumoError;
     fn time_s(&self) -> f64 {
         self.inner.time_s()
@@ -526,7 +526,7 @@ fn classical_controllers_on_any_junction_are_safe_in_sumo() {
                     prev = st.chars().collect();
                 }
             }
-            let (m, q, _) = rec.inner.finish().unwrap();
+            let (m, q, _) = rec.inner.finish(&s).unwrap();
             eprintln!("{name} {ctl}: delay {:.1} s, trip {:.1} s, waiting {:.1} s, queue {q:.2}, arrived {}", m.mean_delay_s, m.mean_trip_time_s, m.mean_waiting_time_s, m.arrived);
             assert!(
                 m.arrived > 0.6 * m.scheduled && m.mean_delay_s < 150.0,
@@ -581,7 +581,7 @@ fn network_env_with_sixteen_agents_and_the_maximum_red() {
             assert!(out.iter().all(|o| o.reward.is_finite()));
             due = out.iter().filter(|o| !o.done).map(|o| o.agent).collect();
         }
-        let (m, _, _) = env.into_backend().finish().unwrap();
+        let (m, _, _) = env.into_backend().finish(&s).unwrap();
         eprintln!("grid4, always action 0, max red {max_red:?}: {decisions} decisions, arrived {}, delay {:.1} s", m.arrived, m.mean_delay_s);
         arrived.push(m.arrived);
     }

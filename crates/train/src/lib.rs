@@ -8,6 +8,8 @@
 //!   training, evaluation and the command line;
 //! - [`setup`]: a run's configuration from file, saved run and flags; its output
 //!   folder readied;
+//! - [`gym`]: the testbed and any scenario as environments stepped from outside, one
+//!   decision at a time (the Python package's);
 //! - [`preset`]: the `paper` and `vclight` starting points of a configuration;
 //! - [`seeds`]: the derivation of training and evaluation seeds.
 //!
@@ -18,6 +20,7 @@
 
 pub mod backend;
 pub mod config;
+pub mod gym;
 pub mod preset;
 pub mod scenario;
 pub mod seeds;

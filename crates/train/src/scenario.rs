@@ -256,14 +256,7 @@ pub fn train_scenario(
         &out.join("config.toml"),
         toml::to_string_pretty(cfg)?.as_bytes(),
     )?;
-    let env_cfg = NetEnvConfig {
-        green_s: cfg.env.green_s,
-        guard: cfg.env.guard,
-        reward: cfg.env.reward_spec,
-        reward_constants: cfg.env.reward,
-        partition: cfg.env.partition,
-        range_m: cfg.env.range_m,
-    };
+    let env_cfg = net_env_config(&cfg.env);
     observer.start(start);
     let mut timing = Timing::default();
     let t_start = Instant::now();
@@ -408,20 +401,7 @@ fn episode(
 ) -> Result<Episode> {
     let st = cfg.scenario.as_ref().expect("a scenario run");
     let seed = train_seed(cfg.seed, 5, e as u64);
-    let mut draw = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 4, e as u64));
-    let [lo, hi] = st.scale;
-    let scale = if hi > lo {
-        draw.random_range(lo..hi)
-    } else {
-        lo
-    };
-    let mut s = prep.scenario.clone();
-    s.seed = seed;
-    if scale != 1.0 {
-        s = s
-            .scaled(scale, seed)
-            .map_err(|e| Error::Input(format!("scenario scale: {e}")))?;
-    }
+    let s = episode_scenario(prep, st.scale, seed, train_seed(cfg.seed, 4, e as u64))?;
     let (begin, end) = prep.window;
     let scheduled = s
         .vehicles
@@ -441,6 +421,91 @@ fn episode(
         eps,
         flow_veh_h,
     };
+    let sim = start_run(tools, &s, prep, dir).map_err(|x| x.context(format!("episode {e}")))?;
+    run.drive(sim)
+}
+
+/// The settings of the network environment from the testbed's environment settings
+/// (the one configuration a run saves, whichever it trains on).
+pub fn net_env_config(env: &vclight_core::env::EnvConfig) -> NetEnvConfig {
+    NetEnvConfig {
+        green_s: env.green_s,
+        guard: env.guard,
+        reward: env.reward_spec,
+        reward_constants: env.reward,
+        partition: env.partition,
+        range_m: env.range_m,
+    }
+}
+
+/// One episode's scenario: `prep`'s, its demand scaled by a factor drawn uniformly
+/// from `scale` with the stream `draw_seed` (thinned with `seed`), run with `seed`.
+pub fn episode_scenario(
+    prep: &Prepared,
+    scale: [f64; 2],
+    seed: u64,
+    draw_seed: u64,
+) -> Result<Scenario> {
+    let mut draw = ChaCha8Rng::seed_from_u64(draw_seed);
+    let [lo, hi] = scale;
+    let factor = if hi > lo {
+        draw.random_range(lo..hi)
+    } else {
+        lo
+    };
+    let mut s = prep.scenario.clone();
+    s.seed = seed;
+    if factor != 1.0 {
+        s = s
+            .scaled(factor, seed)
+            .map_err(|e| Error::Input(format!("scenario scale: {e}")))?;
+    }
+    Ok(s)
+}
+
+/// A scenario running on either backend, for the network environment.
+pub enum ScenarioRun {
+    /// On the native simulator.
+    Native(Box<vclight_sim::NativeRun>),
+    /// In SUMO.
+    Sumo(Box<vclight_sumo::driven::DrivenRun>),
+}
+
+impl vclight_core::netbackend::NetworkBackend for ScenarioRun {
+    type Error = vclight_sumo::SumoError;
+    fn time_s(&self) -> f64 {
+        match self {
+            ScenarioRun::Native(r) => r.time_s(),
+            ScenarioRun::Sumo(r) => r.time_s(),
+        }
+    }
+    fn set_state(&mut self, k: usize, state: &str) {
+        match self {
+            ScenarioRun::Native(r) => r.set_state(k, state),
+            ScenarioRun::Sumo(r) => r.set_state(k, state),
+        }
+    }
+    fn step(&mut self) -> Result<vclight_core::netbackend::NetStep, Self::Error> {
+        match self {
+            ScenarioRun::Native(r) => Ok(match r.step() {
+                Ok(s) => s,
+                Err(never) => match never {},
+            }),
+            ScenarioRun::Sumo(r) => r.step(),
+        }
+    }
+}
+
+/// Starts `s` (an episode of `prep`) over `prep`'s window: in SUMO (its files in
+/// `dir`) when `tools` are given, else on the native simulator with SUMO's junction
+/// model ([`vclight_sim::SimConfig::scenario`]).
+pub fn start_run(
+    tools: Option<&vclight_sumo::locate::SumoTools>,
+    s: &Scenario,
+    prep: &Prepared,
+    dir: &Path,
+) -> Result<ScenarioRun> {
+    let (begin, end) = prep.window;
     match tools {
         Some(tools) => {
             // A SUMO that fails while starting is started once more (a parallel run can
@@ -449,7 +514,7 @@ fn episode(
             let start = || {
                 vclight_sumo::driven::DrivenRun::start(
                     tools,
-                    &s,
+                    s,
                     &prep.layouts,
                     dir,
                     begin,
@@ -459,20 +524,22 @@ fn episode(
             };
             let sim = start()
                 .or_else(|_| start())
-                .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
-            run.drive(sim)
+                .map_err(|x| Error::Other(x.to_string()))?;
+            Ok(ScenarioRun::Sumo(Box::new(sim)))
         }
-        None => {
-            let sim = vclight_sim::NativeRun::start(
-                &s,
-                &prep.layouts,
-                (begin, end, 0.0),
-                seed,
-                vclight_sim::SimConfig::scenario(),
-            )
-            .map_err(|x| Error::Input(format!("{}: {x}", s.path.display())))?;
-            run.drive(sim)
-        }
+        None => vclight_sim::NativeRun::start(
+            s,
+            &prep.layouts,
+            (begin, end, 0.0),
+            s.seed,
+            vclight_sim::SimConfig::scenario(),
+        )
+        // Only the agents' views are read (the other lights replay their programs).
+        .map(|r| {
+            let agents: Vec<bool> = prep.layouts.iter().map(|l| l.controllable).collect();
+            ScenarioRun::Native(Box::new(r.watching(&agents)))
+        })
+        .map_err(|x| Error::Input(format!("{}: {x}", s.path.display()))),
     }
 }
 
@@ -524,7 +591,7 @@ impl EpisodeRun<'_> {
         // fixed); the run's observes every state of the round after it, in episode order.
         let mut local = norm.clone();
         // What agent `k` sees now: raw state, side features, normalised input.
-        let mut observe = |env: &mut NetEnv<'_, _>, k: usize| {
+        let mut observe = |env: &mut NetEnv<_>, k: usize| {
             let pad = prep.pads[k];
             let state = pad.state(env.state(k));
             let side = if cfg.phase_obs {

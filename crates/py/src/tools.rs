@@ -1,0 +1,151 @@
+//! The rest of the toolkit from Python: the partition of a detection range, the
+//! state encoder on raw detections, and evaluation runs (classical controllers and
+//! trained models on the testbed, classical controllers on any scenario), whose
+//! results return as JSON for Python's `json.loads`.
+
+use crate::{f32_bytes, from_json, guarded, to_json};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyBytes;
+use rayon::prelude::*;
+use vclight_core::partition::PartitionSpec;
+use vclight_core::state::{encode, Detection};
+
+/// Registers the functions.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(partition_spec, m)?)?;
+    m.add_function(wrap_pyfunction!(partition, m)?)?;
+    m.add_function(wrap_pyfunction!(encode_state, m)?)?;
+    m.add_function(wrap_pyfunction!(controllers, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate_testbed, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate_scenario, m)?)?;
+    Ok(())
+}
+
+/// The default partition (the paper's VCL, 10 cells) as JSON.
+#[pyfunction]
+fn partition_spec() -> PyResult<String> {
+    to_json(&PartitionSpec::default())
+}
+
+fn built(spec: &str, range_m: f64) -> PyResult<vclight_core::partition::Partition> {
+    let s: PartitionSpec = from_json("partition", spec)?;
+    s.build(range_m)
+        .map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// The cells of `spec` (JSON) over a sensor of range `range_m`: each cell's
+/// `(start, end)` distance upstream of the stop line (m).
+#[pyfunction]
+fn partition(spec: &str, range_m: f64) -> PyResult<Vec<(f64, f64)>> {
+    let p = built(spec, range_m)?;
+    Ok((0..p.n_cells()).map(|k| p.cell_bounds(k)).collect())
+}
+
+/// The raw VCL state of detections per row — each `(distance to the stop line m,
+/// speed m/s, length m)` — under `spec` at `range_m`: `(bytes of f32, (3, rows,
+/// cells))`, channel-major. Detections beyond the range are left out; a negative or
+/// non-finite value is a `ValueError` naming the row.
+#[pyfunction]
+fn encode_state(
+    py: Python<'_>,
+    rows: Vec<Vec<(f64, f64, f64)>>,
+    spec: &str,
+    range_m: f64,
+) -> PyResult<(Py<PyBytes>, (usize, usize, usize))> {
+    let p = built(spec, range_m)?;
+    let mut lanes = Vec::with_capacity(rows.len());
+    for (r, row) in rows.iter().enumerate() {
+        let mut dets = Vec::with_capacity(row.len());
+        for &(distance_m, speed_mps, length_m) in row {
+            let ok = [distance_m, speed_mps, length_m]
+                .iter()
+                .all(|v| v.is_finite())
+                && distance_m >= 0.0
+                && speed_mps >= 0.0
+                && length_m > 0.0;
+            if !ok {
+                return Err(PyValueError::new_err(format!(
+                    "row {r}: detection ({distance_m}, {speed_mps}, {length_m}) needs a distance and speed ≥ 0 and a length > 0"
+                )));
+            }
+            dets.push(Detection {
+                distance_m,
+                speed_mps,
+                length_m,
+            });
+        }
+        dets.sort_by(|a, b| a.distance_m.total_cmp(&b.distance_m));
+        lanes.push(dets);
+    }
+    let t = encode(&lanes, &p);
+    Ok((
+        PyBytes::new(py, &f32_bytes(&t.data)).unbind(),
+        (3, t.lanes, t.cells),
+    ))
+}
+
+/// The classical controllers' names.
+#[pyfunction]
+fn controllers() -> Vec<&'static str> {
+    vclight_core::controllers::NAMES.to_vec()
+}
+
+/// Evaluation runs on the testbed: every controller of `config` (an evaluation
+/// configuration as JSON, as `vclight evaluate` saves it) at every flow, `runs`
+/// each, on the same seeds for every controller, in parallel with the GIL released;
+/// the runs' results as JSON, in grid order.
+#[pyfunction]
+fn evaluate_testbed(py: Python<'_>, config: &str) -> PyResult<String> {
+    let cfg: vclight_eval::EvalConfig = from_json("evaluation configuration", config)?;
+    let results = py.detach(|| {
+        guarded(|| {
+            cfg.validate()?;
+            let settings = vclight_train::BackendSettings::default();
+            cfg.jobs()
+                .par_iter()
+                .map(|job| {
+                    let backend = vclight_train::make_backend(&cfg.backend, &settings)?;
+                    vclight_eval::run_job(&cfg, job, backend, &vclight_eval::factory)
+                        .map(|(r, _)| r)
+                })
+                .collect::<vclight_train::Result<Vec<_>>>()
+        })
+    })?;
+    to_json(&results)
+}
+
+/// One run of a classical controller at every light of a scenario (`fixed`: the
+/// file's own programs) under the comparison guard, on `backend`: its summary as
+/// JSON (what `vclight simulate --scenario --json` prints).
+#[pyfunction]
+#[pyo3(signature = (path, controller="fixed", backend="native", tls=Vec::new(), begin=None, end=None, warmup=0.0, scale=1.0, seed=None, range_m=500.0))]
+#[allow(clippy::too_many_arguments)]
+fn evaluate_scenario(
+    py: Python<'_>,
+    path: &str,
+    controller: &str,
+    backend: &str,
+    tls: Vec<String>,
+    begin: Option<f64>,
+    end: Option<f64>,
+    warmup: f64,
+    scale: f64,
+    seed: Option<u64>,
+    range_m: f64,
+) -> PyResult<String> {
+    let run = vclight_eval::simulate::ScenarioRun {
+        path: path.into(),
+        tls,
+        begin,
+        end,
+        warmup,
+        scale,
+        sumo_seed: seed,
+        range_m,
+    };
+    let s = py.detach(|| {
+        guarded(|| vclight_eval::simulate::simulate_scenario(&run, backend, controller))
+    })?;
+    to_json(&s)
+}
