@@ -119,6 +119,28 @@ impl LayoutConfig {
     }
 }
 
+/// Per-light ranges from `ID=METRES[,ID=METRES…]` (the `--tls-range` flag); a
+/// malformed entry or a light named twice is an error naming it.
+pub fn parse_ranges(spec: &str) -> Result<BTreeMap<String, f64>, String> {
+    let mut out = BTreeMap::new();
+    for part in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let (id, r) = part
+            .rsplit_once('=')
+            .ok_or_else(|| format!("--tls-range {part:?}: ID=METRES"))?;
+        let r: f64 = r
+            .trim()
+            .parse()
+            .map_err(|_| format!("--tls-range {part:?}: {r:?} is not a distance in metres"))?;
+        if out.insert(id.trim().to_string(), r).is_some() {
+            return Err(format!(
+                "--tls-range: traffic light {:?} named twice",
+                id.trim()
+            ));
+        }
+    }
+    Ok(out)
+}
+
 impl Default for LayoutConfig {
     fn default() -> Self {
         Self {
@@ -179,6 +201,10 @@ pub struct JunctionLayout {
     pub detection: Vec<Vec<DetectionLane>>,
     /// Lanes scored by rewards and junction metrics.
     pub scoring_lanes: Vec<String>,
+    /// The range of its sensors (m): what its detection lanes cover, and what its
+    /// state's partition is built over (a setting per traffic light, NETWORKS §3).
+    #[serde(default = "default_range_m")]
+    pub range_m: f64,
     #[serde(skip, default = "unset_tls")]
     /// Its program in the network.
     pub tls: TlsIdx,
@@ -188,6 +214,12 @@ pub struct JunctionLayout {
 /// every network's range, so a use of it fails loudly instead of naming lane 0.
 fn unset_lane() -> LaneIdx {
     LaneIdx(u32::MAX)
+}
+
+/// The range of a layout saved before layouts recorded theirs (a site file's own
+/// `range_m` replaces it when the site is read).
+fn default_range_m() -> f64 {
+    LayoutConfig::default().range_m
 }
 
 /// The network index of a traffic light read from a site file (see [`unset_lane`]).
@@ -472,6 +504,7 @@ impl JunctionLayout {
             actions,
             detection,
             scoring_lanes,
+            range_m: cfg.range_m,
             tls,
         })
     }
@@ -497,6 +530,43 @@ impl JunctionLayout {
         cfg: &LayoutConfig,
         phase_sets: &PhaseSets,
     ) -> Result<Vec<Self>, LayoutError> {
+        Self::derive_all(net, cfg, phase_sets, |_| None)
+    }
+
+    /// The layouts of every traffic light of `net` as [`JunctionLayout::all`], each
+    /// light named in `ranges` with sensors of its own range there (the others
+    /// `cfg`'s): one model then serves junctions whose sensors differ. A light that is
+    /// not in the network or a range outside (0, 10 000] m is an error naming it.
+    pub fn all_ranged(
+        net: &Network,
+        cfg: &LayoutConfig,
+        phase_sets: &PhaseSets,
+        ranges: &BTreeMap<String, f64>,
+    ) -> Result<Vec<Self>, String> {
+        for (id, &r) in ranges {
+            if net.tls.iter().all(|t| &t.id != id) {
+                let known: Vec<&str> = net.tls.iter().map(|t| t.id.as_str()).take(8).collect();
+                return Err(format!(
+                    "--tls-range {id}={r}: no traffic light {id:?} in the network (it has {}{})",
+                    known.join(", "),
+                    if net.tls.len() > 8 { ", …" } else { "" }
+                ));
+            }
+            LayoutConfig::from_names(None, r, false)
+                .map_err(|e| format!("--tls-range {id}={r}: {e}"))?;
+        }
+        Self::derive_all(net, cfg, phase_sets, |id| ranges.get(id).copied())
+            .map_err(|e| e.to_string())
+    }
+
+    /// Every light's layout, light `id`'s sensors of range `range_of(id)` (`None`:
+    /// `cfg`'s).
+    fn derive_all(
+        net: &Network,
+        cfg: &LayoutConfig,
+        phase_sets: &PhaseSets,
+        range_of: impl Fn(&str) -> Option<f64>,
+    ) -> Result<Vec<Self>, LayoutError> {
         let feeders = match cfg.detection {
             Detection::Upstream => Feeders::of(net),
             Detection::Lane => Feeders::default(),
@@ -504,8 +574,13 @@ impl JunctionLayout {
         (0..net.tls.len())
             .map(|i| {
                 let t = TlsIdx(i as u32);
-                let set = phase_sets.get(&net.tls[i].id).map(Vec::as_slice);
-                Self::derive_with(net, t, cfg, set, &feeders)
+                let id = &net.tls[i].id;
+                let set = phase_sets.get(id).map(Vec::as_slice);
+                let own = LayoutConfig {
+                    range_m: range_of(id).unwrap_or(cfg.range_m),
+                    ..*cfg
+                };
+                Self::derive_with(net, t, &own, set, &feeders)
             })
             .collect()
     }

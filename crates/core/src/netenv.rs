@@ -35,10 +35,10 @@ pub struct NetEnvConfig {
     pub reward: RewardSpec,
     /// The paper reward's constants.
     pub reward_constants: RewardConfig,
-    /// The partition along each row (its range is the layout's detection range).
+    /// The partition along each row, built over each light's own sensor range
+    /// ([`JunctionLayout::range_m`]): junctions whose sensors differ share one model,
+    /// the paper's transfer property across junctions.
     pub partition: PartitionSpec,
-    /// The sensors' range (m).
-    pub range_m: f64,
 }
 
 impl Default for NetEnvConfig {
@@ -49,7 +49,6 @@ impl Default for NetEnvConfig {
             reward: RewardSpec::paper(),
             reward_constants: RewardConfig::default(),
             partition: PartitionSpec::default(),
-            range_m: 500.0,
         }
     }
 }
@@ -161,7 +160,6 @@ impl<B: NetworkBackend> NetEnv<B> {
         end_s: f64,
     ) -> Result<Self, NetEnvError<B::Error>> {
         let guard = PhaseGuard::new(cfg.guard)?;
-        let partition = cfg.partition.build(cfg.range_m)?;
         let now = backend.time_s();
         let mut agents = Vec::new();
         for (i, l) in layouts.iter().enumerate() {
@@ -174,7 +172,7 @@ impl<B: NetworkBackend> NetEnv<B> {
                 schedule: LinkSchedule::default(),
                 next_s: now,
                 memory: RewardMemory::default(),
-                encoder: LayoutEncoder::new(l, partition.clone()),
+                encoder: LayoutEncoder::new(l, cfg.partition.build(l.range_m)?),
             });
         }
         let programs = layouts
@@ -428,5 +426,52 @@ mod tests {
                 (33.0, 0, "rrrGGGrr".to_string()),
             ]
         );
+    }
+
+    /// Each agent's partition is built over its own light's range: the T junction's
+    /// light with 200 m sensors has a VCL partition ending at 200 m, the same cell
+    /// count as at the default 500 m, and a range too short for the partition (10 VCL
+    /// cells need 7 + 2·7·… > 50 m) is refused naming the partition.
+    #[test]
+    fn each_agent_partitions_its_own_range() {
+        let s = Scenario::load(
+            &Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../scenarios/tjunction/tjunction.sumocfg"),
+        )
+        .unwrap();
+        let ranged = |r: f64| {
+            let ranges = [("C".to_string(), r)].into_iter().collect();
+            JunctionLayout::all_ranged(
+                &s.net,
+                &LayoutConfig::default(),
+                &Default::default(),
+                &ranges,
+            )
+            .unwrap()
+        };
+        let env_of = |layouts: &[JunctionLayout]| {
+            let fake = Fake {
+                t: 0.0,
+                lights: 1,
+                told: Vec::new(),
+            };
+            NetEnv::new(fake, &s, layouts, NetEnvConfig::default(), 100.0)
+        };
+        let near = ranged(200.0);
+        assert_eq!(near[0].range_m, 200.0);
+        let env = env_of(&near).unwrap();
+        let p = env.agents[0].encoder.partition();
+        assert_eq!((p.range_m(), p.n_cells()), (200.0, 10));
+        assert_eq!(p.cell_bounds(9).1, 200.0);
+        let far =
+            JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default()).unwrap();
+        assert_eq!(
+            env_of(&far).unwrap().agents[0]
+                .encoder
+                .partition()
+                .range_m(),
+            500.0
+        );
+        assert!(env_of(&ranged(50.0)).is_err());
     }
 }

@@ -119,7 +119,10 @@ impl SiteSpec {
 
     /// Checks `site` (read from `file`) and indexes its detection lanes; served for
     /// `intersection` (`None`: its traffic-light id).
-    pub fn new(site: Site, intersection: Option<&str>, file: &str) -> Result<Self, SiteError> {
+    pub fn new(mut site: Site, intersection: Option<&str>, file: &str) -> Result<Self, SiteError> {
+        // The site's range is its layout's (files written before layouts recorded
+        // their range have only the site's).
+        site.layout.range_m = site.range_m;
         let err = |message: String| SiteError {
             file: file.to_string(),
             message,

@@ -219,6 +219,7 @@ impl CompareConfig {
             runs: self.runs,
             seed: self.seed,
             range_m: self.train.env.range_m,
+            ranges: st.ranges.clone(),
             backend: backend.into(),
             guard: self.guard,
             classical: vclight_core::controllers::ClassicalConfig::for_guard(&self.guard),

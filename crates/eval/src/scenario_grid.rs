@@ -81,6 +81,9 @@ pub struct ScenarioEvalConfig {
     pub seed: u64,
     /// Sensor range of the trained models (m).
     pub range_m: f64,
+    /// Per traffic light, its sensors' own range (m; the others `range_m`).
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub ranges: std::collections::BTreeMap<String, f64>,
     /// `sumo` or `native` (the native simulator on the scenario's own files).
     pub backend: String,
     /// The guard every controller runs under.
@@ -157,6 +160,7 @@ impl ScenarioEvalConfig {
             scale: job.scale,
             sumo_seed: Some(job.sumo_seed),
             range_m: self.range_m,
+            ranges: self.ranges.clone(),
         }
     }
 }
@@ -238,7 +242,7 @@ fn controls(
     spec: &str,
     r: &crate::simulate::ResolvedRun,
     guard: &PhaseGuard,
-    (range_m, classical): (f64, &ClassicalConfig),
+    classical: &ClassicalConfig,
 ) -> Result<Vec<Control>> {
     let input = |e: String| Error::Input(e);
     r.layouts
@@ -248,7 +252,7 @@ fn controls(
                 let dir = Path::new(m.split_once('=').map_or(m, |(_, d)| d));
                 let model = ModelPolicy::load(dir)
                     .map_err(|e| input(format!("model {}: {}", dir.display(), crate::chain(&e))))?;
-                let c = LinkModelController::new(&display_name(spec), model, l, range_m)
+                let c = LinkModelController::new(&display_name(spec), model, l)
                     .map_err(|e| input(crate::chain(&e)))?;
                 Ok(Control::Guarded(Box::new(c)))
             }
@@ -264,7 +268,7 @@ fn controls(
 pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSummary> {
     let r = cfg.run_of(job).resolve()?;
     let guard = PhaseGuard::new(cfg.guard)?;
-    let ctl = controls(&job.controller, &r, &guard, (cfg.range_m, &cfg.classical))?;
+    let ctl = controls(&job.controller, &r, &guard, &cfg.classical)?;
     let window = Window {
         begin: r.begin,
         end: r.end,
@@ -320,7 +324,7 @@ pub fn evaluate_scenario(
         let r = cfg.run_of(first).resolve()?;
         let guard = PhaseGuard::new(cfg.guard)?;
         for c in &cfg.controllers {
-            controls(c, &r, &guard, (cfg.range_m, &cfg.classical))?;
+            controls(c, &r, &guard, &cfg.classical)?;
         }
         (shown.begin, shown.end) = (Some(r.begin), Some(r.end));
     }
@@ -412,6 +416,10 @@ fn refuse_other(cfg: &ScenarioEvalConfig, out: &Path) -> Result<()> {
             c.end.map(f64::to_bits),
             c.warmup_s.to_bits(),
             c.range_m.to_bits(),
+            c.ranges
+                .iter()
+                .map(|(k, v)| (k.clone(), v.to_bits()))
+                .collect::<Vec<_>>(),
             c.seed,
             c.guard.describe(),
             serde_json::to_string(&c.classical).unwrap_or_default(),
@@ -576,6 +584,7 @@ mod tests {
             runs: 3,
             seed: 5,
             range_m: 500.0,
+            ranges: Default::default(),
             backend: "sumo".into(),
             guard: GuardConfig::comparison(),
             classical: ClassicalConfig::tuned(),

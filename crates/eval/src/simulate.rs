@@ -248,6 +248,8 @@ pub struct ScenarioRun {
     pub sumo_seed: Option<u64>,
     /// The sensors' range (m): how far upstream each row's detection reaches.
     pub range_m: f64,
+    /// Per traffic light, its sensors' own range (m; the others `range_m`).
+    pub ranges: std::collections::BTreeMap<String, f64>,
 }
 
 /// A [`ScenarioRun`] loaded and checked: the scenario, every light's layout (those
@@ -288,8 +290,9 @@ impl ScenarioRun {
         }
         let layout_cfg =
             LayoutConfig::from_names(None, self.range_m, false).map_err(Error::Input)?;
-        let mut layouts = JunctionLayout::all(&s.net, &layout_cfg, &Default::default())
-            .map_err(|e| Error::Input(e.to_string()))?;
+        let mut layouts =
+            JunctionLayout::all_ranged(&s.net, &layout_cfg, &Default::default(), &self.ranges)
+                .map_err(Error::Input)?;
         JunctionLayout::select(&mut layouts, &self.tls).map_err(Error::Input)?;
         Ok(ResolvedRun {
             scenario: s,

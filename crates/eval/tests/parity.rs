@@ -41,6 +41,7 @@ fn run(name: &str, scale: f64, seed: u64) -> ScenarioRun {
         scale,
         sumo_seed: Some(seed),
         range_m: 300.0,
+        ranges: Default::default(),
     }
 }
 

@@ -19,7 +19,93 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(controllers, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_testbed, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_scenario, m)?)?;
+    m.add_class::<Policy>()?;
     Ok(())
+}
+
+/// A trained vclight model (a `vclight train` output folder) as a greedy policy.
+#[pyclass(module = "vclight._vclight")]
+pub struct Policy {
+    inner: vclight_rl::policy::ModelPolicy,
+}
+
+#[pymethods]
+impl Policy {
+    /// Loads the model in `dir`; a missing or broken checkpoint is a `ValueError`.
+    #[new]
+    fn new(dir: &str) -> PyResult<Self> {
+        let inner =
+            vclight_rl::policy::ModelPolicy::load(std::path::Path::new(dir)).map_err(|e| {
+                PyValueError::new_err(format!("model {dir}: {}", vclight_train::chain(&e)))
+            })?;
+        Ok(Self { inner })
+    }
+
+    /// The checkpoint's metadata (`checkpoint.json`) as JSON.
+    fn meta_json(&self) -> PyResult<String> {
+        to_json(self.inner.meta())
+    }
+
+    /// Values of the observation it takes: the tensor `3 · rows · cells`, then its
+    /// phase features.
+    #[getter]
+    fn obs_len(&self) -> usize {
+        let m = self.inner.meta();
+        3 * m.lanes * m.cells + m.extra()
+    }
+
+    /// The greedy action and per-action scores (PPO: probabilities; DQN: Q-values) for
+    /// an environment's observation (`vclight.Env`'s flat one, of the model's shape).
+    /// Only for models with the physical state: the paper's state is normalised by the
+    /// maxima the model saw in training, which an environment's observation is not —
+    /// give those models the raw state (`act_state`).
+    fn act(&self, obs: Vec<f32>) -> PyResult<(u32, Vec<f32>)> {
+        let m = self.inner.meta();
+        if m.partition.features != vclight_core::state::Features::Physical {
+            return Err(PyValueError::new_err(
+                "this model takes the paper's state, normalised by its training maxima: use act_state(raw state, phase features), or env.step_controller('model:DIR')",
+            ));
+        }
+        if obs.len() != self.obs_len() {
+            return Err(PyValueError::new_err(format!(
+                "observation of {} values; the model takes {} (3 × {} rows × {} cells + {} phase features)",
+                obs.len(),
+                self.obs_len(),
+                m.lanes,
+                m.cells,
+                m.extra()
+            )));
+        }
+        let mut out = self
+            .inner
+            .policy()
+            .greedy(&obs)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        Ok(out.remove(0))
+    }
+
+    /// The greedy action and scores for a raw state (`[3, rows, cells]` flattened,
+    /// as `encode_state` gives it) and the phase features, normalised as in training.
+    #[pyo3(signature = (state, phase=Vec::new()))]
+    fn act_state(&self, state: Vec<f32>, phase: Vec<f32>) -> PyResult<(u32, Vec<f32>)> {
+        let m = self.inner.meta();
+        let per = 3 * m.cells;
+        if per == 0 || !state.len().is_multiple_of(per) {
+            return Err(PyValueError::new_err(format!(
+                "state of {} values: not 3 × rows × {} cells",
+                state.len(),
+                m.cells
+            )));
+        }
+        let t = vclight_core::state::StateTensor {
+            lanes: state.len() / per,
+            cells: m.cells,
+            data: state,
+        };
+        self.inner
+            .act_state(&t, &phase, &mut Vec::new())
+            .map_err(|e| PyValueError::new_err(e.to_string()))
+    }
 }
 
 /// The default partition (the paper's VCL, 10 cells) as JSON.
@@ -143,6 +229,7 @@ fn evaluate_scenario(
         scale,
         sumo_seed: seed,
         range_m,
+        ranges: Default::default(),
     };
     let s = py.detach(|| {
         guarded(|| vclight_eval::simulate::simulate_scenario(&run, backend, controller))

@@ -53,6 +53,24 @@ def test_multi_junction_of_different_layouts_is_padded_and_masked():
             p.step(acts)
 
 
+def test_per_light_ranges_change_only_that_lights_sensors():
+    # A0 with 150 m sensors sees no vehicle farther than 150 m; the observation shape
+    # is the same (same cell count), the other lights' observations unchanged.
+    plain = vclight.parallel_env(scenario("grid4"), end=300, seed=0)
+    near = vclight.parallel_env(scenario("grid4"), end=300, seed=0, ranges={"A0": 150})
+    assert near.observation_space("A0") == plain.observation_space("A0")
+
+    def after(p, steps=40):
+        obs, _ = p.reset(seed=4)
+        for _ in range(steps):
+            obs, *_ = p.step({a: 0 for a in p.agents})
+        return obs
+
+    a, b = after(plain), after(near)
+    assert not np.array_equal(a["A0"]["observation"], b["A0"]["observation"])
+    assert np.array_equal(a["B1"]["observation"], b["B1"]["observation"])
+
+
 def run_single(env, seed, n=None):
     obs, _ = env.reset(seed=seed)
     out = [obs]
@@ -142,6 +160,8 @@ def test_bad_scenarios_and_calls_raise_value_error():
         vclight.Env("/no/such/file.sumocfg")
     with pytest.raises(ValueError, match="nowhere"):
         vclight.parallel_env(scenario("grid4"), tls=["nowhere"])
+    with pytest.raises(ValueError, match="Z9"):
+        vclight.parallel_env(scenario("grid4"), ranges={"Z9": 300})
     with pytest.raises(ValueError, match="single-agent environment drives one"):
         vclight.Env(scenario("grid4"))
     e = short_testbed()

@@ -51,3 +51,46 @@ def test_scenario_evaluation():
 
     s = vclight.evaluate_scenario(scenario("grid4"), "actuated", end=600)
     assert s["arrived"] > 0 if "arrived" in s else s
+
+
+def vclight_binary():
+    import os
+    import shutil
+
+    from conftest import ROOT
+
+    b = ROOT / "target" / "release" / "vclight"
+    if b.exists():
+        return str(b)
+    if os.environ.get("VCLIGHT_REQUIRE_SB3") == "1":
+        pytest.fail(f"{b} missing: ./scripts/test builds it with cargo test --release")
+    found = shutil.which("vclight")
+    if not found:
+        pytest.skip("no vclight binary")
+    return found
+
+
+def test_trained_model_as_a_policy(tmp_path):
+    import subprocess
+
+    out = tmp_path / "m"
+    r = subprocess.run(
+        [vclight_binary(), "train", "--episodes", "2", "--horizon", "600", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    pol = vclight.load_policy(str(out))
+    env = vclight.Env(flow=1500, horizon_s=300, seed=0)
+    obs, _ = env.reset(seed=1)
+    assert pol.obs_len == obs.shape[0]
+    a, scores = pol.act(obs.tolist())
+    assert 0 <= a < env.action_space.n and abs(sum(scores) - 1) < 1e-5 and a == int(np.argmax(scores))
+    with pytest.raises(ValueError, match="observation of 3 values"):
+        pol.act([0.0, 0.0, 0.0])
+    # The same model through the guard, as a controller inside the loop.
+    _, _, _, _, info = env.step_controller(f"model:{out}")
+    assert info["time_s"] > 0
+    with pytest.raises(ValueError, match="no/such"):
+        vclight.load_policy("/no/such/model")

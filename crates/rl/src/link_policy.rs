@@ -32,15 +32,15 @@ pub struct LinkModelController {
 }
 
 impl LinkModelController {
-    /// `model` at `layout` with sensors of range `range_m`, reported as `name`; a
+    /// `model` at `layout` (its sensors of the layout's range), reported as `name`; a
     /// layout the model was not trained at, a range its partition cannot be built for
     /// or an action set the guard refuses is a [`ModelError`] saying which.
     pub fn new(
         name: &str,
         model: ModelPolicy,
         layout: &JunctionLayout,
-        range_m: f64,
     ) -> Result<Self, ModelError> {
+        let range_m = layout.range_m;
         let meta: &Meta = model.meta();
         meta.check_layout(&layout.signature()).map_err(|e| {
             ModelError::Layout(format!("model {name} at traffic light {}: {e}", layout.id))

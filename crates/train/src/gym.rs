@@ -368,6 +368,7 @@ impl ScenarioEnvConfig {
                 end: None,
                 scale: [1.0, 1.0],
                 also: Vec::new(),
+                ranges: Default::default(),
             },
             backend: "native".into(),
             env: t.env,

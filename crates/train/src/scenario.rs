@@ -75,6 +75,10 @@ pub struct ScenarioTraining {
     /// applied to each.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub also: Vec<PathBuf>,
+    /// Per traffic light, its sensors' range (m; `--tls-range ID=M,…`), the others
+    /// the run's `range_m`: each light's rows get the partition of its own range.
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub ranges: std::collections::BTreeMap<String, f64>,
 }
 
 impl ScenarioTraining {
@@ -89,6 +93,11 @@ impl ScenarioTraining {
         if !self.also.is_empty() && !self.tls.is_empty() {
             return Err(Error::Input(
                 "--tls names lights of one scenario; with several scenarios every controllable light of each is an agent".into(),
+            ));
+        }
+        if !self.also.is_empty() && !self.ranges.is_empty() {
+            return Err(Error::Input(
+                "--tls-range names lights of one scenario; with several scenarios every light has the run's --range".into(),
             ));
         }
         Ok(())
@@ -155,8 +164,8 @@ fn load(path: &Path, t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
     let s = Scenario::load(path).map_err(|e| Error::Input(e.to_string()))?;
     let (begin, end) = s.window(t.begin, t.end).map_err(Error::Input)?;
     let cfg = LayoutConfig::from_names(None, range_m, false).map_err(Error::Input)?;
-    let mut layouts = JunctionLayout::all(&s.net, &cfg, &Default::default())
-        .map_err(|e| Error::Input(e.to_string()))?;
+    let mut layouts = JunctionLayout::all_ranged(&s.net, &cfg, &Default::default(), &t.ranges)
+        .map_err(|e| Error::Input(format!("{}: {e}", path.display())))?;
     JunctionLayout::select(&mut layouts, &t.tls).map_err(Error::Input)?;
     let agents: Vec<usize> = (0..layouts.len())
         .filter(|&i| layouts[i].controllable)
@@ -426,7 +435,8 @@ fn episode(
 }
 
 /// The settings of the network environment from the testbed's environment settings
-/// (the one configuration a run saves, whichever it trains on).
+/// (the one configuration a run saves, whichever it trains on; its range is the
+/// layouts', [`prepare`]).
 pub fn net_env_config(env: &vclight_core::env::EnvConfig) -> NetEnvConfig {
     NetEnvConfig {
         green_s: env.green_s,
@@ -434,7 +444,6 @@ pub fn net_env_config(env: &vclight_core::env::EnvConfig) -> NetEnvConfig {
         reward: env.reward_spec,
         reward_constants: env.reward,
         partition: env.partition,
-        range_m: env.range_m,
     }
 }
 

@@ -39,6 +39,7 @@ fn cfg(algo: Algo, episodes: usize) -> TrainConfig {
         end: Some(300.0),
         scale: [0.8, 1.5],
         also: Vec::new(),
+        ranges: Default::default(),
     });
     c
 }
@@ -195,7 +196,7 @@ fn one_padded_policy_over_mixed_layouts() {
     assert_eq!((prep.shape.lanes, prep.shape.actions), (5, 3));
     let model = vclight_rl::policy::ModelPolicy::load(&dir).unwrap();
     for l in &prep.layouts {
-        vclight_rl::link_policy::LinkModelController::new("m", model.clone(), l, 500.0)
+        vclight_rl::link_policy::LinkModelController::new("m", model.clone(), l)
             .unwrap_or_else(|e| panic!("{}: {e}", l.id));
     }
     let two = prep.layouts.iter().find(|l| l.actions.len() == 2).unwrap();
@@ -216,7 +217,7 @@ fn one_padded_policy_over_mixed_layouts() {
     let grid = vclight_train::scenario::prepare(g.scenario.as_ref().unwrap(), 500.0, true)
         .unwrap()
         .remove(0);
-    let e = vclight_rl::link_policy::LinkModelController::new("m", model, &grid.layouts[0], 500.0)
+    let e = vclight_rl::link_policy::LinkModelController::new("m", model, &grid.layouts[0])
         .err()
         .expect("a grid light is not a spider layout")
         .to_string();
@@ -239,7 +240,7 @@ fn one_padded_policy_over_mixed_layouts() {
     assert!(seen.iter().all(|&v| v == 2 || v == 3), "{seen:?}");
     let model = vclight_rl::policy::ModelPolicy::load(&dd).unwrap();
     for l in &prep.layouts {
-        vclight_rl::link_policy::LinkModelController::new("q", model.clone(), l, 500.0)
+        vclight_rl::link_policy::LinkModelController::new("q", model.clone(), l)
             .unwrap_or_else(|e| panic!("{}: {e}", l.id));
     }
 }
@@ -284,7 +285,7 @@ fn one_model_over_several_scenarios() {
     for p in &preps {
         for &i in &p.agents {
             let l = &p.layouts[i];
-            vclight_rl::link_policy::LinkModelController::new("m", model.clone(), l, 500.0)
+            vclight_rl::link_policy::LinkModelController::new("m", model.clone(), l)
                 .unwrap_or_else(|e| panic!("{}: {e}", l.id));
         }
     }

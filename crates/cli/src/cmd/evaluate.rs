@@ -45,6 +45,10 @@ pub struct Args {
     /// On a scenario: the traffic lights to control (default: every controllable one).
     #[arg(long, value_delimiter = ',')]
     tls: Vec<String>,
+    /// On a scenario: the sensors' range of single lights, `ID=METRES,…` (the others
+    /// --range).
+    #[arg(long, value_parser = vclight_core::layout::parse_ranges)]
+    tls_range: Option<std::collections::BTreeMap<String, f64>>,
     /// On a scenario: begin (s; default: the file's).
     #[arg(long)]
     begin: Option<f64>,
@@ -109,6 +113,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     }
     for (given, flag) in [
         (!a.tls.is_empty(), "--tls"),
+        (a.tls_range.is_some(), "--tls-range"),
         (a.begin.is_some(), "--begin"),
         (a.end.is_some(), "--end"),
         (!a.scale.is_empty(), "--scale"),
@@ -231,6 +236,7 @@ fn scenario(a: Args) -> anyhow::Result<()> {
         runs: a.runs,
         seed: a.seed,
         range_m: a.range,
+        ranges: a.tls_range.clone().unwrap_or_default(),
         backend: a.backend.clone(),
         guard,
         classical: match &a.classical {

@@ -180,6 +180,7 @@ fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
         end: sa.end,
         scale: [sa.scale, sa.scale],
         also: Vec::new(),
+        ranges: sa.tls_range.clone().unwrap_or_default(),
     };
     let models_dir = save_experiment(a, out, &cfg)?;
     let t0 = std::time::Instant::now();

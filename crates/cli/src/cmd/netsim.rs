@@ -28,6 +28,11 @@ pub struct ScenarioArgs {
     /// SUMO's seed (default: the file's).
     #[arg(long = "sumo-seed")]
     pub sumo_seed: Option<u64>,
+    /// The sensors' range of single lights, `ID=METRES,…` (the others 500 m, or
+    /// --range where the command has it); each light's rows get the partition of its
+    /// own range.
+    #[arg(long, value_parser = vclight_core::layout::parse_ranges)]
+    pub tls_range: Option<std::collections::BTreeMap<String, f64>>,
 }
 
 impl ScenarioArgs {
@@ -42,6 +47,7 @@ impl ScenarioArgs {
             scale: self.scale,
             sumo_seed: self.sumo_seed,
             range_m: 500.0,
+            ranges: self.tls_range.clone().unwrap_or_default(),
         }
     }
 }

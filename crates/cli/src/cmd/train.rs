@@ -112,6 +112,10 @@ pub struct Args {
     /// On a scenario: each episode's demand scale, drawn from [A, B] (`A` or `A,B`) [default: 1]
     #[arg(long, value_delimiter = ',')]
     scale: Vec<f64>,
+    /// On a scenario: the sensors' range of single lights, `ID=METRES,…` (the others
+    /// --range); each light's rows get the partition of its own range.
+    #[arg(long, value_parser = vclight_core::layout::parse_ranges)]
+    tls_range: Option<std::collections::BTreeMap<String, f64>>,
 }
 
 fn parse_algo(s: &str) -> Result<Algo, String> {
@@ -168,6 +172,7 @@ impl Args {
         } else {
             vec![
                 (!self.tls.is_empty(), "--tls"),
+                (self.tls_range.is_some(), "--tls-range"),
                 (self.begin.is_some(), "--begin"),
                 (self.end.is_some(), "--end"),
                 (!self.scale.is_empty(), "--scale"),
@@ -202,6 +207,7 @@ impl Args {
             end: self.end,
             scale,
             also: also.iter().map(Into::into).collect(),
+            ranges: self.tls_range.clone().unwrap_or_default(),
         })
     }
 }

@@ -142,6 +142,7 @@ fn scenario(a: &Args, path: &str) -> anyhow::Result<()> {
         runs: 1,
         seed: 0,
         range_m: 500.0,
+        ranges: Default::default(),
         backend: a.backend.clone().unwrap_or_else(|| "sumo".into()),
         guard,
         classical,

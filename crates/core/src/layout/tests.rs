@@ -405,3 +405,58 @@ fn signature_differences_are_named() {
     assert_eq!(a.rows.len(), 5);
     assert!(a.check(&b).is_err() && a.check(&a).is_ok());
 }
+
+/// Per-light ranges: on the 4×4 grid, light A0 with 200 m sensors covers no road past
+/// 200 m on any row (its upstream detection stops there), while at the default 500 m it
+/// reaches past 200 m on some row; the other lights keep 500 m. A light not in the
+/// network or a bad range is refused naming it, and `--tls-range`'s text parses.
+#[test]
+fn per_light_ranges() {
+    let s = Scenario::load(&scenarios().join("grid4/grid4.sumocfg")).unwrap();
+    let cfg = LayoutConfig::default();
+    let reach = |l: &JunctionLayout| {
+        l.detection
+            .iter()
+            .flatten()
+            .map(|d| d.offset_m + d.covered_m)
+            .fold(0.0f64, f64::max)
+    };
+    let plain = JunctionLayout::all(&s.net, &cfg, &Default::default()).unwrap();
+    let ranges = parse_ranges("A0=200").unwrap();
+    let ranged = JunctionLayout::all_ranged(&s.net, &cfg, &Default::default(), &ranges).unwrap();
+    for (p, r) in plain.iter().zip(&ranged) {
+        if p.id == "A0" {
+            assert_eq!(r.range_m, 200.0);
+            assert!(
+                reach(r) <= 200.0 + 1e-9 && reach(p) > 200.0,
+                "{} {}",
+                reach(r),
+                reach(p)
+            );
+        } else {
+            assert_eq!(p, r, "{}", p.id);
+            assert_eq!(r.range_m, 500.0);
+        }
+    }
+    let e = JunctionLayout::all_ranged(
+        &s.net,
+        &cfg,
+        &Default::default(),
+        &parse_ranges("Z9=300").unwrap(),
+    )
+    .unwrap_err();
+    assert!(e.contains("Z9") && e.contains("A0"), "{e}");
+    let e = JunctionLayout::all_ranged(
+        &s.net,
+        &cfg,
+        &Default::default(),
+        &parse_ranges("A0=-3").unwrap(),
+    )
+    .unwrap_err();
+    assert!(e.contains("A0=-3"), "{e}");
+    let two = parse_ranges("A0=200, B1=350.5").unwrap();
+    assert_eq!(two.get("B1"), Some(&350.5));
+    assert!(parse_ranges("A0").unwrap_err().contains("ID=METRES"));
+    assert!(parse_ranges("A0=far").unwrap_err().contains("far"));
+    assert!(parse_ranges("A0=1,A0=2").unwrap_err().contains("twice"));
+}

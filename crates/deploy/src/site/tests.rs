@@ -344,7 +344,6 @@ fn the_site_state_is_the_environments() {
     tls[k].rows = rows;
     let cfg = NetEnvConfig {
         partition: PartitionSpec::default(),
-        range_m: 500.0,
         ..Default::default()
     };
     let mut env = NetEnv::new(Showing { t: 0.0, tls }, &s_net, &layouts, cfg, 100.0).unwrap();

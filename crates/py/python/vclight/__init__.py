@@ -9,7 +9,8 @@ native simulator (fast, SUMO-faithful) or on SUMO itself.
 - :func:`vector_env` — n environments stepped on Rust threads;
 - :mod:`vclight.sumo_rl` — a drop-in for sumo-rl's ``SumoEnvironment``;
 - :func:`partition`, :func:`encode_state`, :func:`evaluate`,
-  :func:`evaluate_scenario`, :func:`controllers` — the rest of the toolkit.
+  :func:`evaluate_scenario`, :func:`controllers`, :func:`load_policy` — the rest of
+  the toolkit.
 
 Errors are ``ValueError`` (bad input, with vclight's message) or ``RuntimeError``
 (a run that failed).
@@ -23,7 +24,7 @@ from . import _vclight
 from ._config import scenario_config, testbed_config
 from .gym_env import Env
 from .pz import ParallelEnv, env, parallel_env
-from .tools import controllers, encode_state, evaluate, evaluate_scenario, partition
+from .tools import controllers, encode_state, evaluate, evaluate_scenario, load_policy, partition
 from .vector import VectorEnv, vector_env
 
 __version__ = _vclight.__version__
@@ -37,6 +38,7 @@ __all__ = [
     "env",
     "evaluate",
     "evaluate_scenario",
+    "load_policy",
     "parallel_env",
     "partition",
     "scenario_config",

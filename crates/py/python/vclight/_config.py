@@ -165,12 +165,14 @@ def scenario_config(
     begin: Optional[Number] = None,
     end: Optional[Number] = None,
     scale: Union[Number, Sequence[Number], None] = None,
+    ranges: Optional[dict] = None,
     phase_obs: Optional[bool] = None,
     config: Optional[dict] = None,
     **shared: Any,
 ) -> dict:
     """A scenario environment's configuration: the vclight preset's environment on
-    the ``.sumocfg`` (or ``.net.xml``) at ``path`` with what is named."""
+    the ``.sumocfg`` (or ``.net.xml``) at ``path`` with what is named (``ranges``: per
+    traffic light id, its sensors' own range in metres; the others ``range_m``)."""
     c = json.loads(_vclight.scenario_config(str(path)))
     c["backend"] = backend
     if tls is not None:
@@ -181,6 +183,10 @@ def scenario_config(
         c["scenario"]["end"] = float(end)
     if scale is not None:
         c["scenario"]["scale"] = _pair("scale", scale)
+    if ranges is not None:
+        if not isinstance(ranges, dict):
+            raise ValueError(f"ranges {ranges!r}: a dict of traffic light id → metres")
+        c["scenario"]["ranges"] = {str(k): float(v) for k, v in ranges.items()}
     return _finish(c, phase_obs, shared, config)
 
 

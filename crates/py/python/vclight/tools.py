@@ -130,3 +130,12 @@ def evaluate_scenario(
             float(range_m),
         )
     )
+
+
+def load_policy(path: str) -> "_vclight.Policy":
+    """A trained vclight model (a ``vclight train`` output folder) as a greedy policy:
+    ``policy.act(obs)`` on a ``vclight.Env`` observation (models with the physical
+    state), ``policy.act_state(raw, phase)`` on a raw state; both return ``(action,
+    scores)``. Inside an environment, ``env.step_controller("model:" + path)`` runs it
+    through the guard like any controller."""
+    return _vclight.Policy(str(path))
