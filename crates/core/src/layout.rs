@@ -205,6 +205,11 @@ pub struct JunctionLayout {
     /// state's partition is built over (a setting per traffic light, NETWORKS §3).
     #[serde(default = "default_range_m")]
     pub range_m: f64,
+    /// Per link, the movements it serves: `(row, direction)` of each of its
+    /// connections from a row (what an action's state string makes green, so that a
+    /// model's actions map onto another junction's by the movements they serve).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub link_movements: Vec<Vec<(usize, String)>>,
     #[serde(skip, default = "unset_tls")]
     /// Its program in the network.
     pub tls: TlsIdx,
@@ -239,6 +244,11 @@ pub struct LayoutSignature {
     pub rows: Vec<Vec<String>>,
     /// The actions' state strings.
     pub actions: Vec<String>,
+    /// Per action, the movements it makes green, as `{row}{direction}` (`0s`, `3l`,
+    /// …), sorted: how actions map onto another junction's (empty in checkpoints saved
+    /// before it was recorded: those map only onto identical actions).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub served: Vec<Vec<String>>,
 }
 
 impl LayoutSignature {
@@ -280,6 +290,46 @@ impl LayoutSignature {
             ));
         }
         Ok(())
+    }
+
+    /// How a model with this signature runs at `other` (NETWORKS §6): the same rows
+    /// (movement sets, in order), and each of its actions mapped to the action of
+    /// `other` that serves the same movements, whatever `other`'s state strings and
+    /// their order (another link numbering, phases listed in another order). Returns,
+    /// per model action, `other`'s action; an action serving movements no action of
+    /// `other` serves is an error naming it.
+    pub fn mapping(&self, other: &LayoutSignature) -> Result<Vec<usize>, String> {
+        let (a, b) = (self, other);
+        let exact = a.check(b);
+        if exact.is_ok() {
+            return Ok((0..a.actions.len()).collect());
+        }
+        let rows_differ = a.rows != b.rows;
+        if rows_differ || a.served.is_empty() || b.served.is_empty() {
+            return exact.map(|_| Vec::new());
+        }
+        if a.served.len() != b.served.len() {
+            return exact.map(|_| Vec::new());
+        }
+        let mut used = vec![false; b.served.len()];
+        let mut map = Vec::with_capacity(a.served.len());
+        for (j, s) in a.served.iter().enumerate() {
+            match (0..b.served.len()).find(|&i| !used[i] && &b.served[i] == s) {
+                Some(i) => {
+                    used[i] = true;
+                    map.push(i);
+                }
+                None => {
+                    return Err(format!(
+                        "action {j} of the model (at {:?}) serves {}; no action of {:?} serves those movements",
+                        a.tls,
+                        s.join(" "),
+                        b.tls
+                    ))
+                }
+            }
+        }
+        Ok(map)
     }
 }
 
@@ -365,10 +415,29 @@ impl Ord for Near {
 impl JunctionLayout {
     /// What a model trained here depends on ([`LayoutSignature`]).
     pub fn signature(&self) -> LayoutSignature {
+        let served = if self.link_movements.is_empty() {
+            Vec::new()
+        } else {
+            self.actions
+                .iter()
+                .map(|s| {
+                    let mut m: Vec<String> = s
+                        .chars()
+                        .zip(&self.link_movements)
+                        .filter(|(c, _)| crate::guard::green(*c))
+                        .flat_map(|(_, ms)| ms.iter().map(|(r, d)| format!("{r}{d}")))
+                        .collect();
+                    m.sort();
+                    m.dedup();
+                    m
+                })
+                .collect()
+        };
         LayoutSignature {
             tls: self.id.clone(),
             rows: self.rows.iter().map(|r| r.movements.clone()).collect(),
             actions: self.actions.clone(),
+            served,
         }
     }
 
@@ -469,6 +538,26 @@ impl JunctionLayout {
                         .cmp(&net.lanes[a.lane_idx.ix()].index)
                 })
         });
+        let row_of: HashMap<LaneIdx, usize> = rows
+            .iter()
+            .enumerate()
+            .map(|(i, r)| (r.lane_idx, i))
+            .collect();
+        let link_movements = by_link
+            .iter()
+            .map(|conns| {
+                let mut m: Vec<(usize, String)> = conns
+                    .iter()
+                    .filter_map(|c| {
+                        let c = &net.connections[c.ix()];
+                        row_of.get(&c.from).map(|&r| (r, c.dir.clone()))
+                    })
+                    .collect();
+                m.sort();
+                m.dedup();
+                m
+            })
+            .collect();
         let mut stages: Vec<String> = Vec::new();
         for p in &prog.phases {
             let green = p.state.chars().any(crate::guard::green);
@@ -505,6 +594,7 @@ impl JunctionLayout {
             detection,
             scoring_lanes,
             range_m: cfg.range_m,
+            link_movements,
             tls,
         })
     }

@@ -235,6 +235,39 @@ impl Meta {
         }
     }
 
+    /// How the model's actions map onto the junction `at` ([`LayoutSignature::mapping`]):
+    /// per model action slot, `at`'s action; identical layouts map one to one. A
+    /// junction none of its layouts maps onto is an error naming the difference.
+    ///
+    /// [`LayoutSignature::mapping`]: vclight_core::layout::LayoutSignature::mapping
+    pub fn map_layout(
+        &self,
+        at: &vclight_core::layout::LayoutSignature,
+    ) -> std::result::Result<Vec<usize>, String> {
+        if !self.layouts.is_empty() {
+            if let Some(m) = self.layouts.iter().find_map(|l| l.mapping(at).ok()) {
+                return Ok(m);
+            }
+            let near = self
+                .layouts
+                .iter()
+                .find(|l| l.rows.len() == at.rows.len())
+                .unwrap_or(&self.layouts[0]);
+            let e = near.mapping(at).expect_err("no layout maps");
+            return Err(format!(
+                "none of the model's {} layouts maps onto {:?}; nearest: {e}",
+                self.layouts.len(),
+                at.tls
+            ));
+        }
+        match &self.layout {
+            Some(l) => l.mapping(at),
+            None => self
+                .check_layout(at)
+                .map(|_| (0..at.actions.len()).collect()),
+        }
+    }
+
     /// A warning when the model runs at `range_m` outside the interval its
     /// range-randomised training drew from (`None` inside it, and for a model trained
     /// at one range, whose transfer to another is the paper's study, not a misuse).

@@ -5,9 +5,11 @@
 //! [`LinkController`] — so a model runs through the same loop and the same guard as
 //! the classical controllers on a scenario.
 //!
-//! A model runs only at a junction of its layout: the checkpoint records the rows'
-//! movement sets and the actions it was trained on ([`Meta::check_layout`]); another
-//! layout is refused when the controller is built, with the first difference named. A
+//! A model runs at a junction whose layout maps onto one it was trained at: the same
+//! rows (movement sets, in order), and actions mapped by the movements they serve
+//! (NETWORKS §6, [`Meta::map_layout`]) — so another link numbering or another order of
+//! the program's phases is no obstacle; a layout that does not map is refused when
+//! the controller is built, with the first difference named. A
 //! shared model over several layouts runs at any of them, the junction's input padded
 //! to the model's shape and its choice among the junction's own actions
 //! ([`vclight_core::padding`], as in training).
@@ -29,6 +31,8 @@ pub struct LinkModelController {
     encoder: LayoutEncoder,
     pad: Padding,
     buf: Vec<f32>,
+    /// Per model action slot, the junction's action serving the same movements.
+    map: Vec<usize>,
 }
 
 impl LinkModelController {
@@ -42,7 +46,7 @@ impl LinkModelController {
     ) -> Result<Self, ModelError> {
         let range_m = layout.range_m;
         let meta: &Meta = model.meta();
-        meta.check_layout(&layout.signature()).map_err(|e| {
+        let map = meta.map_layout(&layout.signature()).map_err(|e| {
             ModelError::Layout(format!("model {name} at traffic light {}: {e}", layout.id))
         })?;
         let partition = meta.partition.build(range_m).map_err(|e| {
@@ -62,6 +66,7 @@ impl LinkModelController {
             model,
             actions,
             buf: Vec::new(),
+            map,
         })
     }
 
@@ -69,6 +74,19 @@ impl LinkModelController {
     pub fn meta(&self) -> &Meta {
         self.model.meta()
     }
+}
+
+/// The phase features of the junction's actions (`n` one-hot, the elapsed green, `n`
+/// times since served; [`link_phase_features`]) in the model's action order: model
+/// slot `j` takes the junction's action `map[j]`.
+fn model_order(own: &[f32], map: &[usize]) -> Vec<f32> {
+    let n = map.len();
+    debug_assert_eq!(own.len(), 2 * n + 1, "phase features of {n} actions");
+    let mut out = Vec::with_capacity(own.len());
+    out.extend(map.iter().map(|&k| own[k]));
+    out.push(own[n]);
+    out.extend(map.iter().map(|&k| own[n + 1 + k]));
+    out
 }
 
 impl LinkController for LinkModelController {
@@ -89,20 +107,21 @@ impl LinkController for LinkModelController {
         let state = self.encoder.encode(&v.view.rows);
         let mut phase = Vec::new();
         if self.model.meta().phase_obs {
-            link_phase_features(&self.actions, v.running, &mut phase);
+            let mut own = Vec::new();
+            link_phase_features(&self.actions, v.running, &mut own);
+            phase = model_order(&own, &self.map);
         }
         let (a, _) = self
             .model
             .act_padded(state, phase, &self.pad, &mut self.buf)
             .map_err(|e| format!("model {}: {e}", self.name))?;
-        let a = a as usize;
-        if a >= self.actions.len() {
-            return Err(format!(
+        match self.map.get(a as usize) {
+            Some(&own) => Ok((own, self.model.meta().green_s)),
+            None => Err(format!(
                 "model {} chose action {a} of {}",
                 self.name,
                 self.actions.len()
-            ));
+            )),
         }
-        Ok((a, self.model.meta().green_s))
     }
 }

@@ -290,3 +290,80 @@ fn one_model_over_several_scenarios() {
         }
     }
 }
+
+/// A model runs at a junction whose actions map onto its own by the movements they
+/// serve (NETWORKS §6): the T junction with its program's two green phases listed the
+/// other way round (so its actions are swapped, refused by the exact check) runs the
+/// T junction's model, and the run is the same run: every trip identical, on the
+/// native simulator with the same seed.
+#[test]
+fn a_model_runs_where_its_actions_map() {
+    use vclight_core::netcontrol::{run, Control};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/tjunction");
+    let tmp = tempfile::tempdir().unwrap();
+    let mut c = cfg(Algo::Ppo, 2);
+    c.backend = "native".into();
+    let dir = tmp.path().join("m");
+    train_scenario(&c, &dir, false, &mut Quiet).unwrap();
+    let model = vclight_rl::policy::ModelPolicy::load(&dir).unwrap();
+    // The swapped scenario: the same files, the program's green phases reordered.
+    let swapped = tmp.path().join("swapped");
+    std::fs::create_dir_all(&swapped).unwrap();
+    for f in ["tjunction.sumocfg", "tjunction.trips.xml"] {
+        std::fs::copy(root.join(f), swapped.join(f)).unwrap();
+    }
+    let net = std::fs::read_to_string(root.join("tjunction.net.xml")).unwrap();
+    let (a, b) = (
+        "        <phase duration=\"42\" state=\"GGgrrGGG\"/>\n        <phase duration=\"3\"  state=\"yyyrrGyy\"/>\n",
+        "        <phase duration=\"42\" state=\"rrrGGGrr\"/>\n        <phase duration=\"3\"  state=\"rrryyGrr\"/>\n",
+    );
+    let other = net.replacen(&format!("{a}{b}"), &format!("{b}{a}"), 1);
+    assert_ne!(other, net, "the T junction's program as this test knows it");
+    std::fs::write(swapped.join("tjunction.net.xml"), other).unwrap();
+    let trips = |path: std::path::PathBuf| {
+        let st = ScenarioTraining {
+            path,
+            tls: Vec::new(),
+            begin: Some(0.0),
+            end: Some(600.0),
+            scale: [1.0, 1.0],
+            also: Vec::new(),
+            ranges: Default::default(),
+        };
+        let prep = vclight_train::scenario::prepare(&st, 500.0, true)
+            .unwrap()
+            .remove(0);
+        let ctl =
+            vclight_rl::link_policy::LinkModelController::new("m", model.clone(), &prep.layouts[0])
+                .unwrap();
+        let guard = vclight_core::guard::PhaseGuard::new(c.env.guard).unwrap();
+        let mut sim = vclight_sim::NativeRun::start(
+            &prep.scenario,
+            &prep.layouts,
+            (0.0, 600.0, 0.0),
+            3,
+            vclight_sim::SimConfig::scenario(),
+        )
+        .unwrap();
+        let controls = vec![Control::Guarded(Box::new(ctl))];
+        run(
+            &mut sim,
+            &prep.scenario,
+            &prep.layouts,
+            controls,
+            &guard,
+            600.0,
+            |_| {},
+        )
+        .unwrap();
+        (prep.layouts[0].actions.clone(), sim.records())
+    };
+    let (own_actions, own) = trips(root.join("tjunction.sumocfg"));
+    let (swapped_actions, theirs) = trips(swapped.join("tjunction.sumocfg"));
+    assert_eq!(
+        own_actions,
+        [swapped_actions[1].clone(), swapped_actions[0].clone()]
+    );
+    assert!(own.len() > 100, "{}", own.len());
+    assert_eq!(own, theirs);
+}

@@ -380,6 +380,7 @@ fn signature_differences_are_named() {
             .map(|r| r.chars().map(|c| c.to_string()).collect())
             .collect(),
         actions: actions.iter().map(|a| a.to_string()).collect(),
+        served: Vec::new(),
     };
     let t = sig(&["ls", "s", "lr"], &["GGr", "rrG"]);
     assert!(t.check(&t).is_ok());
@@ -459,4 +460,51 @@ fn per_light_ranges() {
     assert!(parse_ranges("A0").unwrap_err().contains("ID=METRES"));
     assert!(parse_ranges("A0=far").unwrap_err().contains("far"));
     assert!(parse_ranges("A0=1,A0=2").unwrap_err().contains("twice"));
+}
+
+/// Actions map by the movements they serve (NETWORKS §6): the T junction with its
+/// program's two green phases listed the other way round has its actions swapped, so
+/// its signature differs (refused by the exact check) but maps as [1, 0]; a junction
+/// whose actions serve other movements (the grid's) maps to none, naming the action.
+#[test]
+fn actions_map_by_the_movements_they_serve() {
+    let dir = tempfile::tempdir().unwrap();
+    let t = scenarios().join("tjunction");
+    let net = std::fs::read_to_string(t.join("tjunction.net.xml")).unwrap();
+    let (a, b) = (
+        "        <phase duration=\"42\" state=\"GGgrrGGG\"/>\n        <phase duration=\"3\"  state=\"yyyrrGyy\"/>\n",
+        "        <phase duration=\"42\" state=\"rrrGGGrr\"/>\n        <phase duration=\"3\"  state=\"rrryyGrr\"/>\n",
+    );
+    assert_eq!(
+        net.matches(a).count(),
+        1,
+        "the T junction's program as this test knows it"
+    );
+    let swapped = net.replacen(&format!("{a}{b}"), &format!("{b}{a}"), 1);
+    assert_ne!(swapped, net);
+    std::fs::write(dir.path().join("t.net.xml"), swapped).unwrap();
+    let load = |p: &Path| {
+        let s = Scenario::load(p).unwrap();
+        JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default())
+            .unwrap()
+            .remove(0)
+    };
+    let own = load(&t.join("tjunction.net.xml")).signature();
+    let other = load(&dir.path().join("t.net.xml")).signature();
+    assert_eq!(own.actions, ["GGgrrGGG", "rrrGGGrr"]);
+    assert_eq!(other.actions, ["rrrGGGrr", "GGgrrGGG"]);
+    assert!(own.check(&other).is_err());
+    assert_eq!(own.mapping(&other).unwrap(), [1, 0]);
+    assert_eq!(own.mapping(&own).unwrap(), [0, 1]);
+    // Each action serves movements of the rows: phase 0 greens row 0's through.
+    assert!(
+        own.served[0].iter().any(|m| m.ends_with('s')),
+        "{:?}",
+        own.served
+    );
+    // The same rows with an action that serves something else: named.
+    let mut odd = other.clone();
+    odd.served[0] = vec!["9x".into()];
+    let e = own.mapping(&odd).unwrap_err();
+    assert!(e.contains("action") && e.contains("serves"), "{e}");
 }
