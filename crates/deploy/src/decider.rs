@@ -259,10 +259,10 @@ impl Decider {
     /// Loads the model in `dir` to serve `sites` (each an intersection id and a site
     /// file's layout; [`crate::site`]). A testbed model (no layout in its checkpoint)
     /// serves node 9 and takes no site; a model trained at a traffic light's layout
-    /// serves only sites of that layout, a shared model over several layouts sites of
-    /// any of them (each padded to the model; [`vclight_core::padding`]): another
-    /// layout is refused here with [`Meta::check_layout`]'s message naming the first
-    /// difference.
+    /// serves only sites whose layout maps onto it (the same rows, actions mapped by
+    /// the movements they serve), a shared model over several layouts sites of any of
+    /// them (each padded to the model; [`vclight_core::padding`]): another layout is
+    /// refused here with [`Meta::map_layout`]'s message naming the first difference.
     pub fn load_sites(
         dir: &Path,
         cfg: DeployConfig,

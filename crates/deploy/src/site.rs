@@ -79,6 +79,9 @@ pub struct SiteSpec {
     lanes: Vec<Covered>,
     /// Per row, the index of its own lane in `lanes`.
     row_lane: Vec<usize>,
+    /// Per model action slot, the site's action serving the same movements (set when
+    /// a model is checked against the site; identity until then).
+    map: Vec<usize>,
 }
 
 impl SiteSpec {
@@ -197,6 +200,7 @@ impl SiteSpec {
                 }
             }
         }
+        let actions_len = actions.len();
         Ok(Self {
             intersection,
             file: file.to_string(),
@@ -205,6 +209,7 @@ impl SiteSpec {
             index,
             lanes,
             row_lane,
+            map: (0..actions_len).collect(),
         })
     }
 
@@ -362,9 +367,10 @@ impl SiteSpec {
     }
 }
 
-/// Checks the sites given to a model at start-up: each must have the model's layout
-/// ([`Meta::check_layout`]; a testbed model takes none), its range must fit the
-/// model's partition, and no intersection may have two. Indexed by intersection id.
+/// Checks the sites given to a model at start-up: each must have a layout the model's
+/// maps onto ([`Meta::map_layout`]: the same rows, actions mapped by the movements
+/// they serve; a testbed model takes none), its range must fit the model's partition,
+/// and no intersection may have two. Indexed by intersection id.
 pub(crate) fn check_sites(
     meta: &Meta,
     sites: Vec<SiteSpec>,
@@ -392,8 +398,9 @@ pub(crate) fn check_sites(
         }
     }
     let mut out = BTreeMap::new();
-    for s in sites {
-        meta.check_layout(&s.site.layout.signature())
+    for mut s in sites {
+        s.map = meta
+            .map_layout(&s.site.layout.signature())
             .map_err(|m| s.refuse(m))?;
         s.padding(meta).map_err(|m| s.refuse(m))?;
         if let Err(e) = meta.partition.build(s.site.range_m) {
@@ -519,11 +526,13 @@ impl Decider {
         } else {
             let mut phase = Vec::new();
             if self.model.meta().phase_obs {
+                let mut own = Vec::new();
                 vclight_core::phase_obs::link_phase_features(
                     &site.actions,
                     running.as_ref(),
-                    &mut phase,
+                    &mut own,
                 );
+                phase = vclight_rl::link_policy::model_order(&own, &site.map);
             }
             let act = site
                 .padding(self.model.meta())
@@ -538,7 +547,12 @@ impl Decider {
                             "non-finite scores or action {a} out of range: {scores:?}"
                         ))
                     } else {
-                        Ok((a as usize, scores))
+                        // The model's slots in the site's action order.
+                        let mut own = vec![0.0; scores.len()];
+                        for (j, s) in scores.iter().enumerate() {
+                            own[site.map.get(j).copied().unwrap_or(j)] = *s;
+                        }
+                        Ok((site.map[a as usize], own))
                     }
                 });
             match act {

@@ -78,8 +78,9 @@ impl LinkModelController {
 
 /// The phase features of the junction's actions (`n` one-hot, the elapsed green, `n`
 /// times since served; [`link_phase_features`]) in the model's action order: model
-/// slot `j` takes the junction's action `map[j]`.
-fn model_order(own: &[f32], map: &[usize]) -> Vec<f32> {
+/// slot `j` takes the junction's action `map[j]` ([`Meta::map_layout`]). Deployment
+/// at a site runs the same.
+pub fn model_order(own: &[f32], map: &[usize]) -> Vec<f32> {
     let n = map.len();
     debug_assert_eq!(own.len(), 2 * n + 1, "phase features of {n} actions");
     let mut out = Vec::with_capacity(own.len());

@@ -456,6 +456,8 @@ fn a_model_of_another_layout_is_refused() {
     let tmp = tempfile::tempdir().unwrap();
     let mut swapped = site.layout.signature();
     swapped.actions.reverse();
+    // As a checkpoint saved before actions recorded what they serve: no mapping.
+    swapped.served.clear();
     model(tmp.path(), Some(swapped), 1);
     let e = Decider::load_sites(tmp.path(), cfg, vec![spec(site.clone())])
         .err()
@@ -598,4 +600,54 @@ fn a_model_with_phase_features_runs_at_a_site() {
         t += d.last_link_plan("C").unwrap().duration_s();
     }
     assert_eq!(d.health(std::time::Instant::now(), 1).model_errors, 0);
+}
+
+/// A model serves a site whose actions map onto its own by the movements they serve:
+/// one model (one set of weights) trained at the T junction with its two green phases
+/// listed the other way round serves both that junction and the T junction itself,
+/// and at every decision both answer with the same link states and probabilities
+/// (each in its own action order).
+#[test]
+fn a_model_serves_a_site_whose_actions_map() {
+    let tmp = tempfile::tempdir().unwrap();
+    let net = std::fs::read_to_string(scenario("tjunction/tjunction.net.xml")).unwrap();
+    let (a, b) = (
+        "        <phase duration=\"42\" state=\"GGgrrGGG\"/>\n        <phase duration=\"3\"  state=\"yyyrrGyy\"/>\n",
+        "        <phase duration=\"42\" state=\"rrrGGGrr\"/>\n        <phase duration=\"3\"  state=\"rrryyGrr\"/>\n",
+    );
+    let other = net.replacen(&format!("{a}{b}"), &format!("{b}{a}"), 1);
+    assert_ne!(other, net);
+    let swapped_net = tmp.path().join("t.net.xml");
+    std::fs::write(&swapped_net, other).unwrap();
+    let own = site_of("tjunction/tjunction.sumocfg", "C");
+    let swapped = netinfo_site(&swapped_net.display().to_string(), "C");
+    assert_eq!(own.layout.actions, ["GGgrrGGG", "rrrGGGrr"]);
+    assert_eq!(swapped.layout.actions, ["rrrGGGrr", "GGgrrGGG"]);
+    let dir = tmp.path().join("m");
+    model_with(&dir, Some(swapped.layout.signature()), 5, true);
+    let cfg = DeployConfig::default();
+    let mut at_own = Decider::load_sites(&dir, cfg, vec![spec(own)]).unwrap();
+    let mut at_swapped = Decider::load_sites(&dir, cfg, vec![spec(swapped)]).unwrap();
+    let mut t = 0.0;
+    let mut seen = std::collections::BTreeSet::new();
+    for k in 0..12 {
+        let mut f = t_frame(t);
+        // Traffic that changes, so the model's choices do.
+        if k % 3 == 1 {
+            let queue: &[(f64, f64)] = &[(5.0, 0.0), (12.0, 0.0), (19.0, 0.0)];
+            let lanes: Vec<(&str, &[(f64, f64)])> = T_ROWS
+                .iter()
+                .map(|l| (*l, if *l == "SC_0" { queue } else { &[][..] }))
+                .collect();
+            f = frame("C", t, &lanes);
+        }
+        let x = at_own.decide(&f).unwrap();
+        let y = at_swapped.decide(&f).unwrap();
+        assert_eq!((x.mode.as_str(), y.mode.as_str()), ("model", "model"));
+        assert_eq!(x.phase_name, y.phase_name, "at {t} s");
+        assert_eq!(x.probabilities, [y.probabilities[1], y.probabilities[0]]);
+        seen.insert(x.phase_name.clone());
+        t += at_own.last_link_plan("C").unwrap().duration_s();
+    }
+    assert!(!seen.is_empty());
 }
