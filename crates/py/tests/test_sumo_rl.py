@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from conftest import ROOT
@@ -65,3 +66,21 @@ def test_what_cannot_be_honoured_is_named(kwargs, name):
     args.update(kwargs)
     with pytest.raises(ValueError, match=name):
         SumoEnvironment(**args)
+
+
+def test_an_int_sumo_seed_repeats_the_episode_as_in_sumo_rl():
+    env = SumoEnvironment(net_file=NET, route_file=ROUTES, num_seconds=200, single_agent=True, sumo_seed=5)
+
+    def episode():
+        obs, _ = env.reset()
+        seen = [obs]
+        done = False
+        k = 0
+        while not done:
+            obs, r, term, trunc, _ = env.step(k % 2)
+            seen.append(obs)
+            k += 1
+            done = trunc
+        return np.array(seen)
+
+    assert np.array_equal(episode(), episode())

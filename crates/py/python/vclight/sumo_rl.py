@@ -19,7 +19,8 @@ honour it:
 - ``reward_fn``: ``"diff-waiting-time"`` (vclight's ``diff-waiting``), ``"queue"``,
   ``"pressure"``, or any vclight reward (``"paper"``, ``"delay"``, sums such as
   ``"0.5*queue+0.5*diff-waiting"``);
-- ``sumo_seed``: an int seeds the episodes, ``"random"`` draws one;
+- ``sumo_seed``: an int is every episode's seed (each episode the same, as in
+  sumo-rl), ``"random"`` draws one per episode;
 - ``out_csv_name``: per-episode CSV files named as sumo-rl names them, with the
   columns vclight measures (``step``, ``agents_total_stopped``, each light's
   ``{id}_stopped``);
@@ -282,7 +283,8 @@ class SumoEnvironment(gym.Env):
         self.metrics = []
         if seed is not None:
             self.sumo_seed = seed
-        s = secrets.randbits(62) if self.sumo_seed == "random" else int(self.sumo_seed) + self.episode - 1
+        # As sumo-rl: an int seed runs every episode on that seed (the same episode).
+        s = secrets.randbits(62) if self.sumo_seed == "random" else int(self.sumo_seed)
         obs, _ = self._par.reset(seed=s)
         self._obs = {a: o["observation"] for a, o in obs.items()}
         if self.single_agent:
