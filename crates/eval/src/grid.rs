@@ -60,6 +60,19 @@ pub struct EvalConfig {
 }
 
 impl EvalConfig {
+    /// The environment of an evaluation's runs (`vclight evaluate`'s): the default
+    /// partition, `guard`, sensors of range `range_m`, runs of `horizon_s` measured
+    /// after `warmup_s`, no sensor noise.
+    pub fn run_env(guard: GuardConfig, range_m: f64, horizon_s: f64, warmup_s: f64) -> EnvConfig {
+        EnvConfig {
+            guard,
+            range_m,
+            horizon_s,
+            warmup_s,
+            ..EnvConfig::default()
+        }
+    }
+
     /// Checks what the grid will run before any run starts: known classical
     /// controllers, flows within the demand's bounds, a heavy share in [0, 1], at least
     /// one run, a valid environment, and every trained model loadable at the range

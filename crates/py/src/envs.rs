@@ -21,7 +21,19 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<VecEnv>()?;
     m.add_function(wrap_pyfunction!(testbed_config, m)?)?;
     m.add_function(wrap_pyfunction!(scenario_config, m)?)?;
+    m.add_function(wrap_pyfunction!(guard_config, m)?)?;
     Ok(())
+}
+
+/// The guard `name` (`comparison` or `paper`) as JSON; another name is a `ValueError`.
+#[pyfunction]
+fn guard_config(name: &str) -> PyResult<String> {
+    let g = vclight_core::guard::GuardConfig::by_name(name).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "guard {name:?}: comparison or paper, or a dict of its fields"
+        ))
+    })?;
+    to_json(&g)
 }
 
 /// The testbed environment's default configuration (the vclight preset), as JSON.
@@ -340,6 +352,7 @@ fn on_threads<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
 pub struct VecEnv {
     envs: Vec<Mutex<SingleAgentEnv>>,
     obs_len: usize,
+    n_actions: usize,
 }
 
 #[pymethods]
@@ -356,8 +369,15 @@ impl VecEnv {
             .iter()
             .map(|&s| single(kind, config, s).map(Mutex::new))
             .collect::<PyResult<Vec<_>>>()?;
-        let obs_len = lock(&envs[0]).obs_len();
-        Ok(Self { envs, obs_len })
+        let (obs_len, n_actions) = {
+            let e = lock(&envs[0]);
+            (e.obs_len(), e.n_actions())
+        };
+        Ok(Self {
+            envs,
+            obs_len,
+            n_actions,
+        })
     }
 
     /// Environments.
@@ -370,6 +390,12 @@ impl VecEnv {
     #[getter]
     fn obs_len(&self) -> usize {
         self.obs_len
+    }
+
+    /// Actions of each environment.
+    #[getter]
+    fn n_actions(&self) -> usize {
+        self.n_actions
     }
 
     /// Resets every environment (`seeds[i]` restarting environment i's stream, `None`

@@ -177,13 +177,36 @@ fn controllers() -> Vec<&'static str> {
     vclight_core::controllers::NAMES.to_vec()
 }
 
-/// Evaluation runs on the testbed: every controller of `config` (an evaluation
-/// configuration as JSON, as `vclight evaluate` saves it) at every flow, `runs`
-/// each, on the same seeds for every controller, in parallel with the GIL released;
-/// the runs' results as JSON, in grid order.
+/// Evaluation runs on the testbed, as `vclight evaluate` runs them (`window_s`: the
+/// run's duration and warm-up): every controller at every flow, `runs` each, on the same seeds for every controller, under the guard
+/// named, in parallel with the GIL released; the runs' results as JSON, in grid
+/// order. A bad setting is a `ValueError` naming it.
 #[pyfunction]
-fn evaluate_testbed(py: Python<'_>, config: &str) -> PyResult<String> {
-    let cfg: vclight_eval::EvalConfig = from_json("evaluation configuration", config)?;
+#[allow(clippy::too_many_arguments)]
+fn evaluate_testbed(
+    py: Python<'_>,
+    controllers: Vec<String>,
+    flows: Vec<f64>,
+    runs: usize,
+    seed: u64,
+    backend: String,
+    window_s: (f64, f64),
+    guard: &str,
+    heavy_share: f64,
+    range_m: f64,
+) -> PyResult<String> {
+    let g = vclight_core::guard::GuardConfig::by_name(guard)
+        .ok_or_else(|| PyValueError::new_err(format!("guard {guard:?}: comparison or paper")))?;
+    let cfg = vclight_eval::EvalConfig {
+        controllers,
+        flows,
+        runs,
+        seed,
+        backend,
+        heavy_share,
+        env: vclight_eval::EvalConfig::run_env(g, range_m, window_s.0, window_s.1),
+        models: Default::default(),
+    };
     let results = py.detach(|| {
         guarded(|| {
             cfg.validate()?;

@@ -208,31 +208,7 @@ impl Meta {
         &self,
         at: &vclight_core::layout::LayoutSignature,
     ) -> std::result::Result<(), String> {
-        if !self.layouts.is_empty() {
-            if self.layouts.iter().any(|l| l.check(at).is_ok()) {
-                return Ok(());
-            }
-            let near = self
-                .layouts
-                .iter()
-                .find(|l| l.rows.len() == at.rows.len())
-                .unwrap_or(&self.layouts[0]);
-            let e = near.check(at).expect_err("no layout matches");
-            return Err(format!(
-                "none of the model's {} layouts matches {:?}; nearest: {e}",
-                self.layouts.len(),
-                at.tls
-            ));
-        }
-        match &self.layout {
-            Some(l) => l.check(at),
-            None => Err(format!(
-                "the model was trained on the testbed's node 9 (12 rows, 8 phases); {:?} has {} rows and {} actions",
-                at.tls,
-                at.rows.len(),
-                at.actions.len()
-            )),
-        }
+        self.over_layouts(at, "matches", |l| l.check(at))
     }
 
     /// How the model's actions map onto the junction `at` ([`LayoutSignature::mapping`]):
@@ -244,27 +220,42 @@ impl Meta {
         &self,
         at: &vclight_core::layout::LayoutSignature,
     ) -> std::result::Result<Vec<usize>, String> {
+        self.over_layouts(at, "maps onto", |l| l.mapping(at))
+    }
+
+    /// `fit` at the first of the model's layouts it succeeds for; else its error at the
+    /// nearest (one with `at`'s row count if any), the relation (`verb`) named. A model
+    /// without a recorded layout is the testbed's and fits nothing else.
+    fn over_layouts<T>(
+        &self,
+        at: &vclight_core::layout::LayoutSignature,
+        verb: &str,
+        fit: impl Fn(&vclight_core::layout::LayoutSignature) -> std::result::Result<T, String>,
+    ) -> std::result::Result<T, String> {
         if !self.layouts.is_empty() {
-            if let Some(m) = self.layouts.iter().find_map(|l| l.mapping(at).ok()) {
-                return Ok(m);
+            if let Some(t) = self.layouts.iter().find_map(|l| fit(l).ok()) {
+                return Ok(t);
             }
             let near = self
                 .layouts
                 .iter()
                 .find(|l| l.rows.len() == at.rows.len())
                 .unwrap_or(&self.layouts[0]);
-            let e = near.mapping(at).expect_err("no layout maps");
+            let e = fit(near).err().expect("no layout fits");
             return Err(format!(
-                "none of the model's {} layouts maps onto {:?}; nearest: {e}",
+                "none of the model's {} layouts {verb} {:?}; nearest: {e}",
                 self.layouts.len(),
                 at.tls
             ));
         }
         match &self.layout {
-            Some(l) => l.mapping(at),
-            None => self
-                .check_layout(at)
-                .map(|_| (0..at.actions.len()).collect()),
+            Some(l) => fit(l),
+            None => Err(format!(
+                "the model was trained on the testbed's node 9 (12 rows, 8 phases); {:?} has {} rows and {} actions",
+                at.tls,
+                at.rows.len(),
+                at.actions.len()
+            )),
         }
     }
 

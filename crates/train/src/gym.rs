@@ -464,17 +464,10 @@ impl ScenarioEnv {
 
     /// The tensor's shape `[3, rows, cells]` every agent's is padded to.
     pub fn state_shape(&self) -> [usize; 3] {
-        let cells = self
-            .cfg
-            .env
-            .partition
-            .build(self.cfg.env.range_m)
-            .expect("validated")
-            .n_cells();
         [
             vclight_core::state::N_CHANNELS,
             self.prep.shape.lanes,
-            cells,
+            self.cfg.env.partition.n_cells(),
         ]
     }
 

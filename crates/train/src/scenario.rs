@@ -418,20 +418,123 @@ fn episode(
         .filter(|v| v.depart >= begin && v.depart < end)
         .count();
     let flow_veh_h = scheduled as f64 * 3600.0 / (end - begin);
-    let run = EpisodeRun {
-        cfg,
-        prep,
-        scenario: &s,
-        end,
-        env_cfg,
-        frozen,
-        norm,
-        e,
-        eps,
+    let sim = start_run(tools, &s, prep, dir).map_err(|x| x.context(format!("episode {e}")))?;
+    let mut env = NetEnv::new(sim, &s, &prep.layouts, env_cfg.clone(), end)
+        .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
+    let mut act_rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 7, e as u64));
+    let n = prep.agents.len();
+    let mut out = Episode {
+        steps: vec![Vec::new(); n],
+        transitions: vec![Vec::new(); n],
+        raw: Vec::new(),
+        last_values: vec![0.0; n],
+        valid: prep.pads.iter().map(|p| p.actions as u32).collect(),
+        reward_sum: 0.0,
+        decisions: 0,
         flow_veh_h,
     };
-    let sim = start_run(tools, &s, prep, dir).map_err(|x| x.context(format!("episode {e}")))?;
-    run.drive(sim)
+    // The episode's own copy of the normaliser, updated before each normalisation as
+    // on the testbed (the paper features' historical maxima; the physical ones are
+    // fixed); the run's observes every state of the round after it, in episode order.
+    let mut local = norm.clone();
+    // What agent `k` sees now: raw state, side features, normalised input.
+    let mut observe = |env: &mut NetEnv<_>, k: usize| {
+        let pad = prep.pads[k];
+        let state = pad.state(env.state(k));
+        let side = if cfg.phase_obs {
+            pad.phase(env.phase_features(k))
+        } else {
+            Vec::new()
+        };
+        local.observe(&state);
+        let mut x = vec![0.0f32; state.data.len() + side.len()];
+        local.normalise_parts(&state.data, &side, &mut x);
+        Obs { state, side, x }
+    };
+    let mut now: Vec<Option<Obs>> = (0..n).map(|k| Some(observe(&mut env, k))).collect();
+    // Per agent, the decision whose reward is still to come: what it saw and did.
+    let mut pending: Vec<Option<(Obs, u32, f32, f32)>> = (0..n).map(|_| None).collect();
+    let mut due = env.due();
+    loop {
+        // One batched forward pass over the agents due, in agent order.
+        let seen: Vec<Obs> = due
+            .iter()
+            .map(|&k| now[k].take().expect("an agent due has been observed"))
+            .collect();
+        let batch: Vec<f32> = seen.iter().flat_map(|o| o.x.iter().copied()).collect();
+        let mut actions = Vec::with_capacity(due.len());
+        match frozen {
+            Frozen::Ppo(a) => {
+                let valid: Vec<usize> = due.iter().map(|&k| prep.pads[k].actions).collect();
+                let (probs, values) = a.policy_valid(&batch, &valid)?;
+                for (j, &k) in due.iter().enumerate() {
+                    let (act, lp) = PpoAgent::sample(&probs[j], &mut act_rng);
+                    actions.push((k, act, lp, values[j]));
+                }
+            }
+            Frozen::Dqn(a) => {
+                let q = vclight_rl::infer::rows(a, &batch)?;
+                for (j, &k) in due.iter().enumerate() {
+                    let q = &q[j][..prep.pads[k].actions];
+                    actions.push((k, DqnAgent::act(q, eps, &mut act_rng), 0.0, 0.0));
+                }
+            }
+        }
+        let chosen: Vec<(usize, usize)> = actions.iter().map(|a| (a.0, a.1 as usize)).collect();
+        for ((k, act, lp, v), seen) in actions.into_iter().zip(seen) {
+            pending[k] = Some((seen, act, lp, v));
+        }
+        let outcomes = env
+            .step(&chosen)
+            .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
+        let done = outcomes.iter().any(|o| o.done);
+        due.clear();
+        for o in outcomes {
+            let k = o.agent;
+            let next = observe(&mut env, k);
+            if let Some((seen, action, log_prob, value)) = pending[k].take() {
+                out.reward_sum += o.reward;
+                out.decisions += 1;
+                match frozen {
+                    Frozen::Ppo(_) => out.steps[k].push(Step {
+                        state: seen.x,
+                        action,
+                        log_prob,
+                        value,
+                        reward: o.reward as f32,
+                        done: false,
+                        valid: prep.pads[k].actions as u32,
+                    }),
+                    Frozen::Dqn(_) => out.transitions[k].push((
+                        [seen.state.data.as_slice(), &seen.side].concat(),
+                        action,
+                        o.reward as f32,
+                        [next.state.data.as_slice(), &next.side].concat(),
+                    )),
+                }
+                out.raw.push(seen.state);
+            }
+            now[k] = Some(next);
+            due.push(k);
+        }
+        if done {
+            break;
+        }
+    }
+    if let Frozen::Ppo(a) = frozen {
+        // At the end every agent has been observed once more (the last outcomes are
+        // everyone's).
+        let batch: Vec<f32> = now
+            .iter()
+            .flatten()
+            .flat_map(|o| o.x.iter().copied())
+            .collect();
+        out.last_values = a.policy(&batch)?.1;
+    }
+    out.raw.extend(now.into_iter().flatten().map(|o| o.state));
+    // The run's end: SUMO's tripinfo is not needed for training.
+    drop(env);
+    Ok(out)
 }
 
 /// The settings of the network environment from the testbed's environment settings
@@ -549,153 +652,5 @@ pub fn start_run(
             ScenarioRun::Native(Box::new(r.watching(&agents)))
         })
         .map_err(|x| Error::Input(format!("{}: {x}", s.path.display()))),
-    }
-}
-
-/// One episode's settings, whatever the backend.
-struct EpisodeRun<'a> {
-    cfg: &'a TrainConfig,
-    prep: &'a Prepared,
-    scenario: &'a vclight_net::Scenario,
-    end: f64,
-    env_cfg: &'a NetEnvConfig,
-    frozen: &'a Frozen,
-    norm: &'a Normaliser,
-    e: usize,
-    eps: f64,
-    flow_veh_h: f64,
-}
-
-impl EpisodeRun<'_> {
-    /// Runs the episode on `sim` to its end.
-    fn drive<B: vclight_core::netbackend::NetworkBackend>(self, sim: B) -> Result<Episode> {
-        let EpisodeRun {
-            cfg,
-            prep,
-            scenario: s,
-            end,
-            env_cfg,
-            frozen,
-            norm,
-            e,
-            eps,
-            flow_veh_h,
-        } = self;
-        let mut env = NetEnv::new(sim, s, &prep.layouts, env_cfg.clone(), end)
-            .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
-        let mut act_rng = ChaCha8Rng::seed_from_u64(train_seed(cfg.seed, 7, e as u64));
-        let n = prep.agents.len();
-        let mut out = Episode {
-            steps: vec![Vec::new(); n],
-            transitions: vec![Vec::new(); n],
-            raw: Vec::new(),
-            last_values: vec![0.0; n],
-            valid: prep.pads.iter().map(|p| p.actions as u32).collect(),
-            reward_sum: 0.0,
-            decisions: 0,
-            flow_veh_h,
-        };
-        // The episode's own copy of the normaliser, updated before each normalisation as
-        // on the testbed (the paper features' historical maxima; the physical ones are
-        // fixed); the run's observes every state of the round after it, in episode order.
-        let mut local = norm.clone();
-        // What agent `k` sees now: raw state, side features, normalised input.
-        let mut observe = |env: &mut NetEnv<_>, k: usize| {
-            let pad = prep.pads[k];
-            let state = pad.state(env.state(k));
-            let side = if cfg.phase_obs {
-                pad.phase(env.phase_features(k))
-            } else {
-                Vec::new()
-            };
-            local.observe(&state);
-            let mut x = vec![0.0f32; state.data.len() + side.len()];
-            local.normalise_parts(&state.data, &side, &mut x);
-            Obs { state, side, x }
-        };
-        let mut now: Vec<Option<Obs>> = (0..n).map(|k| Some(observe(&mut env, k))).collect();
-        // Per agent, the decision whose reward is still to come: what it saw and did.
-        let mut pending: Vec<Option<(Obs, u32, f32, f32)>> = (0..n).map(|_| None).collect();
-        let mut due = env.due();
-        loop {
-            // One batched forward pass over the agents due, in agent order.
-            let seen: Vec<Obs> = due
-                .iter()
-                .map(|&k| now[k].take().expect("an agent due has been observed"))
-                .collect();
-            let batch: Vec<f32> = seen.iter().flat_map(|o| o.x.iter().copied()).collect();
-            let mut actions = Vec::with_capacity(due.len());
-            match frozen {
-                Frozen::Ppo(a) => {
-                    let valid: Vec<usize> = due.iter().map(|&k| prep.pads[k].actions).collect();
-                    let (probs, values) = a.policy_valid(&batch, &valid)?;
-                    for (j, &k) in due.iter().enumerate() {
-                        let (act, lp) = PpoAgent::sample(&probs[j], &mut act_rng);
-                        actions.push((k, act, lp, values[j]));
-                    }
-                }
-                Frozen::Dqn(a) => {
-                    let q = vclight_rl::infer::rows(a, &batch)?;
-                    for (j, &k) in due.iter().enumerate() {
-                        let q = &q[j][..prep.pads[k].actions];
-                        actions.push((k, DqnAgent::act(q, eps, &mut act_rng), 0.0, 0.0));
-                    }
-                }
-            }
-            let chosen: Vec<(usize, usize)> = actions.iter().map(|a| (a.0, a.1 as usize)).collect();
-            for ((k, act, lp, v), seen) in actions.into_iter().zip(seen) {
-                pending[k] = Some((seen, act, lp, v));
-            }
-            let outcomes = env
-                .step(&chosen)
-                .map_err(|x| Error::Other(format!("episode {e}: {x}")))?;
-            let done = outcomes.iter().any(|o| o.done);
-            due.clear();
-            for o in outcomes {
-                let k = o.agent;
-                let next = observe(&mut env, k);
-                if let Some((seen, action, log_prob, value)) = pending[k].take() {
-                    out.reward_sum += o.reward;
-                    out.decisions += 1;
-                    match frozen {
-                        Frozen::Ppo(_) => out.steps[k].push(Step {
-                            state: seen.x,
-                            action,
-                            log_prob,
-                            value,
-                            reward: o.reward as f32,
-                            done: false,
-                            valid: prep.pads[k].actions as u32,
-                        }),
-                        Frozen::Dqn(_) => out.transitions[k].push((
-                            [seen.state.data.as_slice(), &seen.side].concat(),
-                            action,
-                            o.reward as f32,
-                            [next.state.data.as_slice(), &next.side].concat(),
-                        )),
-                    }
-                    out.raw.push(seen.state);
-                }
-                now[k] = Some(next);
-                due.push(k);
-            }
-            if done {
-                break;
-            }
-        }
-        if let Frozen::Ppo(a) = frozen {
-            // At the end every agent has been observed once more (the last outcomes are
-            // everyone's).
-            let batch: Vec<f32> = now
-                .iter()
-                .flatten()
-                .flat_map(|o| o.x.iter().copied())
-                .collect();
-            out.last_values = a.policy(&batch)?.1;
-        }
-        out.raw.extend(now.into_iter().flatten().map(|o| o.state));
-        // The run's end: SUMO's tripinfo is not needed for training.
-        drop(env);
-        Ok(out)
     }
 }

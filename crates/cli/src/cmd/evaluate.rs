@@ -2,8 +2,6 @@
 
 use crate::InputError;
 use std::path::PathBuf;
-use vclight_core::env::EnvConfig;
-use vclight_core::partition::PartitionSpec;
 use vclight_eval::{EvalConfig, GridObserver, Job, Shard};
 
 /// Arguments of `vclight evaluate`.
@@ -128,14 +126,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     }
     let guard = vclight_core::guard::GuardConfig::by_name(&a.guard)
         .ok_or_else(|| InputError(format!("--guard {:?}: comparison or paper", a.guard)))?;
-    let mut env = EnvConfig {
-        partition: PartitionSpec::default(),
+    let mut env = EvalConfig::run_env(
         guard,
-        range_m: a.range,
-        horizon_s: a.duration.unwrap_or(7200.0),
-        warmup_s: a.warmup.unwrap_or(1800.0),
-        ..EnvConfig::default()
-    };
+        a.range,
+        a.duration.unwrap_or(7200.0),
+        a.warmup.unwrap_or(1800.0),
+    );
     if let Some(n) = &a.sensor_noise {
         env.sensor_noise = vclight_core::env::SensorNoise::parse(n)
             .map_err(|e| InputError(format!("--sensor-noise: {e}")))?;

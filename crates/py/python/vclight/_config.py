@@ -15,24 +15,16 @@ from . import _vclight
 
 Number = Union[int, float]
 
-GUARDS = {
-    # The comparison guard every controller is evaluated under (the default).
-    "comparison": {
-        "yellow_s": 3.0,
-        "all_red_s": 0.0,
-        "min_green_s": 5.0,
-        "max_green_s": 60.0,
-        "max_red_s": 120.0,
-    },
-    # The paper's: no maximum green or red.
-    "paper": {
-        "yellow_s": 3.0,
-        "all_red_s": 0.0,
-        "min_green_s": 5.0,
-        "max_green_s": None,
-        "max_red_s": None,
-    },
-}
+def no_render(render_mode: Optional[str]) -> None:
+    """vclight's environments draw nothing: a render mode is a ``ValueError``."""
+    if render_mode is not None:
+        raise ValueError(f"render_mode {render_mode!r}: vclight's environments do not render")
+
+
+def guard_preset(name: str) -> dict:
+    """The guard ``name``'s fields: ``comparison`` (every controller's in
+    comparisons, the default) or ``paper`` (no maximum green or red)."""
+    return json.loads(_vclight.guard_config(name))
 
 
 def _merge(base: dict, over: dict, where: str = "") -> None:
@@ -60,9 +52,7 @@ def _env_fields(
 ) -> None:
     if guard is not None:
         if isinstance(guard, str):
-            if guard not in GUARDS:
-                raise ValueError(f"guard {guard!r}: comparison or paper, or a dict of its fields")
-            env["guard"] = dict(GUARDS[guard])
+            env["guard"] = guard_preset(guard)
         elif isinstance(guard, dict):
             _merge(env["guard"], guard)
         else:

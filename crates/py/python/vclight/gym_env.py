@@ -24,7 +24,7 @@ import gymnasium as gym
 import numpy as np
 
 from . import _vclight
-from ._config import env_config
+from ._config import env_config, no_render
 
 
 def _fresh_seed() -> int:
@@ -53,8 +53,7 @@ class Env(gym.Env):
         render_mode: Optional[str] = None,
         **settings: Any,
     ) -> None:
-        if render_mode is not None:
-            raise ValueError(f"render_mode {render_mode!r}: vclight's environments do not render")
+        no_render(render_mode)
         if observation not in ("flat", "dict"):
             raise ValueError(f"observation {observation!r}: flat or dict")
         kind, cfg = env_config(str(scenario), dict(settings, backend=backend))

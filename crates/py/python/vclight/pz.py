@@ -24,7 +24,7 @@ from pettingzoo import ParallelEnv as _ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec
 
 from . import _vclight
-from ._config import scenario_config
+from ._config import no_render, scenario_config
 
 
 class ParallelEnv(_ParallelEnv):
@@ -40,8 +40,7 @@ class ParallelEnv(_ParallelEnv):
         render_mode: Optional[str] = None,
         **settings: Any,
     ) -> None:
-        if render_mode is not None:
-            raise ValueError(f"render_mode {render_mode!r}: vclight's environments do not render")
+        no_render(render_mode)
         if scenario == "testbed":
             raise ValueError(
                 'scenario "testbed": the paper\'s testbed has one agent (vclight.Env); '

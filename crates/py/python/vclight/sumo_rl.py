@@ -42,7 +42,6 @@ lane densities and queues): it is vclight's flat observation (see
 from __future__ import annotations
 
 import csv
-import json
 import os
 import secrets
 import tempfile
@@ -54,8 +53,7 @@ import gymnasium as gym
 import numpy as np
 from pettingzoo.utils.conversions import parallel_to_aec
 
-from . import _vclight
-from ._config import scenario_config
+from ._config import no_render, scenario_config
 from .pz import ParallelEnv
 
 REWARDS = {"diff-waiting-time": "diff-waiting", "queue": "queue", "pressure": "pressure"}
@@ -119,8 +117,7 @@ def _settings(
 ) -> dict:
     if use_gui:
         raise ValueError("use_gui: vclight runs no GUI")
-    if render_mode is not None:
-        raise ValueError(f"render_mode {render_mode!r}: vclight's environments do not render")
+    no_render(render_mode)
     if observation_class is not None:
         raise ValueError(
             "observation_class: vclight's observation is its VCL tensor and phase features "
@@ -231,12 +228,13 @@ class SumoEnvironment(gym.Env):
         SumoEnvironment.CONNECTION_LABEL += 1
         cfg = _settings(tls=None, **common)
         seed0 = secrets.randbits(62) if sumo_seed == "random" else int(sumo_seed)
-        probe = _vclight.MultiEnv(json.dumps(cfg), seed0)
-        self.ts_ids = list(probe.agents)
-        if single_agent:
-            cfg = _settings(tls=[self.ts_ids[0]], **common)
-        self.config = cfg
         self._par = ParallelEnv(cfg["scenario"]["path"], seed=seed0, config=cfg)
+        self.ts_ids = list(self._par.possible_agents)
+        if single_agent:
+            # The first light as the only agent (the scenario loaded once more).
+            cfg = _settings(tls=[self.ts_ids[0]], **common)
+            self._par = ParallelEnv(cfg["scenario"]["path"], seed=seed0, config=cfg)
+        self.config = cfg
         self._spaces = {a: self._par._obs_space["observation"] for a in self.ts_ids}
         self._actions = {
             a: gym.spaces.Discrete(v) for a, v in zip(self._par.possible_agents, self._par._core.valid_actions)

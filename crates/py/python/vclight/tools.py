@@ -9,7 +9,6 @@ from typing import Optional, Sequence, Union
 import numpy as np
 
 from . import _vclight
-from ._config import GUARDS
 
 
 def _spec(scheme: str, cells: int, first_cell_m: Optional[float], features: str) -> str:
@@ -72,31 +71,21 @@ def evaluate(
     every controller (classical names, or ``model:DIR`` for a trained vclight model)
     at every flow, ``runs`` each on the same seeds, under one guard; one dict per run
     (controller, flow, seed, run, metrics, teleports, wall_s)."""
-    if guard not in GUARDS:
-        raise ValueError(f"guard {guard!r}: comparison or paper")
     ctl = [controllers] if isinstance(controllers, str) else list(controllers)
     fl = [float(flows)] if isinstance(flows, (int, float)) else [float(f) for f in flows]
-    env = json.loads(_vclight.testbed_config())["env"]
-    env.update(
-        {
-            "partition": json.loads(_vclight.partition_spec()),
-            "range_m": float(range_m),
-            "green_s": 15.0,
-            "horizon_s": float(duration_s),
-            "warmup_s": float(warmup_s),
-            "guard": dict(GUARDS[guard]),
-        }
+    return json.loads(
+        _vclight.evaluate_testbed(
+            ctl,
+            fl,
+            int(runs),
+            int(seed),
+            backend,
+            (float(duration_s), float(warmup_s)),
+            guard,
+            float(heavy_share),
+            float(range_m),
+        )
     )
-    cfg = {
-        "controllers": ctl,
-        "flows": fl,
-        "runs": int(runs),
-        "seed": int(seed),
-        "backend": backend,
-        "heavy_share": float(heavy_share),
-        "env": env,
-    }
-    return json.loads(_vclight.evaluate_testbed(json.dumps(cfg)))
 
 
 def evaluate_scenario(

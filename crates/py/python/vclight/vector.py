@@ -38,13 +38,12 @@ class VectorEnv(gym.vector.VectorEnv):
         self.config = cfg
         base = secrets.randbits(62) if seed is None else int(seed)
         self._core = _vclight.VecEnv(kind, json.dumps(cfg), [base + i for i in range(num_envs)])
-        probe = _vclight.SingleEnv(kind, json.dumps(cfg), 0)
         self.num_envs = num_envs
-        self.single_observation_space = gym.spaces.Box(0.0, 1.0, (probe.obs_len,), np.float32)
-        self.single_action_space = gym.spaces.Discrete(probe.n_actions)
+        self._n = self._core.obs_len
+        self.single_observation_space = gym.spaces.Box(0.0, 1.0, (self._n,), np.float32)
+        self.single_action_space = gym.spaces.Discrete(self._core.n_actions)
         self.observation_space = batch_space(self.single_observation_space, num_envs)
         self.action_space = batch_space(self.single_action_space, num_envs)
-        self._n = probe.obs_len
         self._needs_reset = [False] * num_envs
         self.render_mode = None
 
