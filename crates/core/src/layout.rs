@@ -340,6 +340,26 @@ impl JunctionLayout {
         }
     }
 
+    /// Per action, the rows it gives a green (any of the row's links green), in row
+    /// order: what a phase-scoring model scores each action from
+    /// ([`crate::padding::Padding::incidence`]).
+    pub fn phase_rows(&self) -> Vec<Vec<usize>> {
+        self.actions
+            .iter()
+            .map(|s| {
+                let state: Vec<char> = s.chars().collect();
+                (0..self.rows.len())
+                    .filter(|&r| {
+                        self.rows[r]
+                            .links
+                            .iter()
+                            .any(|&l| state.get(l).is_some_and(|&c| crate::guard::green(c)))
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
     /// The layout of traffic light `tls`; `actions` replaces its stages as the choice
     /// set (a phase-set file's entry).
     pub fn derive(

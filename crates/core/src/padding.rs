@@ -100,6 +100,24 @@ impl Padding {
     }
 }
 
+impl Padding {
+    /// The phase–row incidence a phase-scoring model reads beside the state
+    /// (`to_actions × to_rows`, row-major, 1 where model action slot `j` gives row `r`
+    /// a green): slot `j` is the junction's action `map[j]`, whose green rows are
+    /// `phase_rows[map[j]]` ([`crate::layout::JunctionLayout::phase_rows`]); the
+    /// padded slots and rows stay 0, so a phase-scoring model ignores them.
+    pub fn incidence(&self, phase_rows: &[Vec<usize>], map: &[usize]) -> Vec<f32> {
+        let mut out = vec![0.0f32; self.to_actions * self.to_rows];
+        for (j, &own) in map.iter().enumerate().take(self.actions) {
+            for &r in &phase_rows[own] {
+                assert!(r < self.rows, "a row of another junction");
+                out[j * self.to_rows + r] = 1.0;
+            }
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -128,6 +146,23 @@ mod tests {
             ]
         );
         assert_eq!(Padding::identity(2, 3).state(t.clone()), t);
+    }
+
+    #[test]
+    fn incidence_in_model_order_padded_with_zeros() {
+        // A junction of 3 rows and 2 actions (action 0 greens rows 0 and 2, action 1
+        // row 1), its actions swapped by the map, in a model of 4 rows and 3 slots:
+        // slot 0 = action 1 → row 1; slot 1 = action 0 → rows 0, 2; slot 2 padded.
+        let p = Padding::new((3, 2), (4, 3)).unwrap();
+        let inc = p.incidence(&[vec![0, 2], vec![1]], &[1, 0]);
+        assert_eq!(
+            inc,
+            vec![
+                0., 1., 0., 0., //
+                1., 0., 1., 0., //
+                0., 0., 0., 0.
+            ]
+        );
     }
 
     #[test]

@@ -368,8 +368,9 @@ impl SiteSpec {
 }
 
 /// Checks the sites given to a model at start-up: each must have a layout the model's
-/// maps onto ([`Meta::map_layout`]: the same rows, actions mapped by the movements
-/// they serve; a testbed model takes none), its range must fit the model's partition,
+/// maps onto ([`Meta::actions_at`]: the same rows, actions mapped by the movements
+/// they serve, or any layout within a phase-scoring model's size; a testbed model
+/// takes none), its range must fit the model's partition,
 /// and no intersection may have two. Indexed by intersection id.
 pub(crate) fn check_sites(
     meta: &Meta,
@@ -400,7 +401,7 @@ pub(crate) fn check_sites(
     let mut out = BTreeMap::new();
     for mut s in sites {
         s.map = meta
-            .map_layout(&s.site.layout.signature())
+            .actions_at(&s.site.layout.signature())
             .map_err(|m| s.refuse(m))?;
         s.padding(meta).map_err(|m| s.refuse(m))?;
         if let Err(e) = meta.partition.build(s.site.range_m) {
@@ -537,8 +538,13 @@ impl Decider {
             let act = site
                 .padding(self.model.meta())
                 .and_then(|pad| {
+                    let inc = if self.model.meta().phase_scoring() {
+                        pad.incidence(&site.site.layout.phase_rows(), &site.map)
+                    } else {
+                        Vec::new()
+                    };
                     self.model
-                        .act_padded(state.clone(), phase, &pad, &mut Vec::new())
+                        .act_padded(state.clone(), (phase, &inc), &pad, &mut Vec::new())
                         .map_err(|e| e.to_string())
                 })
                 .and_then(|(a, scores)| {

@@ -181,12 +181,38 @@ impl Meta {
     /// Side features per state the networks take (the phase features' count, or 0).
     pub fn extra(&self) -> usize {
         if self.layout.is_some() || !self.layouts.is_empty() {
+            let inc = if self.phase_scoring() {
+                self.actions() * self.lanes
+            } else {
+                0
+            };
             if self.phase_obs {
-                return vclight_core::phase_obs::n_phase_features(self.actions());
+                return vclight_core::phase_obs::n_phase_features(self.actions()) + inc;
             }
-            return 0;
+            return inc;
         }
         vclight_core::phase_obs::side_inputs(self.phase_obs)
+    }
+
+    /// How the model's action slots map onto the junction `at`: [`Meta::map_layout`];
+    /// a phase-scoring model also runs at a layout it was not trained at (it scores
+    /// each action from the rows it serves), choosing between that junction's own
+    /// actions in their order.
+    pub fn actions_at(
+        &self,
+        at: &vclight_core::layout::LayoutSignature,
+    ) -> std::result::Result<Vec<usize>, String> {
+        match self.map_layout(at) {
+            Err(_) if self.phase_scoring() => Ok((0..at.actions.len()).collect()),
+            r => r,
+        }
+    }
+
+    /// Whether the networks are the phase-scoring design ([`crate::scoring`]): they
+    /// read the phase–row incidence after the phase features.
+    pub fn phase_scoring(&self) -> bool {
+        self.ppo
+            .is_some_and(|p| p.design == crate::ppo::Design::PhaseScoring)
     }
 
     /// Actions the policy chooses between: its layout's, the most of its layouts' (a

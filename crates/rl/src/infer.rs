@@ -125,7 +125,8 @@ impl FrozenLinear {
         }
     }
 
-    fn forward(&self, x: &[f32], b: usize, y: &mut Vec<f32>) -> Result<()> {
+    /// `y = x·W + b` for `b` rows of `x`.
+    pub(crate) fn forward(&self, x: &[f32], b: usize, y: &mut Vec<f32>) -> Result<()> {
         y.clear();
         for _ in 0..b {
             y.extend_from_slice(&self.b);
@@ -159,6 +160,8 @@ pub struct Frozen {
     out: usize,
     /// Side features per input, joined after the flatten (0: none).
     extra: usize,
+    /// The phase-scoring design instead of `layers` ([`crate::scoring`]).
+    scoring: Option<Box<crate::scoring::FrozenScoring>>,
 }
 
 /// 2×2 floor-mode max pool of `[b, h, w, c]`, dimensions below 2 zero-padded to 2.
@@ -193,6 +196,20 @@ impl Frozen {
             cells,
             out,
             extra: 0,
+            scoring: None,
+        }
+    }
+
+    /// A frozen phase-scoring network ([`crate::scoring`]).
+    pub fn scoring(net: crate::scoring::FrozenScoring) -> Self {
+        let s = net.shape();
+        Self {
+            layers: Vec::new(),
+            lanes: s.lanes,
+            cells: s.cells,
+            out: if s.critic { 1 } else { s.actions },
+            extra: s.extra(),
+            scoring: Some(Box::new(net)),
         }
     }
 
@@ -227,6 +244,9 @@ impl Frozen {
                 states.len(),
                 self.extra
             );
+        }
+        if let Some(net) = &self.scoring {
+            return net.forward(states);
         }
         let b = states.len() / per;
         // NCHW → NHWC.
@@ -294,6 +314,16 @@ pub struct Policy {
 }
 
 impl Policy {
+    /// The same phase-scoring policy for inputs of `lanes` rows and `actions` actions
+    /// ([`crate::scoring`]: the weights fit any shape); `None` for a CNN.
+    pub fn at_shape(&self, lanes: usize, actions: usize) -> Option<Self> {
+        let net = self.net.scoring.as_ref()?.at_shape(lanes, actions);
+        Some(Self {
+            net: Frozen::scoring(net),
+            logits: self.logits,
+        })
+    }
+
     /// PPO's actor: scores are the softmax probabilities.
     pub fn from_logits(net: Frozen) -> Self {
         Self { net, logits: true }

@@ -17,4 +17,5 @@ pub mod optim;
 pub mod policy;
 pub mod ppo;
 pub mod process;
+pub mod scoring;
 pub mod settings;

@@ -33,12 +33,18 @@ pub struct LinkModelController {
     buf: Vec<f32>,
     /// Per model action slot, the junction's action serving the same movements.
     map: Vec<usize>,
+    /// A phase-scoring model's input after the phase features: which rows each model
+    /// slot serves (empty for the CNN).
+    incidence: Vec<f32>,
 }
 
 impl LinkModelController {
     /// `model` at `layout` (its sensors of the layout's range), reported as `name`; a
     /// layout the model was not trained at, a range its partition cannot be built for
-    /// or an action set the guard refuses is a [`ModelError`] saying which.
+    /// or an action set the guard refuses is a [`ModelError`] saying which. A
+    /// phase-scoring model runs at any junction, at the junction's own shape: at one
+    /// it was not trained at it chooses between that junction's actions in their own
+    /// order, each scored from the rows it serves.
     pub fn new(
         name: &str,
         model: ModelPolicy,
@@ -46,7 +52,7 @@ impl LinkModelController {
     ) -> Result<Self, ModelError> {
         let range_m = layout.range_m;
         let meta: &Meta = model.meta();
-        let map = meta.map_layout(&layout.signature()).map_err(|e| {
+        let map = meta.actions_at(&layout.signature()).map_err(|e| {
             ModelError::Layout(format!("model {name} at traffic light {}: {e}", layout.id))
         })?;
         let partition = meta.partition.build(range_m).map_err(|e| {
@@ -54,12 +60,24 @@ impl LinkModelController {
         })?;
         let actions = ActionSet::new(&layout.actions)
             .map_err(|e| ModelError::Layout(format!("traffic light {}: {e}", layout.id)))?;
-        let pad = Padding::new(
-            (layout.rows.len(), layout.actions.len()),
-            (meta.lanes, meta.actions()),
-        )
-        .map_err(|e| ModelError::Layout(format!("traffic light {}: {e}", layout.id)))?;
+        let own = (layout.rows.len(), layout.actions.len());
+        // A phase-scoring model runs at the junction's own shape; the CNN's input is
+        // the junction padded to the model's.
+        let (model, pad) = match model.at_junction(own.0, own.1) {
+            Some(m) => (m, Padding::identity(own.0, own.1)),
+            None => {
+                let pad = Padding::new(own, (meta.lanes, meta.actions()))
+                    .map_err(|e| ModelError::Layout(format!("traffic light {}: {e}", layout.id)))?;
+                (model, pad)
+            }
+        };
+        let incidence = if model.meta().phase_scoring() {
+            pad.incidence(&layout.phase_rows(), &map)
+        } else {
+            Vec::new()
+        };
         Ok(Self {
+            incidence,
             pad,
             name: name.to_string(),
             encoder: LayoutEncoder::new(layout, partition),
@@ -114,7 +132,7 @@ impl LinkController for LinkModelController {
         }
         let (a, _) = self
             .model
-            .act_padded(state, phase, &self.pad, &mut self.buf)
+            .act_padded(state, (phase, &self.incidence), &self.pad, &mut self.buf)
             .map_err(|e| format!("model {}: {e}", self.name))?;
         match self.map.get(a as usize) {
             Some(&own) => Ok((own, self.model.meta().green_s)),

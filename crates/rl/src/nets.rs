@@ -216,7 +216,7 @@ impl Conv {
 
 impl Linear {
     /// The frozen copy of this layer for [`crate::infer`].
-    fn freeze(&self) -> Result<crate::infer::FrozenLinear> {
+    pub(crate) fn freeze(&self) -> Result<crate::infer::FrozenLinear> {
         Ok(crate::infer::FrozenLinear::new(
             &host(&self.weight)?,
             &host(&self.bias)?,

@@ -30,6 +30,10 @@ pub struct ModelPolicy {
     policy: Policy,
     meta: Meta,
     norm: Normaliser,
+    /// Rows and side inputs the policy takes: the model's, or a junction's for a
+    /// phase-scoring model run at that junction's own shape ([`ModelPolicy::at_junction`]).
+    lanes: usize,
+    extra: usize,
 }
 
 impl ModelPolicy {
@@ -39,7 +43,34 @@ impl ModelPolicy {
         let (policy, meta) = checkpoint::load_policy(&checkpoint::checkpoint_dir(dir))?;
         let mut norm = meta.normaliser.clone();
         norm.frozen = true;
-        Ok(Self { policy, meta, norm })
+        let (lanes, extra) = (meta.lanes, meta.extra());
+        Ok(Self {
+            policy,
+            meta,
+            norm,
+            lanes,
+            extra,
+        })
+    }
+
+    /// A phase-scoring model at a junction of `rows` rows and `actions` actions, run at
+    /// exactly that shape (no padding: its parameters depend on neither), whether
+    /// larger or smaller than the layouts it was trained at; `None` for the CNN, whose
+    /// input size is its own.
+    pub fn at_junction(&self, rows: usize, actions: usize) -> Option<Self> {
+        let policy = self.policy.at_shape(rows, actions)?;
+        let phase = if self.meta.phase_obs {
+            vclight_core::phase_obs::n_phase_features(actions)
+        } else {
+            0
+        };
+        Some(Self {
+            policy,
+            meta: self.meta.clone(),
+            norm: self.norm.clone(),
+            lanes: rows,
+            extra: phase + rows * actions,
+        })
     }
 
     /// The model's metadata.
@@ -62,15 +93,15 @@ impl ModelPolicy {
         phase: &[f32],
         buf: &mut Vec<f32>,
     ) -> candle_core::Result<(u32, Vec<f32>)> {
-        if phase.len() != self.meta.extra() {
+        if phase.len() != self.extra {
             candle_core::bail!(
                 "the model takes {} phase features, {} given",
-                self.meta.extra(),
+                self.extra,
                 phase.len()
             );
         }
-        let mut t = StateTensor::zeros(self.meta.lanes, self.meta.cells);
-        for (row, (dets, p)) in rows.into_iter().enumerate().take(self.meta.lanes) {
+        let mut t = StateTensor::zeros(self.lanes, self.meta.cells);
+        for (row, (dets, p)) in rows.into_iter().enumerate().take(self.lanes) {
             encode_lane(&mut t, row, dets, p);
         }
         self.act_state(&t, phase, buf)
@@ -84,14 +115,12 @@ impl ModelPolicy {
         phase: &[f32],
         buf: &mut Vec<f32>,
     ) -> candle_core::Result<(u32, Vec<f32>)> {
-        if (t.lanes, t.cells) != (self.meta.lanes, self.meta.cells)
-            || phase.len() != self.meta.extra()
-        {
+        if (t.lanes, t.cells) != (self.lanes, self.meta.cells) || phase.len() != self.extra {
             candle_core::bail!(
                 "the model takes {} × {} states and {} phase features, given {} × {} and {}",
-                self.meta.lanes,
+                self.lanes,
                 self.meta.cells,
-                self.meta.extra(),
+                self.extra,
                 t.lanes,
                 t.cells,
                 phase.len()
@@ -111,20 +140,23 @@ impl ModelPolicy {
     /// to the model's, the greedy action among the junction's `pad.actions` (the first
     /// maximum) and their scores — PPO's probabilities renormalised over them, which is
     /// the masked softmax; DQN's Q-values as they are. Without padding it is
-    /// `act_state` exactly.
+    /// `act_state` exactly. `incidence` follows the phase features: the junction's
+    /// phase–row incidence for a phase-scoring model
+    /// ([`vclight_core::padding::Padding::incidence`]), empty for the CNN.
     pub fn act_padded(
         &self,
         t: StateTensor,
-        phase: Vec<f32>,
+        (phase, incidence): (Vec<f32>, &[f32]),
         pad: &vclight_core::padding::Padding,
         buf: &mut Vec<f32>,
     ) -> candle_core::Result<(u32, Vec<f32>)> {
         let t = pad.state(t);
-        let phase = if phase.is_empty() {
+        let mut phase = if phase.is_empty() {
             phase
         } else {
             pad.phase(phase)
         };
+        phase.extend_from_slice(incidence);
         let (a, mut scores) = self.act_state(&t, &phase, buf)?;
         if !pad.pads() {
             return Ok((a, scores));

@@ -5,6 +5,7 @@
 
 use crate::nets::{init_rng, Params, PpoNet, Result};
 use crate::optim::{Adam, AdamConfig};
+use crate::scoring::{ScoringNet, ScoringShape};
 use candle_core::{Device, Module, Tensor, D};
 use rand::seq::SliceRandom;
 use rand::Rng;
@@ -37,6 +38,68 @@ pub struct PpoConfig {
     pub buffer: usize,
     /// Normalise advantages over each rollout.
     pub normalize_advantages: bool,
+    /// The actor's and critic's design: the paper's CNN over a state padded to the
+    /// model's rows, or the phase-scoring networks ([`crate::scoring`]).
+    #[serde(skip_serializing_if = "Design::is_cnn")]
+    pub design: Design,
+}
+
+/// The networks' design (issue 19).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Design {
+    /// The paper's CNN (Table 5) over `[3, rows, cells]`, a shared model's junctions
+    /// padded to its rows and actions.
+    #[default]
+    Cnn,
+    /// Each action scored from the rows it serves ([`crate::scoring`]): parameters
+    /// independent of rows and actions. Reads the phase–row incidence beside the state.
+    PhaseScoring,
+}
+
+impl Design {
+    /// Whether it is the paper's CNN (the default, left out of saved settings).
+    pub fn is_cnn(&self) -> bool {
+        *self == Design::Cnn
+    }
+
+    /// Its name in configurations and on the command line.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Design::Cnn => "cnn",
+            Design::PhaseScoring => "phase-scoring",
+        }
+    }
+
+    /// The design called `name` (`cnn`, `phase-scoring`).
+    pub fn by_name(name: &str) -> Option<Self> {
+        [Design::Cnn, Design::PhaseScoring]
+            .into_iter()
+            .find(|d| d.name() == name)
+    }
+}
+
+/// The actor or the critic, of either design.
+#[derive(Debug, Clone)]
+enum Head {
+    Cnn(PpoNet),
+    Scoring(ScoringNet),
+}
+
+impl Head {
+    fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        match self {
+            Head::Cnn(n) => n.forward(x),
+            Head::Scoring(n) => n.forward(x),
+        }
+    }
+
+    fn freeze(&self, lanes: usize, cells: usize) -> Result<crate::infer::Frozen> {
+        match self {
+            Head::Cnn(n) => n.freeze(lanes, cells),
+            Head::Scoring(n) => n.freeze(),
+        }
+    }
 }
 
 impl Default for PpoConfig {
@@ -53,6 +116,7 @@ impl Default for PpoConfig {
             max_grad_norm: 0.5,
             buffer: 10_000,
             normalize_advantages: true,
+            design: Design::Cnn,
         }
     }
 }
@@ -116,8 +180,8 @@ pub struct UpdateStats {
 pub struct PpoAgent {
     /// Actor (`actor.*`) and critic (`critic.*`) parameters, PyTorch names.
     pub params: Params,
-    actor: PpoNet,
-    critic: PpoNet,
+    actor: Head,
+    critic: Head,
     /// The optimiser over all parameters.
     pub opt: Adam,
     /// Settings.
@@ -178,6 +242,8 @@ impl PpoAgent {
 
     /// [`PpoAgent::with_extra`] choosing between `actions` actions (a SUMO scenario's
     /// junction; the testbed has 8). With 8 it is `with_extra` exactly (same draws).
+    /// With the phase-scoring design, `extra` counts the phase features (or none) and
+    /// the `actions × lanes` incidence after them.
     pub fn with_actions(
         cfg: PpoConfig,
         lanes: usize,
@@ -190,8 +256,38 @@ impl PpoAgent {
         let mut rng = init_rng(seed);
         let mut params = Params::default();
         let (l, c, e) = (lanes, cells, extra);
-        let actor = PpoNet::with_extra(&mut params, "actor", l, c, e, actions, &mut rng, &dev)?;
-        let critic = PpoNet::with_extra(&mut params, "critic", l, c, e, 1, &mut rng, &dev)?;
+        let (actor, critic) = match cfg.design {
+            Design::Cnn => (
+                Head::Cnn(PpoNet::with_extra(
+                    &mut params,
+                    "actor",
+                    l,
+                    c,
+                    e,
+                    actions,
+                    &mut rng,
+                    &dev,
+                )?),
+                Head::Cnn(PpoNet::with_extra(
+                    &mut params,
+                    "critic",
+                    l,
+                    c,
+                    e,
+                    1,
+                    &mut rng,
+                    &dev,
+                )?),
+            ),
+            Design::PhaseScoring => {
+                let a = ScoringShape::from_extra(l, c, actions, e, false)?;
+                let v = ScoringShape::from_extra(l, c, actions, e, true)?;
+                (
+                    Head::Scoring(ScoringNet::new(&mut params, "actor", a, &mut rng, &dev)?),
+                    Head::Scoring(ScoringNet::new(&mut params, "critic", v, &mut rng, &dev)?),
+                )
+            }
+        };
         let opt = Adam::new(
             &params,
             AdamConfig {

@@ -170,6 +170,16 @@ impl TrainConfig {
                 );
             }
         }
+        if self.ppo.design == vclight_rl::ppo::Design::PhaseScoring {
+            if self.algo != Algo::Ppo {
+                return bad("the phase-scoring design (--design phase-scoring) is PPO's only");
+            }
+            if self.scenario.is_none() {
+                return bad(
+                    "the phase-scoring design (--design phase-scoring) trains on a SUMO scenario (--scenario); the testbed's node 9 keeps the CNN",
+                );
+            }
+        }
         if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {
             return bad("checkpoint_every_s must be a positive number of seconds");
         }

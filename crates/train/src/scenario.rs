@@ -124,6 +124,28 @@ pub struct Prepared {
     pub shape: ModelShape,
     /// Per agent, how its input fits the shape.
     pub pads: Vec<Padding>,
+    /// Per agent, its phase–row incidence in the shape (the phase-scoring design's
+    /// input after the side features; empty for the CNN).
+    pub incidence: Vec<Vec<f32>>,
+}
+
+/// Makes `preps` ([`prepare`]'s) inputs of the phase-scoring design
+/// (`vclight_rl::scoring`): each agent's phase–row incidence after its side features,
+/// the shape's side inputs grown by it.
+pub fn with_incidence(preps: &mut [Prepared]) {
+    for p in preps.iter_mut() {
+        p.shape.extra += p.shape.actions * p.shape.lanes;
+        p.incidence = p
+            .agents
+            .iter()
+            .zip(&p.pads)
+            .map(|(&i, pad)| {
+                let l = &p.layouts[i];
+                let own: Vec<usize> = (0..l.actions.len()).collect();
+                pad.incidence(&l.phase_rows(), &own)
+            })
+            .collect();
+    }
 }
 
 /// Loads `t`'s scenarios (`path`, then `also`) with sensors of range `range_m` and
@@ -183,6 +205,7 @@ fn load(path: &Path, t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
         window: (begin, end),
         shape: ModelShape::of_layouts(&[], false),
         pads: Vec::new(),
+        incidence: Vec::new(),
     })
 }
 
@@ -232,7 +255,10 @@ pub fn train_scenario(
     let Some(st) = &cfg.scenario else {
         return Err(Error::Other("train_scenario without a scenario".into()));
     };
-    let preps = prepare(st, cfg.env.range_m, cfg.phase_obs)?;
+    let mut preps = prepare(st, cfg.env.range_m, cfg.phase_obs)?;
+    if cfg.ppo.design == vclight_rl::ppo::Design::PhaseScoring {
+        with_incidence(&mut preps);
+    }
     let shape = &preps[0].shape;
     // SUMO's tools only where SUMO runs the episodes.
     let tools = if cfg.backend == "sumo" {
@@ -441,11 +467,14 @@ fn episode(
     let mut observe = |env: &mut NetEnv<_>, k: usize| {
         let pad = prep.pads[k];
         let state = pad.state(env.state(k));
-        let side = if cfg.phase_obs {
+        let mut side = if cfg.phase_obs {
             pad.phase(env.phase_features(k))
         } else {
             Vec::new()
         };
+        if let Some(inc) = prep.incidence.get(k) {
+            side.extend_from_slice(inc);
+        }
         local.observe(&state);
         let mut x = vec![0.0f32; state.data.len() + side.len()];
         local.normalise_parts(&state.data, &side, &mut x);

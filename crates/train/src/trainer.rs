@@ -326,6 +326,15 @@ pub(crate) fn state_difference(
             ));
         }
     }
+    let design = |d: vclight_rl::ppo::Design| d.name();
+    let theirs = meta.ppo.map_or(vclight_rl::ppo::Design::Cnn, |p| p.design);
+    if meta.algo == Algo::Ppo && theirs != cfg.ppo.design {
+        return Some(format!(
+            "the model's networks are the {} design, this run's the {} (--design)",
+            design(theirs),
+            design(cfg.ppo.design)
+        ));
+    }
     for at in &shape.layouts {
         if let Err(e) = meta.check_layout(at) {
             return Some(e);

@@ -56,6 +56,52 @@ impl Observer for StopAt {
     }
 }
 
+/// The scenario at `path` over `[0, end)` s at its own demand, loaded for training.
+fn prepared(path: std::path::PathBuf, end: f64) -> vclight_train::scenario::Prepared {
+    let st = ScenarioTraining {
+        path,
+        tls: Vec::new(),
+        begin: Some(0.0),
+        end: Some(end),
+        scale: [1.0, 1.0],
+        also: Vec::new(),
+        ranges: Default::default(),
+    };
+    vclight_train::scenario::prepare(&st, 500.0, true)
+        .unwrap()
+        .remove(0)
+}
+
+/// A whole native run of `prep` over `[0, end)` s with `controls` under `guard`
+/// (engine seed 3): every finished trip.
+fn native_trips(
+    prep: &vclight_train::scenario::Prepared,
+    controls: Vec<vclight_core::netcontrol::Control>,
+    guard: vclight_core::guard::GuardConfig,
+    end: f64,
+) -> Vec<vclight_core::netmetrics::TripRecord> {
+    let guard = vclight_core::guard::PhaseGuard::new(guard).unwrap();
+    let mut sim = vclight_sim::NativeRun::start(
+        &prep.scenario,
+        &prep.layouts,
+        (0.0, end, 0.0),
+        3,
+        vclight_sim::SimConfig::scenario(),
+    )
+    .unwrap();
+    vclight_core::netcontrol::run(
+        &mut sim,
+        &prep.scenario,
+        &prep.layouts,
+        controls,
+        &guard,
+        end,
+        |_| {},
+    )
+    .unwrap();
+    sim.records()
+}
+
 fn weights(dir: &std::path::Path) -> Vec<u8> {
     std::fs::read(dir.join("checkpoint/weights.safetensors")).unwrap()
 }
@@ -205,7 +251,7 @@ fn one_padded_policy_over_mixed_layouts() {
     let (a, p) = model
         .act_padded(
             vclight_core::state::StateTensor::zeros(two.rows.len(), cells),
-            vec![1.0, 0.0, 0.5, 0.0, 0.3],
+            (vec![1.0, 0.0, 0.5, 0.0, 0.3], &[]),
             &pad,
             &mut Vec::new(),
         )
@@ -298,7 +344,7 @@ fn one_model_over_several_scenarios() {
 /// native simulator with the same seed.
 #[test]
 fn a_model_runs_where_its_actions_map() {
-    use vclight_core::netcontrol::{run, Control};
+    use vclight_core::netcontrol::Control;
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/tjunction");
     let tmp = tempfile::tempdir().unwrap();
     let mut c = cfg(Algo::Ppo, 2);
@@ -321,42 +367,13 @@ fn a_model_runs_where_its_actions_map() {
     assert_ne!(other, net, "the T junction's program as this test knows it");
     std::fs::write(swapped.join("tjunction.net.xml"), other).unwrap();
     let trips = |path: std::path::PathBuf| {
-        let st = ScenarioTraining {
-            path,
-            tls: Vec::new(),
-            begin: Some(0.0),
-            end: Some(600.0),
-            scale: [1.0, 1.0],
-            also: Vec::new(),
-            ranges: Default::default(),
-        };
-        let prep = vclight_train::scenario::prepare(&st, 500.0, true)
-            .unwrap()
-            .remove(0);
+        let prep = prepared(path, 600.0);
         let ctl =
             vclight_rl::link_policy::LinkModelController::new("m", model.clone(), &prep.layouts[0])
                 .unwrap();
-        let guard = vclight_core::guard::PhaseGuard::new(c.env.guard).unwrap();
-        let mut sim = vclight_sim::NativeRun::start(
-            &prep.scenario,
-            &prep.layouts,
-            (0.0, 600.0, 0.0),
-            3,
-            vclight_sim::SimConfig::scenario(),
-        )
-        .unwrap();
         let controls = vec![Control::Guarded(Box::new(ctl))];
-        run(
-            &mut sim,
-            &prep.scenario,
-            &prep.layouts,
-            controls,
-            &guard,
-            600.0,
-            |_| {},
-        )
-        .unwrap();
-        (prep.layouts[0].actions.clone(), sim.records())
+        let records = native_trips(&prep, controls, c.env.guard, 600.0);
+        (prep.layouts[0].actions.clone(), records)
     };
     let (own_actions, own) = trips(root.join("tjunction.sumocfg"));
     let (swapped_actions, theirs) = trips(swapped.join("tjunction.sumocfg"));
@@ -366,4 +383,64 @@ fn a_model_runs_where_its_actions_map() {
     );
     assert!(own.len() > 100, "{}", own.len());
     assert_eq!(own, theirs);
+}
+
+/// The phase-scoring design (issue 19): one PPO over the spider's 9 layouts trains the
+/// same weights twice from one seed, records its design, and then drives junctions it
+/// never saw at their own shape — every light of the 4×4 grid (8 rows, more than the
+/// 5 it was trained with) and the T junction — in whole native runs where every
+/// vehicle arrives or is still on its way. A DQN or the testbed with this design is
+/// refused, naming it.
+#[test]
+fn a_phase_scoring_model_runs_at_any_junction() {
+    use vclight_core::netcontrol::Control;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let mut c = cfg(Algo::Ppo, 2);
+    c.backend = "native".into();
+    c.ppo.design = vclight_rl::ppo::Design::PhaseScoring;
+    {
+        let s = c.scenario.as_mut().unwrap();
+        s.path = root.join("spider/spider.sumocfg");
+        s.begin = Some(0.0);
+        s.end = Some(180.0);
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    let curve = train_scenario(&c, &a, false, &mut Quiet).unwrap();
+    assert!(curve.iter().all(|r| r.decisions >= 11 * 3), "{curve:?}");
+    train_scenario(&c, &b, false, &mut Quiet).unwrap();
+    assert!(weights(&a) == weights(&b), "same seed, other weights");
+    let meta: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(a.join("checkpoint/checkpoint.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(meta["ppo"]["design"], "phase-scoring");
+    assert_eq!(meta["lanes"], 5);
+    let model = vclight_rl::policy::ModelPolicy::load(&a).unwrap();
+    for (scenario, lights) in [
+        ("grid4/grid4.sumocfg", 16),
+        ("tjunction/tjunction.sumocfg", 1),
+    ] {
+        let prep = prepared(root.join(scenario), 300.0);
+        assert_eq!(prep.agents.len(), lights, "{scenario}");
+        let controls: Vec<Control> = prep
+            .layouts
+            .iter()
+            .map(|l| {
+                let m = vclight_rl::link_policy::LinkModelController::new("ps", model.clone(), l)
+                    .unwrap_or_else(|e| panic!("{scenario} {}: {e}", l.id));
+                Control::Guarded(Box::new(m))
+            })
+            .collect();
+        let arrived = native_trips(&prep, controls, c.env.guard, 300.0).len();
+        assert!(arrived > 20, "{scenario}: {arrived} trips");
+    }
+    let mut refuse = c.clone();
+    refuse.algo = Algo::Dqn;
+    let e = refuse.validate().unwrap_err().to_string();
+    assert!(e.contains("phase-scoring"), "{e}");
+    let mut testbed = TrainConfig::for_preset(vclight_train::Preset::Vclight);
+    testbed.ppo.design = vclight_rl::ppo::Design::PhaseScoring;
+    let e = testbed.validate().unwrap_err().to_string();
+    assert!(e.contains("--scenario"), "{e}");
 }

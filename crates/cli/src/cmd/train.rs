@@ -42,6 +42,11 @@ pub struct Args {
     /// Feed the networks the phase one-hot, elapsed green and time since each phase was served
     #[arg(long)]
     phase_obs: bool,
+    /// PPO's networks: cnn (the paper's, a shared model padded to the most rows and
+    /// actions) or phase-scoring (each action scored from the rows it serves; no
+    /// parameter depends on a junction's rows or actions; scenarios only) [default: cnn]
+    #[arg(long, value_parser = |s: &str| vclight_rl::ppo::Design::by_name(s).ok_or_else(|| format!("unknown design {s:?} (cnn or phase-scoring)")))]
+    design: Option<vclight_rl::ppo::Design>,
     /// Cells per lane, vcl and fcl (lane has one) [default: 10]
     #[arg(long)]
     cells: Option<usize>,
@@ -149,6 +154,7 @@ impl Args {
             features: self.features,
             reward: self.reward,
             phase_obs: self.phase_obs,
+            design: self.design,
             scenario: self.scenario_training(),
         }
     }

@@ -12,7 +12,7 @@ use vclight_core::netenv::{NetEnv, NetEnvConfig};
 use vclight_core::partition::PartitionSpec;
 use vclight_core::state::Normaliser;
 use vclight_rl::checkpoint::{self, Agent, RngState, FORMAT};
-use vclight_rl::ppo::{PpoAgent, PpoConfig};
+use vclight_rl::ppo::{Design, PpoAgent, PpoConfig};
 
 fn scenario(rel: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -51,9 +51,20 @@ fn model_with(dir: &Path, sig: Option<LayoutSignature>, seed: u64, phase_obs: bo
 /// rows and actions).
 fn model_over(
     dir: &Path,
+    layouts: (Option<LayoutSignature>, Vec<LayoutSignature>),
+    seed: u64,
+    phase_obs: bool,
+) {
+    model_designed(dir, layouts, seed, phase_obs, Design::Cnn)
+}
+
+/// [`model_over`] with the networks of `design`.
+fn model_designed(
+    dir: &Path,
     (sig, layouts): (Option<LayoutSignature>, Vec<LayoutSignature>),
     seed: u64,
     phase_obs: bool,
+    design: Design,
 ) {
     let (rows, actions) = match (&sig, layouts.is_empty()) {
         (Some(s), _) => (s.rows.len(), s.actions.len()),
@@ -63,14 +74,19 @@ fn model_over(
         ),
         (None, true) => (12, 8),
     };
-    let extra = if phase_obs {
+    let mut extra = if phase_obs {
         vclight_core::phase_obs::n_phase_features(actions)
     } else {
         0
     };
-    let agent = Agent::Ppo(
-        PpoAgent::with_actions(PpoConfig::default(), rows, 10, extra, actions, seed).unwrap(),
-    );
+    if design == Design::PhaseScoring {
+        extra += rows * actions;
+    }
+    let ppo = PpoConfig {
+        design,
+        ..PpoConfig::default()
+    };
+    let agent = Agent::Ppo(PpoAgent::with_actions(ppo, rows, 10, extra, actions, seed).unwrap());
     let meta = Meta {
         format: FORMAT,
         algo: agent.algo(),
@@ -91,7 +107,7 @@ fn model_over(
         episode: 1,
         rngs: vec![RngState::of(&rand_chacha::ChaCha8Rng::seed_from_u64(1))],
         optimizer_steps: 0,
-        ppo: Some(PpoConfig::default()),
+        ppo: Some(ppo),
         dqn: None,
         replay: None,
         config: serde_json::Value::Null,
@@ -650,4 +666,32 @@ fn a_model_serves_a_site_whose_actions_map() {
         t += at_own.last_link_plan("C").unwrap().duration_s();
     }
     assert!(!seen.is_empty());
+}
+
+/// A phase-scoring model serves a site whose layout it never saw (NETWORKS §6 without
+/// a mapping): trained at a grid light (8 rows, its own actions), it serves the T
+/// junction (5 rows, 2 actions) with the model's answers, its probabilities over the
+/// site's own 2 actions; the CNN of the same layout is refused there.
+#[test]
+fn a_phase_scoring_model_serves_a_site_it_never_saw() {
+    let tmp = tempfile::tempdir().unwrap();
+    let grid = site_of("grid4/grid4.sumocfg", "A0");
+    let sig = grid.layout.signature();
+    let t = site_of("tjunction/tjunction.sumocfg", "C");
+    let cnn = tmp.path().join("cnn");
+    model_designed(&cnn, (Some(sig.clone()), Vec::new()), 6, true, Design::Cnn);
+    let cfg = DeployConfig::default();
+    assert!(Decider::load_sites(&cnn, cfg, vec![spec(t.clone())]).is_err());
+    let ps = tmp.path().join("ps");
+    model_designed(&ps, (Some(sig), Vec::new()), 6, true, Design::PhaseScoring);
+    let mut d = Decider::load_sites(&ps, cfg, vec![spec(t)]).unwrap();
+    let mut now = 0.0;
+    for _ in 0..6 {
+        let out = d.decide(&t_frame(now)).unwrap();
+        assert_eq!(out.mode, "model", "at {now} s");
+        assert_eq!(out.probabilities.len(), 2);
+        assert!((out.probabilities.iter().sum::<f32>() - 1.0).abs() < 1e-5);
+        now += d.last_link_plan("C").unwrap().duration_s();
+    }
+    assert_eq!(d.health(std::time::Instant::now(), 1).model_errors, 0);
 }
