@@ -342,6 +342,12 @@ pub struct RlBench {
     pub ppo_train_b64_ms: f64,
     /// A batch-64 DQN step: online forward + backward, target forward, Adam.
     pub dqn_train_b64_ms: f64,
+    /// The phase-scoring design (`vclight_rl::scoring`) at the same 12 rows and 8
+    /// actions, with the phase features and the incidence: one state through its frozen
+    /// actor, and a batch-64 PPO step.
+    pub scoring_infer_b1_frozen_ms: f64,
+    /// See `scoring_infer_b1_frozen_ms`.
+    pub scoring_ppo_train_b64_ms: f64,
     /// `RAYON_NUM_THREADS` as set (or `default`).
     pub threads: String,
 }
@@ -399,7 +405,33 @@ pub fn rl_steps(runs: usize) -> Result<RlBench> {
         || Ok(dqn.train_batch(&x, &acts, &r, &x, &done, None).map(drop)?),
         iters,
     )?;
+    // The phase-scoring design: state, 17 phase features, 8 × 12 incidence (each
+    // action serving rows 0–1 + its index, wrapped).
+    let per = 360 + 17 + 96;
+    let mut ps_one = wave(360, 0.3, false);
+    ps_one.extend(wave(17, 0.5, false));
+    ps_one.extend((0..96).map(|i| f32::from(u8::from((i % 12 + 12 - i / 12) % 12 < 2))));
+    let scoring = PpoConfig {
+        design: vclight_rl::ppo::Design::PhaseScoring,
+        ..PpoConfig::default()
+    };
+    let mut ps = PpoAgent::with_actions(scoring, 12, 10, 113, 8, 1)?;
+    let ps_frozen = vclight_rl::checkpoint::Agent::Ppo(ps.clone()).freeze()?;
+    let scoring_infer_b1_frozen_ms =
+        median_ms(|| Ok(ps_frozen.greedy(&ps_one).map(drop)?), iters * 10)?;
+    let ps_x: Vec<f32> = (0..64).flat_map(|_| ps_one.iter().copied()).collect();
+    let ps_x = Tensor::from_vec(ps_x, (64, per), &d)?;
+    let scoring_ppo_train_b64_ms = median_ms(
+        || {
+            Ok(ps
+                .train_minibatch(&ps_x, (&acts, None), &olp, &adv, &ret)
+                .map(drop)?)
+        },
+        iters,
+    )?;
     Ok(RlBench {
+        scoring_infer_b1_frozen_ms,
+        scoring_ppo_train_b64_ms,
         threads: std::env::var("RAYON_NUM_THREADS").unwrap_or_else(|_| "default".into()),
         infer_b1_ms,
         infer_b1_frozen_ms,
@@ -580,10 +612,24 @@ impl std::fmt::Display for RlBench {
             "  ppo_train_b64 (actor+critic fwd+bwd+Adam): {:.2} ms",
             self.ppo_train_b64_ms
         )?;
-        write!(
+        writeln!(
             f,
             "  dqn_train_b64 (online fwd+bwd, target fwd, Adam): {:.2} ms",
             self.dqn_train_b64_ms
+        )?;
+        writeln!(
+            f,
+            "  phase-scoring design (12 rows, 8 actions, phase features + incidence):"
+        )?;
+        writeln!(
+            f,
+            "    infer_b1_frozen: {:.3} ms",
+            self.scoring_infer_b1_frozen_ms
+        )?;
+        write!(
+            f,
+            "    ppo_train_b64: {:.2} ms",
+            self.scoring_ppo_train_b64_ms
         )
     }
 }
