@@ -85,8 +85,12 @@ impl ScenarioTuneConfig {
     }
 }
 
-/// Runs the search with `workers` SUMO processes.
-pub fn tune_scenario(cfg: &ScenarioTuneConfig, workers: usize) -> Result<ScenarioTuneTable> {
+/// Runs the search with `workers` SUMO processes, telling `observer` of each run.
+pub fn tune_scenario(
+    cfg: &ScenarioTuneConfig,
+    workers: usize,
+    observer: &dyn crate::grid::GridObserver,
+) -> Result<ScenarioTuneTable> {
     cfg.validate()?;
     let start = std::time::Instant::now();
     let cands = candidates(&cfg.grid, &cfg.controller, &cfg.base.classical)?;
@@ -99,6 +103,7 @@ pub fn tune_scenario(cfg: &ScenarioTuneConfig, workers: usize) -> Result<Scenari
         .num_threads(workers.max(1))
         .build()
         .map_err(Error::other)?;
+    observer.start(jobs.len());
     let runs: Vec<(f64, f64)> = pool.install(|| {
         jobs.par_iter()
             .map(|&(c, k, s)| -> Result<(f64, f64)> {
@@ -110,11 +115,13 @@ pub fn tune_scenario(cfg: &ScenarioTuneConfig, workers: usize) -> Result<Scenari
                     run: s,
                     sumo_seed: cfg.seeds[s],
                 };
+                let _done = crate::tune::Done(observer);
                 let r = run_job(&ec, &job)?;
                 Ok((r.network.mean_delay_s, r.network.teleports))
             })
             .collect::<Result<Vec<_>>>()
     })?;
+    observer.finish();
     let per = nk * ns;
     let delay: Vec<Vec<f64>> = (0..cands.len())
         .map(|c| {

@@ -312,8 +312,22 @@ pub fn rank(per_cell: &[Vec<f64>]) -> (Vec<f64>, Vec<usize>) {
     (scores, order)
 }
 
-/// Runs the search with `workers` threads on the native testbed.
-pub fn tune(cfg: &TuneConfig, workers: usize) -> Result<TuneTable> {
+/// Tells an observer a run is done when it goes out of scope (finished or failed).
+pub(crate) struct Done<'a>(pub(crate) &'a dyn crate::grid::GridObserver);
+
+impl Drop for Done<'_> {
+    fn drop(&mut self) {
+        self.0.run_done();
+    }
+}
+
+/// Runs the search with `workers` threads on the native testbed, telling `observer`
+/// of each run.
+pub fn tune(
+    cfg: &TuneConfig,
+    workers: usize,
+    observer: &dyn crate::grid::GridObserver,
+) -> Result<TuneTable> {
     cfg.validate()?;
     let start = std::time::Instant::now();
     let cands = cfg.candidates()?;
@@ -343,9 +357,11 @@ pub fn tune(cfg: &TuneConfig, workers: usize) -> Result<TuneTable> {
         .num_threads(workers.max(1))
         .build()
         .map_err(Error::other)?;
+    observer.start(jobs.len());
     let runs: Vec<(f64, f64, u64)> = pool.install(|| {
         jobs.par_iter()
             .map(|&(c, s)| -> Result<(f64, f64, u64)> {
+                let _done = Done(observer);
                 let sc = &scenarios[s];
                 let mut ctl = crate::grid::classical_with(&cfg.controller, sc, &cands[c].1)?;
                 let backend = vclight_train::make_backend("native", &Default::default())?;
@@ -361,6 +377,7 @@ pub fn tune(cfg: &TuneConfig, workers: usize) -> Result<TuneTable> {
             })
             .collect::<Result<Vec<_>>>()
     })?;
+    observer.finish();
     let (nf, ns) = (cfg.flows.len(), cfg.seeds.len());
     let per = nf * ns;
     let mut rows: Vec<TuneRow> = cands
@@ -509,7 +526,7 @@ mod tests {
         c.warmup_s = 120.0;
         c.grid = vec![parse_axis("max_green_s=5,40").unwrap()];
         c.grid.insert(0, parse_axis("min_green_s=5").unwrap());
-        let t = tune(&c, 2).unwrap();
+        let t = tune(&c, 2, &crate::grid::Quiet).unwrap();
         assert_eq!(t.rows.len(), 2);
         assert!(t.rows[0].score <= t.rows[1].score);
         assert_eq!(t.rows[0].rank, 1);

@@ -85,7 +85,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     cfg.duration_s = a.duration;
     cfg.warmup_s = a.warmup;
     let jobs = a.jobs.unwrap_or_else(rayon::current_num_threads);
-    let table = tune(&cfg, jobs)?;
+    let table = tune(&cfg, jobs, &crate::cmd::evaluate::GridBar::default())?;
     table.write(&a.out)?;
     let names: Vec<&str> = cfg.grid.iter().map(|x| x.name.as_str()).collect();
     println!(
@@ -167,7 +167,7 @@ fn scenario(a: &Args, path: &str) -> anyhow::Result<()> {
         grid,
     };
     let jobs = a.jobs.unwrap_or_else(rayon::current_num_threads);
-    let table = tune_scenario(&cfg, jobs)?;
+    let table = tune_scenario(&cfg, jobs, &crate::cmd::evaluate::GridBar::default())?;
     table.write(&a.out)?;
     let names: Vec<&str> = cfg.grid.iter().map(|x| x.name.as_str()).collect();
     println!(
