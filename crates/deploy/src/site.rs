@@ -82,6 +82,9 @@ pub struct SiteSpec {
     /// Per model action slot, the site's action serving the same movements (set when
     /// a model is checked against the site; identity until then).
     map: Vec<usize>,
+    /// A phase-scoring model's phase–row incidence at the site (set with `map`; empty
+    /// for the CNN).
+    incidence: Vec<f32>,
 }
 
 impl SiteSpec {
@@ -210,6 +213,7 @@ impl SiteSpec {
             lanes,
             row_lane,
             map: (0..actions_len).collect(),
+            incidence: Vec::new(),
         })
     }
 
@@ -403,7 +407,10 @@ pub(crate) fn check_sites(
         s.map = meta
             .actions_at(&s.site.layout.signature())
             .map_err(|m| s.refuse(m))?;
-        s.padding(meta).map_err(|m| s.refuse(m))?;
+        let pad = s.padding(meta).map_err(|m| s.refuse(m))?;
+        if meta.phase_scoring() {
+            s.incidence = pad.incidence(&s.site.layout.phase_rows(), &s.map);
+        }
         if let Err(e) = meta.partition.build(s.site.range_m) {
             return Err(s.refuse(format!(
                 "the model's partition cannot be built for the site's range {} m: {e}",
@@ -538,13 +545,13 @@ impl Decider {
             let act = site
                 .padding(self.model.meta())
                 .and_then(|pad| {
-                    let inc = if self.model.meta().phase_scoring() {
-                        pad.incidence(&site.site.layout.phase_rows(), &site.map)
-                    } else {
-                        Vec::new()
-                    };
                     self.model
-                        .act_padded(state.clone(), (phase, &inc), &pad, &mut Vec::new())
+                        .act_padded(
+                            state.clone(),
+                            (phase, &site.incidence),
+                            &pad,
+                            &mut Vec::new(),
+                        )
                         .map_err(|e| e.to_string())
                 })
                 .and_then(|(a, scores)| {

@@ -324,6 +324,11 @@ impl Policy {
         })
     }
 
+    /// Values per input it takes (state and side inputs).
+    pub fn input_len(&self) -> usize {
+        self.net.input_len()
+    }
+
     /// PPO's actor: scores are the softmax probabilities.
     pub fn from_logits(net: Frozen) -> Self {
         Self { net, logits: true }

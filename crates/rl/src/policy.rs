@@ -59,17 +59,13 @@ impl ModelPolicy {
     /// input size is its own.
     pub fn at_junction(&self, rows: usize, actions: usize) -> Option<Self> {
         let policy = self.policy.at_shape(rows, actions)?;
-        let phase = if self.meta.phase_obs {
-            vclight_core::phase_obs::n_phase_features(actions)
-        } else {
-            0
-        };
+        let extra = policy.input_len() - 3 * rows * self.meta.cells;
         Some(Self {
             policy,
             meta: self.meta.clone(),
             norm: self.norm.clone(),
             lanes: rows,
-            extra: phase + rows * actions,
+            extra,
         })
     }
 
