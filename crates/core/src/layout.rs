@@ -210,6 +210,12 @@ pub struct JunctionLayout {
     /// model's actions map onto another junction's by the movements they serve).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub link_movements: Vec<Vec<(usize, String)>>,
+    /// Per link, the length of the lane it enters (m; 0 for a link without one): how
+    /// many vehicles the exit holds, what the exit features
+    /// ([`crate::phase_obs::exit_features`]) divide by. Empty in a site file, whose
+    /// frames carry no exits.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub link_exit_m: Vec<f64>,
     #[serde(skip, default = "unset_tls")]
     /// Its program in the network.
     pub tls: TlsIdx,
@@ -477,6 +483,14 @@ impl JunctionLayout {
                 m
             })
             .collect();
+        let link_exit_m = by_link
+            .iter()
+            .map(|conns| {
+                conns
+                    .first()
+                    .map_or(0.0, |c| net.lanes[net.connections[c.ix()].to.ix()].length)
+            })
+            .collect();
         let mut stages: Vec<String> = Vec::new();
         for p in &prog.phases {
             let green = p.state.chars().any(crate::guard::green);
@@ -514,6 +528,7 @@ impl JunctionLayout {
             scoring_lanes,
             range_m: cfg.range_m,
             link_movements,
+            link_exit_m,
             tls,
         })
     }

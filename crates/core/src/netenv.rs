@@ -246,6 +246,36 @@ impl<B: NetworkBackend> NetEnv<B> {
         out
     }
 
+    /// What a controller at agent `k` sees now ([`crate::netcontrol::LinkView`]: the
+    /// latest observation of its light, its running action), as the run loop of
+    /// [`crate::netcontrol::run`] shows it: so a controller's decision can be checked
+    /// against the environment's observation of the same moment.
+    pub fn view(&mut self, k: usize) -> crate::netcontrol::LinkView<'_> {
+        let t = self.backend.time_s();
+        let a = &mut self.agents[k];
+        crate::netcontrol::LinkView {
+            time_s: t,
+            layout: &self.layouts[a.layout],
+            view: &self.last.tls[a.layout],
+            running: a.schedule.running_at(t),
+        }
+    }
+
+    /// Agent `k`'s exit features now ([`crate::phase_obs::exit_features`]), from the
+    /// latest observation of its links' exit lanes.
+    pub fn exit_features(&self, k: usize) -> Vec<f32> {
+        let a = &self.agents[k];
+        let layout = &self.layouts[a.layout];
+        let mut out = Vec::with_capacity(a.actions.len());
+        crate::phase_obs::exit_features(
+            &a.actions,
+            &layout.link_exit_m,
+            &self.last.tls[a.layout].link_out_vehicles,
+            &mut out,
+        );
+        out
+    }
+
     /// The latest observation.
     pub fn last(&self) -> &NetStep {
         &self.last

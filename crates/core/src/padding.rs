@@ -77,6 +77,22 @@ impl Padding {
         out
     }
 
+    /// Per-action values (one per junction action: the exit features,
+    /// [`crate::phase_obs::exit_features`]) as the model's `to_actions`, the padded
+    /// slots 0.
+    ///
+    /// # Panics
+    /// When `f` is not of the junction's action count.
+    pub fn per_action(&self, mut f: Vec<f32>) -> Vec<f32> {
+        assert_eq!(
+            f.len(),
+            self.actions,
+            "per-action values of another junction"
+        );
+        f.resize(self.to_actions, 0.0);
+        f
+    }
+
     /// The phase features (`2·actions + 1`: the running action's one-hot, the elapsed
     /// green, per action the time since served; [`crate::phase_obs`]) as the model's
     /// `2·to_actions + 1`, each per-action part padded with zeros.

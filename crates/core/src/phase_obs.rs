@@ -87,6 +87,44 @@ pub fn link_phase_features(
     }));
 }
 
+/// Per action, how full the lanes its green links enter are: the mean, over the
+/// action's green links with an exit lane (`link_exit_m[l] > 0`, its length), of the
+/// vehicles on that lane × [`crate::state::JAM_SPACING_M`] / its length, clipped to 1
+/// (1: a standing queue); 0 for an action without such a link. `n` values for `n`
+/// actions, appended to `out`.
+///
+/// The exit features (`--exit-obs`): the VCL state sees only the roads into a
+/// junction, so a policy cannot tell that a green would send vehicles into a lane with
+/// no room left — the spillback that gridlocks a saturated network, and what
+/// max-pressure avoids by counting the vehicles on each link's exit.
+pub fn exit_features(
+    actions: &crate::guard::ActionSet,
+    link_exit_m: &[f64],
+    link_out_vehicles: &[u32],
+    out: &mut Vec<f32>,
+) {
+    out.extend((0..actions.len()).map(|a| {
+        let (sum, n) = actions
+            .state(a)
+            .iter()
+            .enumerate()
+            .filter(|(_, &c)| crate::guard::green(c))
+            .filter_map(|(l, _)| {
+                let len = link_exit_m.get(l).copied().unwrap_or(0.0);
+                (len > 0.0).then(|| {
+                    let v = f64::from(link_out_vehicles.get(l).copied().unwrap_or(0));
+                    (v * crate::state::JAM_SPACING_M / len).min(1.0)
+                })
+            })
+            .fold((0.0, 0usize), |(s, n), f| (s + f, n + 1));
+        if n == 0 {
+            0.0
+        } else {
+            (sum / n as f64) as f32
+        }
+    }));
+}
+
 /// Seconds since each of `N` signal groups was last green, advanced interval by
 /// interval: the environment keeps one per phase (the phase features) and one per
 /// movement (the guard's maximum red). The deployment service, whose frames come at
@@ -146,6 +184,28 @@ mod tests {
         out.clear();
         link_phase_features(&actions, None, &mut out);
         assert_eq!(out, [0.0; 5]);
+    }
+
+    /// The T junction's two actions; exits (m) 100, 100, 50, 75, 100, 50, 100 and none
+    /// for link 7; vehicles on them 4, 2, 10, 0, 5, 1, 8, 3. By hand, × 7.5 m / length:
+    /// link 0 0.3, 1 0.15, 2 1.5 → 1, 3 0, 4 0.375, 5 0.15, 6 0.6, 7 skipped (no exit).
+    /// Action 0 (links 0, 1, 2, 5, 6, 7): (0.3 + 0.15 + 1 + 0.15 + 0.6) / 5 = 0.44.
+    /// Action 1 (links 3, 4, 5): (0 + 0.375 + 0.15) / 3 = 0.175.
+    #[test]
+    fn exit_features_by_hand() {
+        let actions = crate::guard::ActionSet::new(&["GGgrrGGG", "rrrGGGrr"]).unwrap();
+        let exits = [100.0, 100.0, 50.0, 75.0, 100.0, 50.0, 100.0, 0.0];
+        let vehicles = [4, 2, 10, 0, 5, 1, 8, 3];
+        let mut out = Vec::new();
+        exit_features(&actions, &exits, &vehicles, &mut out);
+        assert_eq!(out.len(), 2);
+        assert!((out[0] - 0.44).abs() < 1e-6, "{out:?}");
+        assert!((out[1] - 0.175).abs() < 1e-6, "{out:?}");
+        // No vehicles, or no exits known (a site file's layout): all 0.
+        out.clear();
+        exit_features(&actions, &exits, &[0; 8], &mut out);
+        exit_features(&actions, &[], &vehicles, &mut out);
+        assert_eq!(out, [0.0; 4]);
     }
 
     /// Phase 2 green for 30 s; phase 0 last green 60 s ago, phase 5 300 s ago, the

@@ -393,6 +393,15 @@ pub(crate) fn check_sites(
             sig.actions.len()
         )));
     }
+    if meta.exit_obs {
+        return Err(DeployError::Model(
+            "the model reads the exit features (trained with --exit-obs: how full the lanes \
+             each action sends vehicles into are), which a deployment frame does not carry \
+             (its detections are of the roads into the junction); serve a model trained \
+             without --exit-obs"
+                .into(),
+        ));
+    }
     if let Some(sig) = &meta.layout {
         if meta.lanes != sig.rows.len() {
             return Err(DeployError::Model(format!(

@@ -35,6 +35,7 @@ fn site_and_model(dir: &std::path::Path) -> SiteSpec {
         range_m: 500.0,
         range_interval_m: None,
         phase_obs: false,
+        exit_obs: false,
         layout: Some(sig),
         layouts: Vec::new(),
         green_s: 15.0,

@@ -47,11 +47,39 @@ impl Policy {
     }
 
     /// Values of the observation it takes: the tensor `3 · rows · cells`, then its
-    /// phase features.
+    /// phase features (and a phase-scoring model's phase–row incidence).
     #[getter]
     fn obs_len(&self) -> usize {
+        self.inner.policy().input_len()
+    }
+
+    /// Rows of the state it takes.
+    #[getter]
+    fn rows(&self) -> usize {
+        self.inner.lanes()
+    }
+
+    /// A phase-scoring model at a junction of `rows` rows and `actions` actions (no
+    /// padding: its parameters depend on neither), e.g. another scenario's
+    /// environment made with `incidence=True`; the padded CNN runs only at its own
+    /// shape, a `ValueError`.
+    fn at_shape(&self, rows: usize, actions: usize) -> PyResult<Self> {
+        if rows == 0 || actions == 0 {
+            return Err(PyValueError::new_err(format!(
+                "a junction of {rows} rows and {actions} actions: both must be at least 1"
+            )));
+        }
         let m = self.inner.meta();
-        3 * m.lanes * m.cells + m.extra()
+        self.inner
+            .at_junction(rows, actions)
+            .map(|inner| Self { inner })
+            .ok_or_else(|| {
+                PyValueError::new_err(format!(
+                    "this model is the padded CNN of {} rows and {} actions, which runs at its own shape only (a phase-scoring model, `vclight train --design phase-scoring`, runs at any)",
+                    m.lanes,
+                    m.actions()
+                ))
+            })
     }
 
     /// The greedy action and per-action scores (PPO: probabilities; DQN: Q-values) for
@@ -67,13 +95,19 @@ impl Policy {
             ));
         }
         if obs.len() != self.obs_len() {
+            let rows = self.inner.lanes();
             return Err(PyValueError::new_err(format!(
-                "observation of {} values; the model takes {} (3 × {} rows × {} cells + {} phase features)",
+                "observation of {} values; the model takes {} (3 × {} rows × {} cells + {} side inputs{})",
                 obs.len(),
                 self.obs_len(),
-                m.lanes,
+                rows,
                 m.cells,
-                m.extra()
+                self.obs_len() - 3 * rows * m.cells,
+                if m.phase_scoring() {
+                    ": phase features, then the phase–row incidence (an environment made with incidence=True)"
+                } else {
+                    ": phase features"
+                }
             )));
         }
         let mut out = self
@@ -85,7 +119,9 @@ impl Policy {
     }
 
     /// The greedy action and scores for a raw state (`[3, rows, cells]` flattened,
-    /// as `encode_state` gives it) and the phase features, normalised as in training.
+    /// as `encode_state` gives it) and the side inputs — the phase features, then for a
+    /// phase-scoring model its phase–row incidence (`actions × rows`) — normalised as
+    /// in training.
     #[pyo3(signature = (state, phase=Vec::new()))]
     fn act_state(&self, state: Vec<f32>, phase: Vec<f32>) -> PyResult<(u32, Vec<f32>)> {
         let m = self.inner.meta();

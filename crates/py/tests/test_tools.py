@@ -94,3 +94,72 @@ def test_trained_model_as_a_policy(tmp_path):
     assert info["time_s"] > 0
     with pytest.raises(ValueError, match="no/such"):
         vclight.load_policy("/no/such/model")
+
+
+def _train_scenario(tmp_path, name, design):
+    import subprocess
+
+    from conftest import scenario
+
+    out = tmp_path / f"{name}-{design}"
+    r = subprocess.run(
+        [vclight_binary(), "train", "--scenario", scenario(name), "--end", "300", "--episodes", "2",
+         "--design", design, "--out", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    return str(out)
+
+
+def test_phase_scoring_model_acts_on_an_incidence_observation(tmp_path):
+    from conftest import scenario
+
+    pol = vclight.load_policy(_train_scenario(tmp_path, "tjunction", "phase-scoring"))
+    env = vclight.parallel_env(scenario("tjunction"), incidence=True, end=300)
+    obs, _ = env.reset(seed=1)
+    x = obs["C"]["observation"]
+    # The T junction: 5 rows, 2 actions, so the observation ends with 2 × 5 incidence
+    # values (scenario_env_ends_observations_with_the_incidence has them by hand).
+    assert pol.obs_len == x.shape[0]
+    assert list(x[-10:]) == [1, 1, 0, 1, 1, 0, 0, 1, 0, 1]
+    a, scores = pol.act(x.tolist())
+    assert len(scores) == 2 and a == int(np.argmax(scores)) and abs(sum(scores) - 1) < 1e-5
+    # Without the incidence, the error says where it comes from.
+    plain, _ = vclight.parallel_env(scenario("tjunction"), end=300).reset(seed=1)
+    with pytest.raises(ValueError, match="incidence=True"):
+        pol.act(plain["C"]["observation"].tolist())
+    # At its own shape, reshaping changes nothing; at grid4's lights (more rows and
+    # actions than it was trained at) it scores each light's own actions.
+    same = pol.at_shape(pol.rows, 2)
+    assert same.act(x.tolist()) == (a, scores)
+    grid = vclight.parallel_env(scenario("grid4"), incidence=True, end=120)
+    g, _ = grid.reset(seed=0)
+    agent = grid.possible_agents[0]
+    n = grid.action_space(agent).n
+    # 3 × rows × 10 cells, 2n + 1 phase features, n × rows incidence values.
+    length = g[agent]["observation"].shape[0]
+    rows, rest = divmod(length - 2 * n - 1, 3 * 10 + n)
+    assert rest == 0 and rows > 5 and n > 2
+    big = pol.at_shape(rows, n)
+    assert big.obs_len == g[agent]["observation"].shape[0]
+    b, bs = big.act(g[agent]["observation"].tolist())
+    assert len(bs) == n and 0 <= b < n
+    with pytest.raises(ValueError, match="at least 1"):
+        pol.at_shape(0, 2)
+    # The exit features come between the phase features and the incidence: one per
+    # action, each in [0, 1]; in the dict observation, under their own key.
+    both = vclight.parallel_env(scenario("tjunction"), incidence=True, exit_obs=True, end=300)
+    y = both.reset(seed=1)[0]["C"]["observation"]
+    assert y.shape[0] == x.shape[0] + 2 and list(y[-10:]) == list(x[-10:])
+    single = vclight.Env(scenario("tjunction"), incidence=True, exit_obs=True, end=300, observation="dict")
+    d, _ = single.reset(seed=1)
+    assert d["exits"].shape == (2,) and d["incidence"].shape == (2, 5) and d["phase"].shape == (5,)
+    assert single.observation_space.contains(d)
+
+
+def test_a_padded_cnn_runs_at_its_own_shape_only(tmp_path):
+    pol = vclight.load_policy(_train_scenario(tmp_path, "tjunction", "cnn"))
+    with pytest.raises(ValueError, match="padded CNN of 5 rows and 2 actions"):
+        pol.at_shape(8, 4)

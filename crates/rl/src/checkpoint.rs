@@ -148,6 +148,12 @@ pub struct Meta {
     /// (`vclight_core::phase_obs`; left out: no).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub phase_obs: bool,
+    /// Whether a phase-scoring model takes the exit features after the phase features
+    /// (`vclight_core::phase_obs::exit_features`: per action, how full the lanes it
+    /// sends vehicles into are; left out: no). Frames of a deployment carry no exits,
+    /// so `serve` refuses such a model.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub exit_obs: bool,
     /// The junction layout a model trained on a SUMO scenario's traffic light reads and
     /// acts on (left out: the testbed's node 9, 12 rows, 8 phases).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -185,7 +191,7 @@ impl Meta {
                 self.actions() * self.lanes
             } else {
                 0
-            };
+            } + if self.exit_obs { self.actions() } else { 0 };
             if self.phase_obs {
                 return vclight_core::phase_obs::n_phase_features(self.actions()) + inc;
             }

@@ -21,7 +21,8 @@ use vclight_core::layout::JunctionLayout;
 use vclight_core::netcontrol::{LinkController, LinkView};
 use vclight_core::netenv::LayoutEncoder;
 use vclight_core::padding::Padding;
-use vclight_core::phase_obs::link_phase_features;
+use vclight_core::phase_obs::{exit_features, link_phase_features};
+use vclight_core::state::StateTensor;
 
 /// A loaded model at one junction of a scenario.
 pub struct LinkModelController {
@@ -92,6 +93,36 @@ impl LinkModelController {
     pub fn meta(&self) -> &Meta {
         self.model.meta()
     }
+
+    /// What the model reads at the junction now, before padding and normalising: the
+    /// state `[3, rows, cells]`, the phase features in the model's action order (or
+    /// none), and what follows them as the model takes it — the exit features in the
+    /// model's order (with `exit_obs`) and the phase–row incidence (phase-scoring).
+    /// Training's environment builds the same (tested in lockstep).
+    pub fn input(&self, v: &LinkView<'_>) -> (StateTensor, Vec<f32>, Vec<f32>) {
+        let state = self.encoder.encode(&v.view.rows);
+        let mut phase = Vec::new();
+        if self.model.meta().phase_obs {
+            let mut own = Vec::new();
+            link_phase_features(&self.actions, v.running, &mut own);
+            phase = model_order(&own, &self.map);
+        }
+        // A phase-scoring model (the only design with exit features) runs at the
+        // junction's own shape, so its exits need no padding, only the model's order.
+        let mut after = Vec::new();
+        if self.model.meta().exit_obs {
+            let mut own = Vec::new();
+            exit_features(
+                &self.actions,
+                &v.layout.link_exit_m,
+                &v.view.link_out_vehicles,
+                &mut own,
+            );
+            after.extend(self.map.iter().map(|&k| own[k]));
+        }
+        after.extend_from_slice(&self.incidence);
+        (state, phase, after)
+    }
 }
 
 /// The phase features of the junction's actions (`n` one-hot, the elapsed green, `n`
@@ -123,16 +154,10 @@ impl LinkController for LinkModelController {
             .unwrap_or((v.running.map_or(0, |r| r.action), green))
     }
     fn try_decide(&mut self, v: &LinkView<'_>) -> Result<(usize, f64), String> {
-        let state = self.encoder.encode(&v.view.rows);
-        let mut phase = Vec::new();
-        if self.model.meta().phase_obs {
-            let mut own = Vec::new();
-            link_phase_features(&self.actions, v.running, &mut own);
-            phase = model_order(&own, &self.map);
-        }
+        let (state, phase, after) = self.input(v);
         let (a, _) = self
             .model
-            .act_padded(state, (phase, &self.incidence), &self.pad, &mut self.buf)
+            .act_padded(state, (phase, &after), &self.pad, &mut self.buf)
             .map_err(|e| format!("model {}: {e}", self.name))?;
         match self.map.get(a as usize) {
             Some(&own) => Ok((own, self.model.meta().green_s)),

@@ -69,6 +69,12 @@ impl ModelPolicy {
         })
     }
 
+    /// Rows of the state it takes: the model's, or the junction's after
+    /// [`ModelPolicy::at_junction`].
+    pub fn lanes(&self) -> usize {
+        self.lanes
+    }
+
     /// The model's metadata.
     pub fn meta(&self) -> &Meta {
         &self.meta
@@ -113,7 +119,7 @@ impl ModelPolicy {
     ) -> candle_core::Result<(u32, Vec<f32>)> {
         if (t.lanes, t.cells) != (self.lanes, self.meta.cells) || phase.len() != self.extra {
             candle_core::bail!(
-                "the model takes {} × {} states and {} phase features, given {} × {} and {}",
+                "the model takes {} × {} states and {} side inputs (phase features, then a phase-scoring model's phase–row incidence), given {} × {} and {}",
                 self.lanes,
                 self.meta.cells,
                 self.extra,
@@ -136,13 +142,14 @@ impl ModelPolicy {
     /// to the model's, the greedy action among the junction's `pad.actions` (the first
     /// maximum) and their scores — PPO's probabilities renormalised over them, which is
     /// the masked softmax; DQN's Q-values as they are. Without padding it is
-    /// `act_state` exactly. `incidence` follows the phase features: the junction's
-    /// phase–row incidence for a phase-scoring model
-    /// ([`vclight_core::padding::Padding::incidence`]), empty for the CNN.
+    /// `act_state` exactly. `after` follows the phase features, as the model takes it
+    /// (in its slots' order, at its shape): for a phase-scoring model, its exit features
+    /// (with `exit_obs`) and the junction's phase–row incidence
+    /// ([`vclight_core::padding::Padding::incidence`]); empty for the CNN.
     pub fn act_padded(
         &self,
         t: StateTensor,
-        (phase, incidence): (Vec<f32>, &[f32]),
+        (phase, after): (Vec<f32>, &[f32]),
         pad: &vclight_core::padding::Padding,
         buf: &mut Vec<f32>,
     ) -> candle_core::Result<(u32, Vec<f32>)> {
@@ -152,7 +159,7 @@ impl ModelPolicy {
         } else {
             pad.phase(phase)
         };
-        phase.extend_from_slice(incidence);
+        phase.extend_from_slice(after);
         let (a, mut scores) = self.act_state(&t, &phase, buf)?;
         if !pad.pads() {
             return Ok((a, scores));

@@ -7,7 +7,8 @@
 //! - **Actions.** Each action is scored from the rows it gives a green: the mean of
 //!   their embeddings, the junction's context (the mean over every row any action
 //!   serves) and, with the phase features, its own three (running or not, time since
-//!   served, the running phase's elapsed green); `head.l1` (ReLU) and `head.l2` give its
+//!   served, the running phase's elapsed green), with the exit features how full the
+//!   lanes it sends vehicles into are; `head.l1` (ReLU) and `head.l2` give its
 //!   logit (one head for every action, so no parameter depends on their count).
 //!   Which rows an action serves is an input, the phase–row incidence
 //!   ([`vclight_core::padding::Padding::incidence`]), after the phase features.
@@ -20,7 +21,8 @@
 //! # Input
 //! Per state, flat: the state `[3, lanes, cells]`, then the phase features (`2·actions
 //! + 1`, [`vclight_core::phase_obs`]'s order: one-hot, elapsed, since served; or none),
-//! then the incidence `[actions, lanes]`.
+//! then the exit features (`actions`, [`vclight_core::phase_obs::exit_features`]; or
+//! none), then the incidence `[actions, lanes]`.
 
 use crate::infer::FrozenLinear;
 use crate::nets::{Linear, Params, Result};
@@ -41,6 +43,8 @@ pub struct ScoringShape {
     pub actions: usize,
     /// Whether the phase features come with the state.
     pub phase_obs: bool,
+    /// Whether the exit features come after them.
+    pub exit_obs: bool,
     /// The critic (one value) rather than the actor (one logit per action).
     pub critic: bool,
 }
@@ -55,9 +59,19 @@ impl ScoringShape {
         }
     }
 
-    /// Side inputs after the state: the phase features and the incidence.
+    /// The exit features' count (0 without them).
+    pub fn exit_extra(&self) -> usize {
+        if self.exit_obs {
+            self.actions
+        } else {
+            0
+        }
+    }
+
+    /// Side inputs after the state: the phase features, the exit features and the
+    /// incidence.
     pub fn extra(&self) -> usize {
-        self.phase_extra() + self.actions * self.lanes
+        self.phase_extra() + self.exit_extra() + self.actions * self.lanes
     }
 
     /// Values per state.
@@ -66,7 +80,8 @@ impl ScoringShape {
     }
 
     /// The shape for a PPO network with `extra` side inputs (the phase features or
-    /// none, then the incidence): an error when `extra` is neither.
+    /// none, the exit features or none, then the incidence): an error when `extra` is
+    /// none of these (the four counts differ for any action count).
     pub fn from_extra(
         lanes: usize,
         cells: usize,
@@ -75,12 +90,14 @@ impl ScoringShape {
         critic: bool,
     ) -> Result<Self> {
         let inc = actions * lanes;
-        let phase_obs = match extra.checked_sub(inc) {
-            Some(0) => false,
-            Some(e) if e == 2 * actions + 1 => true,
+        let phase = 2 * actions + 1;
+        let (phase_obs, exit_obs) = match extra.checked_sub(inc) {
+            Some(0) => (false, false),
+            Some(e) if e == actions => (false, true),
+            Some(e) if e == phase => (true, false),
+            Some(e) if e == phase + actions => (true, true),
             _ => candle_core::bail!(
-                "a phase-scoring network of {lanes} rows and {actions} actions takes {inc} incidence inputs (and {} phase features or none) after its state, not {extra}",
-                2 * actions + 1
+                "a phase-scoring network of {lanes} rows and {actions} actions takes {inc} incidence inputs (and {phase} phase features or none, {actions} exit features or none) after its state, not {extra}"
             ),
         };
         Ok(Self {
@@ -88,17 +105,15 @@ impl ScoringShape {
             cells,
             actions,
             phase_obs,
+            exit_obs,
             critic,
         })
     }
 
-    /// Per-action phase inputs to the head (running, since served, elapsed).
+    /// Per-action inputs to the head: running, since served, elapsed (the phase
+    /// features), then the exit fill.
     fn per_action(&self) -> usize {
-        if self.phase_obs {
-            3
-        } else {
-            0
-        }
+        3 * usize::from(self.phase_obs) + usize::from(self.exit_obs)
     }
 
     /// The head's inputs.
@@ -184,8 +199,9 @@ impl Module for ScoringNet {
             .reshape((b * r, 3 * c))?;
         let e = self.rows1.forward(&rows)?.relu()?;
         let e = self.rows2.forward(&e)?.relu()?.reshape((b, r, HIDDEN))?;
+        let xe = s.exit_extra();
         let inc = x
-            .narrow(1, st + pe, p * r)?
+            .narrow(1, st + pe + xe, p * r)?
             .reshape((b, p, r))?
             .contiguous()?;
         // The context: the mean embedding over the rows some action serves.
@@ -210,6 +226,9 @@ impl Module for ScoringNet {
             let since = x.narrow(1, st + p + 1, p)?.reshape((b, p, 1))?;
             let el = elapsed()?.reshape((b, 1, 1))?.broadcast_as((b, p, 1))?;
             parts.extend([running, since, el.contiguous()?]);
+        }
+        if s.exit_obs {
+            parts.push(x.narrow(1, st + pe, p)?.reshape((b, p, 1))?);
         }
         let z = Tensor::cat(&parts, 2)?.reshape((b * p, s.head_in()))?;
         let h = self.head1.forward(&z)?.relu()?;
@@ -252,7 +271,7 @@ impl FrozenScoring {
         let (r, c, p) = (s.lanes, s.cells, s.actions);
         let per = s.input_len();
         let b = states.len() / per;
-        let (st, pe) = (3 * r * c, s.phase_extra());
+        let (st, pe, xe) = (3 * r * c, s.phase_extra(), s.exit_extra());
         let mut rows = vec![0.0f32; b * r * 3 * c];
         for n in 0..b {
             let x = &states[n * per..];
@@ -273,7 +292,7 @@ impl FrozenScoring {
         let mut z = vec![0.0f32; heads * hin];
         for n in 0..b {
             let x = &states[n * per..(n + 1) * per];
-            let inc = &x[st + pe..];
+            let inc = &x[st + pe + xe..];
             let emb = |l: usize| &e[(n * r + l) * HIDDEN..][..HIDDEN];
             let mut ctx = [0.0f32; HIDDEN];
             let mut count = 0.0f32;
@@ -312,6 +331,9 @@ impl FrozenScoring {
                     row[2 * HIDDEN] = x[st + j];
                     row[2 * HIDDEN + 1] = x[st + p + 1 + j];
                     row[2 * HIDDEN + 2] = elapsed;
+                }
+                if s.exit_obs {
+                    row[2 * HIDDEN + 3 * usize::from(s.phase_obs)] = x[st + pe + j];
                 }
             }
         }

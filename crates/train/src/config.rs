@@ -88,6 +88,13 @@ pub struct TrainConfig {
     /// checkpoint; evaluation and deployment compute the same features.
     #[serde(default)]
     pub phase_obs: bool,
+    /// Feed a phase-scoring network the exit features after the phase features: per
+    /// action, how full the lanes it sends vehicles into are
+    /// (`vclight_core::phase_obs::exit_features`), so that it can see spillback, which
+    /// the VCL state (the roads into the junction) cannot. Recorded in the checkpoint;
+    /// evaluation computes the same. Scenarios and the phase-scoring design only.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub exit_obs: bool,
     /// Train at one traffic light of a SUMO scenario instead of the testbed
     /// ([`crate::scenario`]); left out: the testbed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -113,6 +120,7 @@ impl Default for TrainConfig {
             init: None,
             range_interval_m: None,
             phase_obs: false,
+            exit_obs: false,
             scenario: None,
         }
     }
@@ -179,6 +187,11 @@ impl TrainConfig {
                     "the phase-scoring design (--design phase-scoring) trains on a SUMO scenario (--scenario); the testbed's node 9 keeps the CNN",
                 );
             }
+        }
+        if self.exit_obs && self.ppo.design != vclight_rl::ppo::Design::PhaseScoring {
+            return bad(
+                "the exit features (--exit-obs) are read by the phase-scoring design only (--design phase-scoring)",
+            );
         }
         if !(self.checkpoint_every_s.is_finite() && self.checkpoint_every_s > 0.0) {
             return bad("checkpoint_every_s must be a positive number of seconds");

@@ -354,6 +354,17 @@ pub struct ScenarioEnvConfig {
     pub env: EnvConfig,
     /// Whether the phase features follow the tensor.
     pub phase_obs: bool,
+    /// Whether each agent's phase–row incidence follows its phase features (its
+    /// padded `actions × rows`, 1 where an action gives a row a green): the input a
+    /// phase-scoring model (`vclight_rl::scoring`) reads beside the state, so that such
+    /// a model can act on the observation and a Python learner can train one.
+    #[serde(default)]
+    pub incidence: bool,
+    /// Whether each agent's exit features (per action, how full the lanes it sends
+    /// vehicles into are; `vclight_core::phase_obs::exit_features`) follow its phase
+    /// features: the input of a phase-scoring model trained with `--exit-obs`.
+    #[serde(default)]
+    pub exit_obs: bool,
 }
 
 impl ScenarioEnvConfig {
@@ -373,6 +384,8 @@ impl ScenarioEnvConfig {
             backend: "native".into(),
             env: t.env,
             phase_obs: t.phase_obs,
+            incidence: false,
+            exit_obs: false,
         }
     }
 
@@ -422,6 +435,12 @@ impl ScenarioEnv {
     pub fn new(cfg: ScenarioEnvConfig, seed: u64) -> Result<Self> {
         cfg.validate()?;
         let mut preps = prepare(&cfg.scenario, cfg.env.range_m, cfg.phase_obs)?;
+        if cfg.exit_obs {
+            crate::scenario::with_exits(&mut preps);
+        }
+        if cfg.incidence {
+            crate::scenario::with_incidence(&mut preps);
+        }
         let prep = preps.remove(0);
         let tools = if cfg.backend == "sumo" {
             Some(vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?)
@@ -471,9 +490,18 @@ impl ScenarioEnv {
         ]
     }
 
-    /// Phase features after each tensor (0 without them).
+    /// Side inputs after each tensor: the phase features (or none), the exit features
+    /// ([`ScenarioEnvConfig::exit_obs`]) and the incidence
+    /// ([`ScenarioEnvConfig::incidence`]) when they are on.
     pub fn side_len(&self) -> usize {
         self.prep.shape.extra
+    }
+
+    /// Agent `k`'s padded phase–row incidence (`n_actions × rows`, row-major), what
+    /// its observations end with when [`ScenarioEnvConfig::incidence`] is on; empty
+    /// when it is off.
+    pub fn incidence(&self, k: usize) -> &[f32] {
+        self.prep.incidence.get(k).map_or(&[][..], Vec::as_slice)
     }
 
     /// Values per observation.
@@ -529,13 +557,7 @@ impl ScenarioEnv {
 
     fn observe(&mut self, k: usize) -> Vec<f32> {
         let env = self.env.as_mut().expect("running");
-        let pad = self.prep.pads[k];
-        let state = pad.state(env.state(k));
-        let side = if self.cfg.phase_obs {
-            pad.phase(env.phase_features(k))
-        } else {
-            Vec::new()
-        };
+        let (state, side) = self.prep.input(env, k, self.cfg.phase_obs);
         observation(&mut self.norm, &state, &side)
     }
 

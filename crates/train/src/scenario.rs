@@ -127,6 +127,46 @@ pub struct Prepared {
     /// Per agent, its phase–row incidence in the shape (the phase-scoring design's
     /// input after the side features; empty for the CNN).
     pub incidence: Vec<Vec<f32>>,
+    /// Whether the exit features follow the phase features ([`with_exits`]).
+    pub exit_obs: bool,
+}
+
+impl Prepared {
+    /// What agent `k` of `env` (a run of this scenario) sees now, in the shared
+    /// shape: its raw state padded, and its side inputs — the phase features (when
+    /// `phase_obs`) padded, its exit features (with [`with_exits`]) padded, then its
+    /// incidence (phase-scoring) — before normalising.
+    /// Training and the gym environments both observe through it.
+    pub fn input<B: vclight_core::netbackend::NetworkBackend>(
+        &self,
+        env: &mut NetEnv<B>,
+        k: usize,
+        phase_obs: bool,
+    ) -> (vclight_core::state::StateTensor, Vec<f32>) {
+        let pad = self.pads[k];
+        let state = pad.state(env.state(k));
+        let mut side = if phase_obs {
+            pad.phase(env.phase_features(k))
+        } else {
+            Vec::new()
+        };
+        if self.exit_obs {
+            side.extend(pad.per_action(env.exit_features(k)));
+        }
+        if let Some(inc) = self.incidence.get(k) {
+            side.extend_from_slice(inc);
+        }
+        (state, side)
+    }
+}
+
+/// Makes `preps` ([`prepare`]'s) inputs carry the exit features after the phase
+/// features (`TrainConfig::exit_obs`), the shape's side inputs grown by one per action.
+pub fn with_exits(preps: &mut [Prepared]) {
+    for p in preps.iter_mut() {
+        p.shape.extra += p.shape.actions;
+        p.exit_obs = true;
+    }
 }
 
 /// Makes `preps` ([`prepare`]'s) inputs of the phase-scoring design
@@ -206,6 +246,7 @@ fn load(path: &Path, t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
         shape: ModelShape::of_layouts(&[], false),
         pads: Vec::new(),
         incidence: Vec::new(),
+        exit_obs: false,
     })
 }
 
@@ -256,6 +297,9 @@ pub fn train_scenario(
         return Err(Error::Other("train_scenario without a scenario".into()));
     };
     let mut preps = prepare(st, cfg.env.range_m, cfg.phase_obs)?;
+    if cfg.exit_obs {
+        with_exits(&mut preps);
+    }
     if cfg.ppo.design == vclight_rl::ppo::Design::PhaseScoring {
         with_incidence(&mut preps);
     }
@@ -465,16 +509,7 @@ fn episode(
     let mut local = norm.clone();
     // What agent `k` sees now: raw state, side features, normalised input.
     let mut observe = |env: &mut NetEnv<_>, k: usize| {
-        let pad = prep.pads[k];
-        let state = pad.state(env.state(k));
-        let mut side = if cfg.phase_obs {
-            pad.phase(env.phase_features(k))
-        } else {
-            Vec::new()
-        };
-        if let Some(inc) = prep.incidence.get(k) {
-            side.extend_from_slice(inc);
-        }
+        let (state, side) = prep.input(env, k, cfg.phase_obs);
         local.observe(&state);
         let mut x = vec![0.0f32; state.data.len() + side.len()];
         local.normalise_parts(&state.data, &side, &mut x);

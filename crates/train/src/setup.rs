@@ -52,6 +52,8 @@ pub struct Overrides {
     pub reward: Option<vclight_core::rewards::RewardSpec>,
     /// Feed the networks the phase features (`true` sets it; `false` leaves it).
     pub phase_obs: bool,
+    /// Feed a phase-scoring network the exit features (`true` sets it).
+    pub exit_obs: bool,
     /// PPO's networks: the CNN or the phase-scoring design.
     pub design: Option<vclight_rl::ppo::Design>,
     /// Train at a SUMO scenario's traffic light instead of the testbed.
@@ -75,6 +77,7 @@ impl Overrides {
         set(&mut cfg.env.partition.features, self.features);
         set(&mut cfg.env.reward_spec, self.reward);
         cfg.phase_obs |= self.phase_obs;
+        cfg.exit_obs |= self.exit_obs;
         set(&mut cfg.ppo.design, self.design);
         if let (Some(lo), Some(hi)) = (self.range_min_m, self.range_max_m) {
             cfg.range_interval_m = Some([lo, hi]);

@@ -355,17 +355,17 @@ pub(crate) fn state_difference(
             meta.lanes, meta.cells, meta.partition, cfg.env.partition
         ));
     }
-    (meta.phase_obs != cfg.phase_obs).then(|| {
-        format!(
-            "the model {} the phase features, this run {}",
-            if meta.phase_obs {
-                "takes"
-            } else {
-                "does not take"
-            },
-            if cfg.phase_obs { "does" } else { "does not" }
-        )
-    })
+    let takes = |model: bool, run: bool, what: &str| {
+        (model != run).then(|| {
+            format!(
+                "the model {} the {what}, this run {}",
+                if model { "takes" } else { "does not take" },
+                if run { "does" } else { "does not" }
+            )
+        })
+    };
+    takes(meta.phase_obs, cfg.phase_obs, "phase features")
+        .or_else(|| takes(meta.exit_obs, cfg.exit_obs, "exit features (--exit-obs)"))
 }
 
 fn run<B: Backend + Send>(
@@ -754,6 +754,7 @@ pub(crate) fn save_all(
         range_m: cfg.env.range_m,
         range_interval_m: cfg.range_interval_m,
         phase_obs: cfg.phase_obs,
+        exit_obs: cfg.exit_obs,
         layout: (layouts.len() == 1).then(|| layouts[0].clone()),
         layouts: if layouts.len() > 1 {
             layouts.to_vec()

@@ -444,3 +444,81 @@ fn a_phase_scoring_model_runs_at_any_junction() {
     let e = testbed.validate().unwrap_err().to_string();
     assert!(e.contains("--scenario"), "{e}");
 }
+
+/// The exit features (`--exit-obs`): a phase-scoring model trained with them reads,
+/// at every decision of a native run of the T junction, exactly what the training
+/// environment builds for that moment — the evaluation path
+/// (`LinkModelController::input`, what `evaluate --scenario` feeds the model) and
+/// training's (`Prepared::input`) in lockstep, state and side inputs alike — and the
+/// exits are not all empty. The checkpoint records the setting; the CNN refuses it.
+#[test]
+fn exit_features_are_the_same_in_training_and_evaluation() {
+    let mut c = cfg(Algo::Ppo, 2);
+    c.backend = "native".into();
+    c.ppo.design = vclight_rl::ppo::Design::PhaseScoring;
+    c.exit_obs = true;
+    let tmp = tempfile::tempdir().unwrap();
+    train_scenario(&c, tmp.path(), false, &mut Quiet).unwrap();
+    let meta: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(tmp.path().join("checkpoint/checkpoint.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(meta["exit_obs"], true);
+    let model = vclight_rl::policy::ModelPolicy::load(tmp.path()).unwrap();
+    let path = c.scenario.as_ref().unwrap().path.clone();
+    let mut preps = vec![prepared(path, 600.0)];
+    vclight_train::scenario::with_exits(&mut preps);
+    vclight_train::scenario::with_incidence(&mut preps);
+    let prep = preps.remove(0);
+    let layout = &prep.layouts[prep.agents[0]];
+    let ctrl = vclight_rl::link_policy::LinkModelController::new("x", model, layout).unwrap();
+    let run = vclight_sim::NativeRun::start(
+        &prep.scenario,
+        &prep.layouts,
+        (0.0, 600.0, 0.0),
+        3,
+        vclight_sim::SimConfig::scenario(),
+    )
+    .unwrap();
+    let mut env = vclight_core::netenv::NetEnv::new(
+        run,
+        &prep.scenario,
+        &prep.layouts,
+        vclight_train::scenario::net_env_config(&c.env),
+        600.0,
+    )
+    .unwrap();
+    let n = layout.actions.len();
+    let (mut decisions, mut exits_seen) = (0usize, false);
+    while !env.done() {
+        let mut acts = Vec::new();
+        for k in env.due() {
+            let (state, side) = prep.input(&mut env, k, true);
+            let (s, phase, after) = ctrl.input(&env.view(k));
+            assert_eq!(state, s, "state at decision {decisions}");
+            assert_eq!(
+                side,
+                [phase, after].concat(),
+                "side at decision {decisions}"
+            );
+            exits_seen |= side[2 * n + 1..3 * n + 1].iter().any(|&x| x > 0.0);
+            acts.push((k, decisions % n));
+            decisions += 1;
+        }
+        env.step(&acts).unwrap();
+    }
+    assert!(decisions > 30 && exits_seen, "{decisions} decisions");
+    let mut cnn = c.clone();
+    cnn.ppo.design = vclight_rl::ppo::Design::Cnn;
+    let e = cnn.validate().unwrap_err().to_string();
+    assert!(e.contains("--exit-obs"), "{e}");
+    // Fine-tuning it without them is refused, naming the difference.
+    let mut plain = c.clone();
+    plain.exit_obs = false;
+    plain.init = Some(tmp.path().to_path_buf());
+    let other = tempfile::tempdir().unwrap();
+    let e = train_scenario(&plain, other.path(), false, &mut Quiet)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("exit features"), "{e}");
+}

@@ -42,6 +42,10 @@ pub struct Args {
     /// Feed the networks the phase one-hot, elapsed green and time since each phase was served
     #[arg(long)]
     phase_obs: bool,
+    /// With --design phase-scoring: feed the networks, per action, how full the lanes it
+    /// sends vehicles into are (spillback, which the VCL state of the roads in cannot show)
+    #[arg(long)]
+    exit_obs: bool,
     /// PPO's networks: cnn (the paper's, a shared model padded to the most rows and
     /// actions) or phase-scoring (each action scored from the rows it serves; no
     /// parameter depends on a junction's rows or actions; scenarios only) [default: cnn]
@@ -154,6 +158,7 @@ impl Args {
             features: self.features,
             reward: self.reward,
             phase_obs: self.phase_obs,
+            exit_obs: self.exit_obs,
             design: self.design,
             scenario: self.scenario_training(),
         }

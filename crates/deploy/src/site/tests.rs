@@ -94,6 +94,7 @@ fn model_designed(
         range_m: 500.0,
         range_interval_m: None,
         phase_obs,
+        exit_obs: false,
         layout: sig,
         layouts,
         green_s: 15.0,
@@ -694,4 +695,15 @@ fn a_phase_scoring_model_serves_a_site_it_never_saw() {
         now += d.last_link_plan("C").unwrap().duration_s();
     }
     assert_eq!(d.health(std::time::Instant::now(), 1).model_errors, 0);
+    // A model that reads the exit features is refused: frames carry no exit lanes.
+    let mut meta = vclight_rl::policy::ModelPolicy::load(&ps)
+        .unwrap()
+        .meta()
+        .clone();
+    meta.exit_obs = true;
+    let t = site_of("tjunction/tjunction.sumocfg", "C");
+    let e = crate::site::check_sites(&meta, vec![spec(t)])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--exit-obs") && e.contains("frame"), "{e}");
 }

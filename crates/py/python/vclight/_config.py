@@ -157,14 +157,24 @@ def scenario_config(
     scale: Union[Number, Sequence[Number], None] = None,
     ranges: Optional[dict] = None,
     phase_obs: Optional[bool] = None,
+    incidence: Optional[bool] = None,
+    exit_obs: Optional[bool] = None,
     config: Optional[dict] = None,
     **shared: Any,
 ) -> dict:
     """A scenario environment's configuration: the vclight preset's environment on
     the ``.sumocfg`` (or ``.net.xml``) at ``path`` with what is named (``ranges``: per
-    traffic light id, its sensors' own range in metres; the others ``range_m``)."""
+    traffic light id, its sensors' own range in metres; the others ``range_m``;
+    ``incidence``: each observation ends with the light's phase–row incidence, the
+    input of a phase-scoring model; ``exit_obs``: per action, how full the lanes it
+    sends vehicles into are, after the phase features, for a model trained with
+    ``--exit-obs``)."""
     c = json.loads(_vclight.scenario_config(str(path)))
     c["backend"] = backend
+    if incidence is not None:
+        c["incidence"] = bool(incidence)
+    if exit_obs is not None:
+        c["exit_obs"] = bool(exit_obs)
     if tls is not None:
         c["scenario"]["tls"] = [tls] if isinstance(tls, str) else list(tls)
     if begin is not None:

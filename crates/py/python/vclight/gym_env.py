@@ -5,8 +5,12 @@ Observation (``observation="flat"``, the default): a ``Box(0, 1, (n,), float32)`
 the VCL tensor ``[3, rows, cells]`` (channel-major: counts or densities, speeds,
 occupancies per cell) normalised as vclight's training normalises it, then the phase
 features (one-hot of the green phase, its elapsed green / 60 s, per phase the time
-since it was served / 120 s) when ``phase_obs`` is on. ``observation="dict"`` gives
-``{"vcl": Box(0, 1, (3, rows, cells)), "phase": Box(0, 1, (k,))}`` instead.
+since it was served / 120 s) when ``phase_obs`` is on, then (a scenario with
+``incidence=True``) the phase–row incidence, 1 where a phase gives a row a green — what
+a phase-scoring model reads. ``observation="dict"`` gives ``{"vcl": Box(0, 1, (3,
+rows, cells)), "phase": Box(0, 1, (k,))}`` instead, with ``"exits": (phases,)``
+when ``exit_obs`` is on (per phase, how full the lanes it sends vehicles into are)
+and ``"incidence": (phases, rows)`` with the incidence.
 
 Action: ``Discrete(phases)``, the next green phase; the guard (minimum and maximum
 green, yellow, all-red, maximum red) stands between it and the signal, as in every
@@ -60,18 +64,24 @@ class Env(gym.Env):
         self.config = cfg
         self._core = _vclight.SingleEnv(kind, json.dumps(cfg), _fresh_seed() if seed is None else int(seed))
         self._shape = tuple(self._core.state_shape)
-        self._side = self._core.side_len
+        # A single agent's shape is its own: the incidence is its actions × rows.
+        self._incidence = (self._core.n_actions, self._shape[1]) if cfg.get("incidence") else (0, 0)
+        self._exits = self._core.n_actions if cfg.get("exit_obs") else 0
+        self._side = self._core.side_len - self._incidence[0] * self._incidence[1] - self._exits
         self._observation = observation
         self.action_space = gym.spaces.Discrete(self._core.n_actions)
         if observation == "flat":
             self.observation_space = gym.spaces.Box(0.0, 1.0, (self._core.obs_len,), np.float32)
         else:
-            self.observation_space = gym.spaces.Dict(
-                {
-                    "vcl": gym.spaces.Box(0.0, 1.0, self._shape, np.float32),
-                    "phase": gym.spaces.Box(0.0, 1.0, (self._side,), np.float32),
-                }
-            )
+            spaces = {
+                "vcl": gym.spaces.Box(0.0, 1.0, self._shape, np.float32),
+                "phase": gym.spaces.Box(0.0, 1.0, (self._side,), np.float32),
+            }
+            if self._exits:
+                spaces["exits"] = gym.spaces.Box(0.0, 1.0, (self._exits,), np.float32)
+            if cfg.get("incidence"):
+                spaces["incidence"] = gym.spaces.Box(0.0, 1.0, self._incidence, np.float32)
+            self.observation_space = gym.spaces.Dict(spaces)
         self.render_mode = None
 
     @property
@@ -84,7 +94,14 @@ class Env(gym.Env):
         if self._observation == "flat":
             return x
         n = int(np.prod(self._shape))
-        return {"vcl": x[:n].reshape(self._shape), "phase": x[n:]}
+        out = {"vcl": x[:n].reshape(self._shape), "phase": x[n : n + self._side]}
+        n += self._side
+        if self._exits:
+            out["exits"] = x[n : n + self._exits]
+            n += self._exits
+        if "incidence" in self.observation_space.spaces:
+            out["incidence"] = x[n:].reshape(self._incidence)
+        return out
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)

@@ -9,7 +9,9 @@ times: :meth:`ParallelEnv.step` takes an action for every agent, applies those o
 the agents due (``infos[agent]["due"]`` says which are due next) and ignores the
 rest; an agent's reward is what it earned since its last decision, 0 while it is not
 due. A masked (padding) action is a ``ValueError``. Episodes end by truncation at the
-scenario window's end.
+scenario window's end. With ``incidence=True`` every observation ends with the
+agent's padded phase–row incidence (actions × rows, 1 where an action gives a row a
+green), the input of a phase-scoring model (``vclight.load_policy(dir).act``).
 """
 
 from __future__ import annotations

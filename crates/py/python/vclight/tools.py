@@ -124,7 +124,9 @@ def evaluate_scenario(
 def load_policy(path: str) -> "_vclight.Policy":
     """A trained vclight model (a ``vclight train`` output folder) as a greedy policy:
     ``policy.act(obs)`` on a ``vclight.Env`` observation (models with the physical
-    state), ``policy.act_state(raw, phase)`` on a raw state; both return ``(action,
-    scores)``. Inside an environment, ``env.step_controller("model:" + path)`` runs it
+    state; a phase-scoring model on an environment made with ``incidence=True``),
+    ``policy.act_state(raw, phase)`` on a raw state; both return ``(action,
+    scores)``. ``policy.at_shape(rows, actions)`` runs a phase-scoring model at
+    another junction's shape. Inside an environment, ``env.step_controller("model:" + path)`` runs it
     through the guard like any controller."""
     return _vclight.Policy(str(path))

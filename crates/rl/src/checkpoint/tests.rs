@@ -12,6 +12,7 @@ fn meta(agent: &Agent) -> Meta {
         range_m: 500.0,
         range_interval_m: None,
         phase_obs: false,
+        exit_obs: false,
         layout: None,
         layouts: Vec::new(),
         green_s: 15.0,

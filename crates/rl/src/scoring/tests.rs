@@ -7,11 +7,22 @@ const CELLS: usize = 4;
 /// A net of `lanes` rows and `actions` actions, weights from seed 7 (the same weights
 /// at every shape: no parameter's size depends on rows or actions).
 fn net(lanes: usize, actions: usize, phase_obs: bool, critic: bool) -> ScoringNet {
+    net_with(lanes, actions, (phase_obs, false), critic)
+}
+
+/// [`net`] with the phase features and the exit features each on or off.
+fn net_with(
+    lanes: usize,
+    actions: usize,
+    (phase_obs, exit_obs): (bool, bool),
+    critic: bool,
+) -> ScoringNet {
     let shape = ScoringShape {
         lanes,
         cells: CELLS,
         actions,
         phase_obs,
+        exit_obs,
         critic,
     };
     let mut p = Params::default();
@@ -25,6 +36,7 @@ struct Junction {
     running: usize,
     elapsed: f32,
     since: Vec<f32>,
+    exits: Vec<f32>,
 }
 
 fn junction() -> Junction {
@@ -37,12 +49,23 @@ fn junction() -> Junction {
         running: 1,
         elapsed: 0.4,
         since: vec![0.7, 0.0],
+        exits: vec![0.2, 0.9],
     }
 }
 
 /// The junction as the input of a model of `lanes` rows and `actions` actions (its own
 /// rows and actions first, the rest zero), with the phase features or not.
 fn input(j: &Junction, lanes: usize, actions: usize, phase_obs: bool) -> Vec<f32> {
+    input_with(j, lanes, actions, (phase_obs, false))
+}
+
+/// [`input`] with the phase features and the exit features each on or off.
+fn input_with(
+    j: &Junction,
+    lanes: usize,
+    actions: usize,
+    (phase_obs, exit_obs): (bool, bool),
+) -> Vec<f32> {
     let mut x = vec![0.0f32; 3 * lanes * CELLS];
     for (l, row) in j.rows.iter().enumerate() {
         for ch in 0..3 {
@@ -55,6 +78,11 @@ fn input(j: &Junction, lanes: usize, actions: usize, phase_obs: bool) -> Vec<f32
         f[j.running] = 1.0;
         f[actions] = j.elapsed;
         f[actions + 1..actions + 1 + j.since.len()].copy_from_slice(&j.since);
+        x.extend(f);
+    }
+    if exit_obs {
+        let mut f = vec![0.0f32; actions];
+        f[..j.exits.len()].copy_from_slice(&j.exits);
         x.extend(f);
     }
     let mut inc = vec![0.0f32; actions * lanes];
@@ -87,21 +115,49 @@ fn close(a: &[f32], b: &[f32]) {
 
 #[test]
 fn candle_and_frozen_agree() {
-    for phase_obs in [false, true] {
+    for flags in [(false, false), (true, false), (false, true), (true, true)] {
         for critic in [false, true] {
-            let n = net(5, 4, phase_obs, critic);
+            let n = net_with(5, 4, flags, critic);
             let j = junction();
-            let mut x = input(&j, 5, 4, phase_obs);
+            let mut x = input_with(&j, 5, 4, flags);
             let mut other = junction();
             other.serves = vec![vec![0], vec![1, 2], vec![0, 1]];
             other.running = 2;
             other.since = vec![0.1, 0.2, 0.0];
-            x.extend(input(&other, 5, 4, phase_obs));
+            other.exits = vec![1.0, 0.0, 0.5];
+            x.extend(input_with(&other, 5, 4, flags));
             let frozen = n.freeze().unwrap();
             assert_eq!(frozen.input_len(), x.len() / 2);
             close(&candle(&n, &x), &frozen.forward(&x).unwrap());
+            // The shape is read back from the side-input count alone.
+            let extra = x.len() / 2 - 3 * 5 * CELLS;
+            assert_eq!(
+                ScoringShape::from_extra(5, CELLS, 4, extra, critic).unwrap(),
+                n.shape()
+            );
         }
     }
+    let e = ScoringShape::from_extra(5, CELLS, 4, 21, false).unwrap_err();
+    assert!(e.to_string().contains("not 21"), "{e}");
+}
+
+/// An action's exit fill reaches its own logit only: the actor's logit of an action
+/// reads its served rows, the context and its own features, so changing action 1's
+/// exit moves action 1's logit and leaves action 0's exactly as it was; padding the
+/// junction still changes nothing.
+#[test]
+fn exit_features_reach_their_own_action() {
+    let flags = (true, true);
+    let n = net_with(3, 2, flags, false);
+    let j = junction();
+    let base = candle(&n, &input_with(&j, 3, 2, flags));
+    let mut full = junction();
+    full.exits[1] = 0.0;
+    let changed = candle(&n, &input_with(&full, 3, 2, flags));
+    assert_eq!(base[0], changed[0]);
+    assert!((base[1] - changed[1]).abs() > 1e-5, "{base:?} {changed:?}");
+    let big = candle(&net_with(5, 4, flags, false), &input_with(&j, 5, 4, flags));
+    close(&base, &big[..2]);
 }
 
 /// The junction alone and padded into a model of 5 rows and 4 actions give the same

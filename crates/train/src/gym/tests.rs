@@ -151,3 +151,30 @@ fn scenario_env_names_bad_input() {
     let e = ScenarioEnv::new(cfg, 0).err().unwrap().to_string();
     assert!(e.contains("/no/such/file.sumocfg"), "{e}");
 }
+
+#[test]
+fn scenario_env_ends_observations_with_the_incidence() {
+    // The T junction's light C (tjunction.net.xml): rows, by NETWORKS §3's order
+    // (arriving from the east, travel 270°; from the south, 0°; from the west, 90°;
+    // leftmost lane first), are EC_1, EC_0, SC_0, WC_1, WC_0. Its two stages:
+    // `GGgrrGGG` greens links 0–2 and 5–7, so rows EC_1, EC_0, WC_1, WC_0;
+    // `rrrGGGrr` greens links 3–5: SC_0, and WC_0's right turn (link 5, green
+    // throughout). Row-major, actions × rows:
+    let by_hand = [1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 1.0];
+    let mut cfg = ScenarioEnvConfig::new(tjunction());
+    cfg.scenario.end = Some(300.0);
+    let mut plain = ScenarioEnv::new(cfg.clone(), 0).unwrap();
+    cfg.incidence = true;
+    let mut env = ScenarioEnv::new(cfg, 0).unwrap();
+    assert_eq!(env.incidence(0), &by_hand[..]);
+    assert!(plain.incidence(0).is_empty());
+    assert_eq!(env.side_len(), plain.side_len() + by_hand.len());
+    assert_eq!(env.obs_len(), plain.obs_len() + by_hand.len());
+    // The same episode, the same observations but for the incidence at the end of each.
+    let (r_plain, o_plain) = scenario_episode(&mut plain, 3);
+    let (r, o) = scenario_episode(&mut env, 3);
+    assert_eq!(r, r_plain);
+    let n = plain.obs_len();
+    assert_eq!(&o[0][..n], &o_plain[0][..]);
+    assert_eq!(&o[0][n..], &by_hand[..]);
+}
