@@ -119,7 +119,7 @@ impl ModelPolicy {
     ) -> candle_core::Result<(u32, Vec<f32>)> {
         if (t.lanes, t.cells) != (self.lanes, self.meta.cells) || phase.len() != self.extra {
             candle_core::bail!(
-                "the model takes {} × {} states and {} side inputs (phase features, then a phase-scoring model's phase–row incidence), given {} × {} and {}",
+                "the model takes {} × {} states and {} side inputs (phase features, then a phase-scoring model's exit features and phase–row incidence), given {} × {} and {}",
                 self.lanes,
                 self.meta.cells,
                 self.extra,
