@@ -103,10 +103,10 @@ impl Policy {
                 rows,
                 m.cells,
                 self.obs_len() - 3 * rows * m.cells,
-                if m.phase_scoring() {
-                    ": phase features, then the phase–row incidence (an environment made with incidence=True)"
-                } else {
-                    ": phase features"
+                match (m.phase_scoring(), m.exit_obs) {
+                    (true, true) => ": phase features, exit features and the phase–row incidence (an environment made with exit_obs=True, incidence=True)",
+                    (true, false) => ": phase features, then the phase–row incidence (an environment made with incidence=True)",
+                    _ => ": phase features",
                 }
             )));
         }

@@ -557,7 +557,7 @@ impl ScenarioEnv {
 
     fn observe(&mut self, k: usize) -> Vec<f32> {
         let env = self.env.as_mut().expect("running");
-        let (state, side) = self.prep.input(env, k, self.cfg.phase_obs);
+        let (state, side) = self.prep.input(env, k);
         observation(&mut self.norm, &state, &side)
     }
 

@@ -127,13 +127,15 @@ pub struct Prepared {
     /// Per agent, its phase–row incidence in the shape (the phase-scoring design's
     /// input after the side features; empty for the CNN).
     pub incidence: Vec<Vec<f32>>,
+    /// Whether the phase features follow the state (what [`prepare`] was given).
+    pub phase_obs: bool,
     /// Whether the exit features follow the phase features ([`with_exits`]).
     pub exit_obs: bool,
 }
 
 impl Prepared {
     /// What agent `k` of `env` (a run of this scenario) sees now, in the shared
-    /// shape: its raw state padded, and its side inputs — the phase features (when
+    /// shape: its raw state padded, and its side inputs — the phase features (with
     /// `phase_obs`) padded, its exit features (with [`with_exits`]) padded, then its
     /// incidence (phase-scoring) — before normalising.
     /// Training and the gym environments both observe through it.
@@ -141,11 +143,10 @@ impl Prepared {
         &self,
         env: &mut NetEnv<B>,
         k: usize,
-        phase_obs: bool,
     ) -> (vclight_core::state::StateTensor, Vec<f32>) {
         let pad = self.pads[k];
         let state = pad.state(env.state(k));
-        let mut side = if phase_obs {
+        let mut side = if self.phase_obs {
             pad.phase(env.phase_features(k))
         } else {
             Vec::new()
@@ -217,6 +218,7 @@ pub fn prepare(t: &ScenarioTraining, range_m: f64, phase_obs: bool) -> Result<Ve
             .collect::<std::result::Result<_, _>>()
             .map_err(Error::Other)?;
         p.shape = shape.clone();
+        p.phase_obs = phase_obs;
     }
     Ok(preps)
 }
@@ -246,6 +248,7 @@ fn load(path: &Path, t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
         shape: ModelShape::of_layouts(&[], false),
         pads: Vec::new(),
         incidence: Vec::new(),
+        phase_obs: false,
         exit_obs: false,
     })
 }
@@ -509,7 +512,7 @@ fn episode(
     let mut local = norm.clone();
     // What agent `k` sees now: raw state, side features, normalised input.
     let mut observe = |env: &mut NetEnv<_>, k: usize| {
-        let (state, side) = prep.input(env, k, cfg.phase_obs);
+        let (state, side) = prep.input(env, k);
         local.observe(&state);
         let mut x = vec![0.0f32; state.data.len() + side.len()];
         local.normalise_parts(&state.data, &side, &mut x);

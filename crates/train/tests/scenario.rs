@@ -493,7 +493,7 @@ fn exit_features_are_the_same_in_training_and_evaluation() {
     while !env.done() {
         let mut acts = Vec::new();
         for k in env.due() {
-            let (state, side) = prep.input(&mut env, k, true);
+            let (state, side) = prep.input(&mut env, k);
             let (s, phase, after) = ctrl.input(&env.view(k));
             assert_eq!(state, s, "state at decision {decisions}");
             assert_eq!(
