@@ -22,9 +22,15 @@ impl Drop for Running {
     }
 }
 
+/// Tries at most this many ports before giving up on a SUMO that finds each taken.
+const PORT_TRIES: usize = 4;
+
 /// Starts `sumo` (or `sumo-gui`) on `config` in `dir` with `args`, logging to
 /// `dir/sumo.log`, on a free loopback port, and connects; a SUMO that exits or does not
 /// accept the connection within `connect_timeout` is an error with its log's end.
+///
+/// A port is free when it is picked, but a parallel run can take it before SUMO binds
+/// it; SUMO then exits saying the address is in use, and another port is tried.
 pub(crate) fn launch(
     tools: &SumoTools,
     gui: bool,
@@ -34,12 +40,34 @@ pub(crate) fn launch(
     io_timeout: Duration,
     connect_timeout: Duration,
 ) -> Result<Running, String> {
+    let mut last = String::new();
+    for _ in 0..PORT_TRIES {
+        match launch_once(tools, gui, config, dir, args, io_timeout, connect_timeout) {
+            Ok(r) => return Ok(r),
+            Err((e, true)) => last = e,
+            Err((e, false)) => return Err(e),
+        }
+    }
+    Err(last)
+}
+
+/// One try of [`launch`]; the error says whether SUMO's port was taken.
+fn launch_once(
+    tools: &SumoTools,
+    gui: bool,
+    config: &Path,
+    dir: &Path,
+    args: &[String],
+    io_timeout: Duration,
+    connect_timeout: Duration,
+) -> Result<Running, (String, bool)> {
     let port = TcpListener::bind((Ipv4Addr::LOCALHOST, 0))
         .and_then(|l| l.local_addr())
-        .map_err(|e| format!("no free port: {e}"))?
+        .map_err(|e| (format!("no free port: {e}"), false))?
         .port();
     let log = dir.join("sumo.log");
-    let log_file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+    let log_file =
+        std::fs::File::create(&log).map_err(|e| (format!("{}: {e}", log.display()), false))?;
     let prog = tools.tool(if gui { "sumo-gui" } else { "sumo" });
     let mut c = Command::new(&prog);
     c.arg("-c")
@@ -48,11 +76,11 @@ pub(crate) fn launch(
         .args(args)
         .current_dir(dir)
         .stdin(Stdio::null())
-        .stdout(log_file.try_clone().map_err(|e| e.to_string())?)
+        .stdout(log_file.try_clone().map_err(|e| (e.to_string(), false))?)
         .stderr(log_file);
     let mut child = c
         .spawn()
-        .map_err(|e| format!("cannot start {}: {e}", prog.display()))?;
+        .map_err(|e| (format!("cannot start {}: {e}", prog.display()), false))?;
     let addr = SocketAddr::from((Ipv4Addr::LOCALHOST, port));
     let started = std::time::Instant::now();
     loop {
@@ -66,8 +94,12 @@ pub(crate) fn launch(
                     let tail = std::fs::read_to_string(&log)
                         .map(|s| crate::export::tail(&s))
                         .unwrap_or_default();
-                    return Err(format!(
-                        "SUMO did not accept a TraCI connection ({status}): {e}; SUMO log: {tail}"
+                    let taken = exited.is_some() && tail.contains("Address already in use");
+                    return Err((
+                        format!(
+                            "SUMO did not accept a TraCI connection ({status}): {e}; SUMO log: {tail}"
+                        ),
+                        taken,
                     ));
                 }
             }
