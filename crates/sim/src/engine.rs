@@ -23,7 +23,8 @@
 
 use crate::fuel::fuel_ml_per_step;
 use crate::krauss::{self, FastMinMax, Params};
-use crate::network::{ConflictKind, Control, LaneIdx, LinkIdx, Network};
+use crate::network::{ConflictKind, Control, LaneIdx, LinkIdx, Network, Reach, ROUTE_LOOKAHEAD};
+pub use config::SimConfig;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -33,79 +34,21 @@ use vclight_core::demand::Trip;
 use vclight_core::junction::{SignalState, N_INCOMING_LANES};
 use vclight_core::testbed::{EdgeId, Testbed};
 
+mod config;
 mod insert;
 mod lanes;
 mod motion;
 mod observe;
 mod planning;
 mod right_of_way;
+#[cfg(test)]
+mod tests;
 
 const NONE: u32 = u32::MAX;
-
-/// Behaviour parameters of the native simulator (SUMO's defaults).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct SimConfig {
-    /// A lane's front vehicle stuck this long (consecutive waiting) is teleported (s).
-    pub time_to_teleport_s: f64,
-    /// Where vehicles stop before a red or yellow signal (m before the line;
-    /// SUMO's `jmStoplineGap`).
-    pub stop_line_gap_m: f64,
-    /// Distance from which a vehicle at a minor link can see the foes (m); farther
-    /// away it approaches as if to stop (netconvert's default visibility).
-    pub minor_visibility_m: f64,
-    /// Gap a minor vehicle keeps to foes before and after them (s). SUMO's
-    /// `jmTimegapMinor` is 1 s, but SUMO also lets a minor left turn wait inside the
-    /// junction (its internal junction) so the lane behind it keeps flowing; the native
-    /// model waits at the stop line instead, and 0.5 s gives the same node-9 throughput,
-    /// waiting and travel times as SUMO 1.28 on the testbed (mean of seeds 1–3 at 1000
-    /// and 2000 veh/h, fixed time: see the SUMO parity test).
-    pub gap_acceptance_s: f64,
-    /// Waiting time after which a minor vehicle is fully impatient (s).
-    pub time_to_impatience_s: f64,
-    /// Overrides every vehicle type's driver imperfection σ (0 makes runs free of
-    /// dawdling, for scripted checks); `None` keeps the types' values.
-    pub sigma: Option<f64>,
-    /// Overrides the speed-factor deviation (0: every vehicle drives at the limit).
-    pub speed_dev: Option<f64>,
-    /// Whether a link with an internal junction (SUMO's `cont`) is entered without
-    /// yielding at the stop line, its vehicles then waiting inside the junction for the
-    /// links that cross them there, as in SUMO; otherwise they wait at the stop line
-    /// for the whole path. A vehicle inside whose light turns red or yellow clears the
-    /// junction, and the links crossing it wait for it. On for SUMO scenarios
-    /// ([`SimConfig::scenario`]); off on the testbed, whose calibration was made
-    /// without it.
-    pub internal_junctions: bool,
-}
-
-impl SimConfig {
-    /// The settings for a SUMO scenario (NETWORKS §7): SUMO's junction model where the
-    /// native one has it — internal junctions, SUMO's `jmTimegapMinor` of 1 s — and
-    /// the defaults otherwise. The testbed keeps [`SimConfig::default`], the
-    /// calibration its tables were measured with.
-    pub fn scenario() -> Self {
-        Self {
-            gap_acceptance_s: 1.0,
-            internal_junctions: true,
-            ..Self::default()
-        }
-    }
-}
-
-impl Default for SimConfig {
-    fn default() -> Self {
-        Self {
-            time_to_teleport_s: 300.0,
-            stop_line_gap_m: 1.0,
-            minor_visibility_m: 4.5,
-            gap_acceptance_s: 0.5,
-            time_to_impatience_s: 180.0,
-            sigma: None,
-            speed_dev: None,
-            internal_junctions: false,
-        }
-    }
-}
+const NO_REACH: Reach = Reach {
+    steps: 0,
+    metres: 0.0,
+};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum VehState {
@@ -148,7 +91,25 @@ struct Veh {
     lmax: f64,
     /// This step's look-ahead distance, set in phase 1.
     look: f64,
+    /// `lcSpeedGain` and `lcKeepRight` of its type.
+    lc_speed_gain: f64,
+    lc_keep_right: f64,
+    /// LC2013's speed-gain wish: positive toward the left, negative toward the right.
+    gain_wish: f64,
+    /// LC2013's keep-right wish (negative: toward the right).
+    keep_right_wish: f64,
+    /// Whether, in the last step's plan, it stopped at the link ahead for its right of
+    /// way (not for a light): then it does not register as approaching (SUMO's request).
+    holds: bool,
+    /// Simulation time of its last lane change (no vehicle changes twice in a step).
+    changed_at: f64,
+    /// Per lane of its current edge (by index, up to [`LC_LANES`]), how far that lane
+    /// leads along its route: set when it enters the edge, for the lane-change model.
+    edge_reach: [Reach; LC_LANES],
 }
+
+/// Lanes of an edge the lane-change model compares (wider edges: the first ones).
+const LC_LANES: usize = 8;
 
 #[derive(Debug, Clone, Copy)]
 struct ApproachRec {
@@ -174,6 +135,12 @@ pub struct VehicleSpec {
     pub speed_factor: f64,
     /// Speed-factor deviation.
     pub speed_dev: f64,
+    /// SUMO's `lcSpeedGain`: eagerness to change lanes for speed (0: never; SUMO's
+    /// default 1).
+    pub lc_speed_gain: f64,
+    /// SUMO's `lcKeepRight`: eagerness to return to the right (0: never; SUMO's
+    /// default 1).
+    pub lc_keep_right: f64,
 }
 
 /// A vehicle's trip so far, as SUMO's tripinfo has it.
@@ -332,6 +299,9 @@ impl Engine {
                 min_gap_m: vt.min_gap,
                 speed_factor: 1.0,
                 speed_dev: vt.speed_dev,
+                // The testbed's vTypes switch speed gain and keep right off (SPEC §9).
+                lc_speed_gain: 0.0,
+                lc_keep_right: 0.0,
             });
         }
         let n_edges = tb.edges.len();
@@ -410,6 +380,13 @@ impl Engine {
                 junction_entry: 0.0,
                 lmax: 0.0,
                 look: 0.0,
+                lc_speed_gain: t.lc_speed_gain,
+                lc_keep_right: t.lc_keep_right,
+                gain_wish: 0.0,
+                keep_right_wish: 0.0,
+                holds: false,
+                changed_at: f64::NEG_INFINITY,
+                edge_reach: [NO_REACH; LC_LANES],
             });
             routes.extend(edges.iter().copied());
         }
@@ -583,17 +560,48 @@ impl Engine {
         (k < v.route_len).then(|| self.routes[(v.route_start + k as u32) as usize])
     }
 
-    /// The lane of `edge` a vehicle heading next to `after` takes: among the lanes with a
-    /// link to `after` (all lanes on the last edge), the one with the most free space at
-    /// its start; ties go to the rightmost.
-    fn choose_lane(&self, edge: EdgeId, after: Option<EdgeId>) -> LaneIdx {
+    /// The route edges after vehicle `v`'s current one.
+    fn route_rest(&self, v: &Veh) -> &[EdgeId] {
+        let start = (v.route_start + v.route_idx as u32 + 1) as usize;
+        let end = (v.route_start + v.route_len as u32) as usize;
+        &self.routes[start.min(end)..end]
+    }
+
+    /// The link vehicle `vi` takes at the end of `lane` (on its current route edge), or
+    /// [`NONE`] where that lane does not lead on: [`Network::route_link`].
+    fn route_link(&self, vi: usize, lane: LaneIdx) -> LinkIdx {
+        self.net
+            .route_link(lane, self.route_rest(&self.vehs[vi]))
+            .unwrap_or(NONE)
+    }
+
+    /// The lane of `edge` a vehicle with the route `rest` after it departs on (SUMO's
+    /// `departLane="best"`): among the lanes that lead farthest along the route without
+    /// a lane change ([`Network::reach`]; all lanes on the last edge), the one with the
+    /// most free space at its start; ties go to the rightmost.
+    fn choose_lane(&self, edge: EdgeId, rest: &[EdgeId]) -> LaneIdx {
+        let lanes = &self.net.edge_lanes[edge.index()];
+        let far = |l: LaneIdx| self.net.reach(l, rest, ROUTE_LOOKAHEAD);
+        let mut farthest = NO_REACH;
+        if self.cfg.sumo_insertion && lanes.len() > 1 {
+            for &l in lanes {
+                let r = far(l);
+                if r.better_than(farthest) {
+                    farthest = r;
+                }
+            }
+        }
         let mut best = NONE;
         let mut best_space = f64::NEG_INFINITY;
-        for &l in &self.net.edge_lanes[edge.index()] {
-            if let Some(a) = after {
-                if self.net.link_to(l, a).is_none() {
-                    continue;
-                }
+        for &l in lanes {
+            let leads_on = if self.cfg.sumo_insertion {
+                lanes.len() == 1 || !farthest.better_than(far(l))
+            } else {
+                rest.first()
+                    .is_none_or(|&a| self.net.link_to(l, a).is_some())
+            };
+            if !leads_on {
+                continue;
             }
             let space = self.free_space(l);
             if space > best_space + 1e-9 {
@@ -601,7 +609,7 @@ impl Engine {
                 best_space = space;
             }
         }
-        assert!(best != NONE, "edge {edge:?} has no lane toward {after:?}");
+        assert!(best != NONE, "edge {edge:?} has no lane toward {rest:?}");
         best
     }
 

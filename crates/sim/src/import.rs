@@ -337,6 +337,7 @@ impl Network {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::network::ROUTE_LOOKAHEAD;
     use std::path::PathBuf;
     use vclight_net::Scenario;
 
@@ -357,6 +358,39 @@ mod tests {
         "testbed",
         "testbed9",
     ];
+
+    /// Where a lane splits into a turn bay, a vehicle takes the link whose target lane
+    /// leads on along its route. grid4's `A3B3_0` has two links to `A3B3.150.00`
+    /// (`toLane` 0 and 1, in that file order); from that bay, lane 0 leads straight to
+    /// `B3C3` (and right to `B3B2`) and lane 1 left to `B3top1` (the net's
+    /// `<connection from="A3B3.150.00" … fromLane="1" … dir="l"/>`). So a left turner
+    /// takes the second link, a through vehicle the first, and a vehicle whose route
+    /// ends on the bay edge the first (file order among equals).
+    #[test]
+    fn a_vehicle_takes_the_bay_lane_its_route_continues_from() {
+        let s = scenario("grid4");
+        let (sim, imp) = Network::from_net(&s.net).unwrap();
+        let edge = |id: &str| imp.edge[s.net.edge(id).unwrap().ix()].unwrap();
+        let lane = |id: &str| imp.lane[s.net.lane(id).unwrap().ix()].unwrap();
+        let target = |rest: &[&str]| {
+            let rest: Vec<EdgeId> = rest.iter().map(|e| edge(e)).collect();
+            let link = sim.route_link(lane("A3B3_0"), &rest).unwrap();
+            sim.links[link as usize].to_lane
+        };
+        assert_eq!(target(&["A3B3.150.00", "B3top1"]), lane("A3B3.150.00_1"));
+        assert_eq!(target(&["A3B3.150.00", "B3C3"]), lane("A3B3.150.00_0"));
+        assert_eq!(target(&["A3B3.150.00", "B3B2"]), lane("A3B3.150.00_0"));
+        assert_eq!(target(&["A3B3.150.00"]), lane("A3B3.150.00_0"));
+        // The first link in file order is the one a plain lookup gives.
+        let first = sim.link_to(lane("A3B3_0"), edge("A3B3.150.00")).unwrap();
+        assert_eq!(sim.links[first as usize].to_lane, lane("A3B3.150.00_0"));
+        // How far each bay lane leads a left turner: lane 1 one more step than lane 0.
+        let rest = [edge("B3top1")];
+        let r0 = sim.reach(lane("A3B3.150.00_0"), &rest, ROUTE_LOOKAHEAD);
+        let r1 = sim.reach(lane("A3B3.150.00_1"), &rest, ROUTE_LOOKAHEAD);
+        assert_eq!((r0.steps, r1.steps), (0, 1));
+        assert!((r0.metres - 37.2).abs() < 1e-9, "the bay's own length");
+    }
 
     /// The junction-local order assumed here (incoming lanes in `incLanes` order, each
     /// lane's connections in file order) is SUMO's: at every traffic-light junction it

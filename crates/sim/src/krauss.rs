@@ -99,6 +99,20 @@ pub fn max_safe_stop_speed(gap: f64, b: f64, tau: f64) -> f64 {
     v.mx(0.0)
 }
 
+/// The highest speed safe behind a leader at `gap` (back of leader minus minGap)
+/// driving at `v_leader` with deceleration `b_leader`, with no emergency correction
+/// and no cap by the vehicle's own acceleration (SUMO's `maximumSafeFollowSpeed` on
+/// insertion): what a vehicle may insert at, and what the lane-change model expects
+/// of a lane.
+#[inline]
+pub fn anticipated_follow_speed(p: &Params, gap: f64, v_leader: f64, b_leader: f64) -> f64 {
+    max_safe_stop_speed(
+        gap + brake_gap(v_leader, p.decel.mx(b_leader), 0.0),
+        p.decel,
+        p.tau,
+    )
+}
+
 /// Speed to keep a safe distance to a leader at `gap` (back of leader minus minGap)
 /// driving at `v_leader` with deceleration `b_leader`, capped at the next reachable
 /// speed. Includes SUMO's emergency correction for gaps that need more than `decel`.

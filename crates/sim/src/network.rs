@@ -31,6 +31,26 @@ pub const THROUGH_EXTRA_M: f64 = 4.2;
 /// See [`THROUGH_EXTRA_M`]; node 9's value.
 pub const THROUGH_EXTRA_TLS_M: f64 = 7.5;
 
+/// How many route steps ahead [`Network::route_link`] looks when a lane has several
+/// links to the next edge: enough for a chain of short edges before a turn bay.
+pub const ROUTE_LOOKAHEAD: usize = 4;
+
+/// How far a lane leads along a route without a lane change ([`Network::reach`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reach {
+    /// Route steps (junctions) passed.
+    pub steps: u8,
+    /// Metres from the lane's start to where it stops leading on (or the look-ahead ends).
+    pub metres: f64,
+}
+
+impl Reach {
+    /// More steps, then more metres.
+    pub fn better_than(self, o: Reach) -> bool {
+        self.steps > o.steps || (self.steps == o.steps && self.metres > o.metres + 1e-9)
+    }
+}
+
 /// Index of a lane (normal or internal) in [`Network::lanes`].
 pub type LaneIdx = u32;
 /// Index of a link in [`Network::links`].
@@ -380,6 +400,63 @@ impl Network {
             .iter()
             .copied()
             .find(|&l| self.links[l as usize].to_edge == to)
+    }
+
+    /// The link a vehicle on `lane` takes toward `rest[0]`, the rest of its route
+    /// following: where the lane has several links to that edge (a lane that splits
+    /// into a turn bay), the one whose target lane leads on along the route the
+    /// farthest without a lane change, as SUMO's best lanes choose the continuation;
+    /// the first in file order among equals.
+    pub fn route_link(&self, lane: LaneIdx, rest: &[EdgeId]) -> Option<LinkIdx> {
+        let to = *rest.first()?;
+        let mut links = self.lane_links[lane as usize]
+            .iter()
+            .copied()
+            .filter(|&l| self.links[l as usize].to_edge == to);
+        let first = links.next()?;
+        let mut best = (first, None);
+        for l in links {
+            let reach_best = *best.1.get_or_insert_with(|| {
+                self.reach(
+                    self.links[first as usize].to_lane,
+                    &rest[1..],
+                    ROUTE_LOOKAHEAD,
+                )
+            });
+            let r = self.reach(self.links[l as usize].to_lane, &rest[1..], ROUTE_LOOKAHEAD);
+            if r.better_than(reach_best) {
+                best = (l, Some(r));
+            }
+        }
+        Some(best.0)
+    }
+
+    /// How far a vehicle on `lane` can follow `rest` (the route edges after the lane's)
+    /// without changing lanes, looking `depth` steps ahead: SUMO's best-lanes length.
+    pub fn reach(&self, lane: LaneIdx, rest: &[EdgeId], depth: usize) -> Reach {
+        let here = Reach {
+            steps: 0,
+            metres: self.lanes[lane as usize].length,
+        };
+        let Some(&to) = rest.first().filter(|_| depth > 0) else {
+            return here;
+        };
+        let mut best = here;
+        for &l in &self.lane_links[lane as usize] {
+            let lk = &self.links[l as usize];
+            if lk.to_edge != to {
+                continue;
+            }
+            let on = self.reach(lk.to_lane, &rest[1..], depth - 1);
+            let r = Reach {
+                steps: on.steps + 1,
+                metres: here.metres + self.lanes[lk.via as usize].length + on.metres,
+            };
+            if r.better_than(best) {
+                best = r;
+            }
+        }
+        best
     }
 }
 

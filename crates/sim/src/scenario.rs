@@ -84,6 +84,15 @@ fn vehicles(s: &Scenario, imp: &Imported) -> Result<Vec<VehicleSpec>, String> {
                 .get("emergencyDecel")
                 .and_then(|x| x.parse::<f64>().ok())
                 .unwrap_or(9.0_f64.max(t.decel));
+            let lc =
+                |k: &str| -> Result<f64, String> {
+                    match t.attrs.get(k) {
+                        None => Ok(1.0),
+                        Some(x) => x.parse::<f64>().ok().filter(|x| *x >= 0.0).ok_or_else(|| {
+                            format!("vType {}: {k}=\"{x}\" is not a number ≥ 0", t.id)
+                        }),
+                    }
+                };
             Ok(VehicleSpec {
                 depart_s: v.depart,
                 route,
@@ -99,6 +108,8 @@ fn vehicles(s: &Scenario, imp: &Imported) -> Result<Vec<VehicleSpec>, String> {
                 min_gap_m: t.min_gap,
                 speed_factor: t.speed_factor,
                 speed_dev: t.speed_dev,
+                lc_speed_gain: lc("lcSpeedGain")?,
+                lc_keep_right: lc("lcKeepRight")?,
             })
         })
         .collect()
@@ -409,6 +420,27 @@ mod tests {
                 .iter()
                 .any(|x| x.tls[k].rows.iter().any(|r| !r.is_empty())));
         }
+    }
+
+    /// A vType's lane-change eagerness must be a number ≥ 0; the error names the vType
+    /// and the attribute.
+    #[test]
+    fn a_bad_lane_change_parameter_is_refused_naming_it() {
+        let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios/tjunction/tjunction.sumocfg");
+        let mut s = Scenario::load(&p).unwrap();
+        let cfg = LayoutConfig::from_names(None, 300.0, false).unwrap();
+        let l = JunctionLayout::all(&s.net, &cfg, &Default::default()).unwrap();
+        let id = s.vehicles[0].vtype.clone();
+        let t = s.vtypes.get_mut(&id).unwrap();
+        t.attrs.insert("lcSpeedGain".into(), "fast".into());
+        let err = NativeRun::start(&s, &l, (0.0, 60.0, 0.0), 1, SimConfig::scenario())
+            .err()
+            .unwrap();
+        assert!(
+            err.contains(&format!("vType {id}")) && err.contains("lcSpeedGain=\"fast\""),
+            "{err}"
+        );
     }
 
     /// With internal junctions (`SimConfig::internal_junctions`) the T junction's

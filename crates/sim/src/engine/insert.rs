@@ -73,14 +73,38 @@ impl Engine {
             q.1.push_back(v as u32);
             self.next_trip += 1;
         }
+        // Oldest first; a lane that refused a vehicle this step is not tried again for
+        // the ones after it, but they may still enter another lane of the edge (SUMO's
+        // per-lane failed-insertion memory, without `--eager-insert`).
         for k in 0..self.pending.len() {
-            while let Some(&v) = self.pending[k].1.front() {
-                if !self.place_at_start(v, true) {
-                    break;
+            let n_lanes = self.net.edge_lanes[self.pending[k].0.index()].len();
+            let mut refused = 0u64;
+            let mut i = 0;
+            while i < self.pending[k].1.len() {
+                let v = self.pending[k].1[i];
+                let lane = self.depart_lane(v);
+                let bit = 1u64 << self.net.lanes[lane as usize].index.min(63);
+                if refused & bit == 0 {
+                    if self.place_on(v, lane, true) {
+                        self.pending[k].1.remove(i);
+                        continue;
+                    }
+                    refused |= bit;
+                    if !self.cfg.sumo_insertion || refused.count_ones() as usize >= n_lanes.min(64)
+                    {
+                        break;
+                    }
                 }
-                self.pending[k].1.pop_front();
+                i += 1;
             }
         }
+    }
+
+    /// The lane vehicle `v` enters its current route edge on ([`Engine::choose_lane`]).
+    fn depart_lane(&self, v: u32) -> crate::network::LaneIdx {
+        let x = &self.vehs[v as usize];
+        let edge = self.route_edge(x, x.route_idx).expect("route edge");
+        self.choose_lane(edge, self.route_rest(x))
     }
 
     /// Puts a vehicle at the start of its current route edge (front at length + 0.1 m,
@@ -88,10 +112,13 @@ impl Engine {
     /// at the largest safe speed up to the lane limit (`departSpeed="max"`); fails when
     /// there is no physical room.
     fn place_at_start(&mut self, v: u32, insertion: bool) -> bool {
+        let lane = self.depart_lane(v);
+        self.place_on(v, lane, insertion)
+    }
+
+    /// [`Engine::place_at_start`] on a given lane of the vehicle's current route edge.
+    fn place_on(&mut self, v: u32, lane: crate::network::LaneIdx, insertion: bool) -> bool {
         let x = &self.vehs[v as usize];
-        let edge = self.route_edge(x, x.route_idx).expect("route edge");
-        let after = self.route_edge(x, x.route_idx + 1);
-        let lane = self.choose_lane(edge, after);
         let pos = x.length + 0.1;
         let lane_max = self.lane_max(x, lane);
         let speed = match self.lane_q[lane as usize].last() {
@@ -101,17 +128,12 @@ impl Engine {
                 if gap < 0.0 {
                     return false;
                 }
-                let safe = krauss::max_safe_stop_speed(
-                    gap + krauss::brake_gap(l.speed, x.p.decel.mx(l.p.decel), 0.0),
-                    x.p.decel,
-                    x.p.tau,
-                );
+                let safe = krauss::anticipated_follow_speed(&x.p, gap, l.speed, l.p.decel);
                 lane_max.mn(safe)
             }
             None => lane_max,
         };
         let t = self.time;
-        let next_link = after.map_or(NONE, |a| self.net.link_to(lane, a).unwrap_or(NONE));
         let x = &mut self.vehs[v as usize];
         x.state = VehState::Running;
         x.pos = pos;
@@ -120,7 +142,7 @@ impl Engine {
         x.wait_consec = 0.0;
         x.wait_edge = 0.0;
         x.lane = lane;
-        self.set_next_link(v as usize, next_link);
+        self.enter_edge(v as usize, lane);
         let x = &mut self.vehs[v as usize];
         self.lane_q[lane as usize].push(v);
         self.occupied.insert(lane as usize);

@@ -1,10 +1,38 @@
-//! Strategic lane changes of the engine: moving toward a lane that leads to the next
-//! edge when the gaps are secure, urgent changes at the lane end, and mutual swaps.
+//! Lane changes of the engine, after SUMO's default model (LC2013) as far as parity
+//! needs:
+//! - **strategic**: a vehicle on a lane without a link to its next edge moves toward
+//!   one that has it when the gaps are secure, urgently at the lane end, and two
+//!   vehicles that block each other swap;
+//! - **speed gain**: a vehicle that expects to drive faster on a neighbouring lane
+//!   that leads as far along its route builds up a wish to change, as LC2013's
+//!   `mySpeedGainProbability` (left over 0.2, right under −2, each divided by the
+//!   vType's `lcSpeedGain`), and changes when the gaps are secure;
+//! - **keep right**: a vehicle that could drive on at full speed on its right-hand
+//!   lane builds up a wish to return there (LC2013's `myKeepRightProbability`,
+//!   scaled by `lcKeepRight`).
+//!
+//! Cooperative changes (making room for a blocked changer) and the speed advice
+//! between changers and their neighbours are not modelled (see `docs/native.md`).
 
-use super::{Engine, NONE};
+use super::{Engine, Veh, LC_LANES, NONE, NO_REACH, ROUTE_LOOKAHEAD};
 use crate::krauss::{self, FastMinMax};
 use crate::network::LaneIdx;
 use vclight_core::backend::HALTING_SPEED_MPS;
+
+/// LC2013's normalisation of the relative speed gain (m/s).
+const RELGAIN_MIN_SPEED: f64 = 10.0;
+/// The wish above which a vehicle changes left for speed (LC2013, `lcSpeedGain` 1).
+const SPEED_GAIN_LEFT: f64 = 0.2;
+/// The wish (negated) below which it changes right for speed or to keep right
+/// (LC2013's 0.2 / `lcSpeedGainRight` 0.1, `lcSpeedGain` 1).
+const SPEED_GAIN_RIGHT: f64 = 2.0;
+/// A speed-gain change needs this many seconds of driving left on the target lane.
+const SPEED_GAIN_MIN_TIME_S: f64 = 20.0;
+/// How much faster its own lane must be before a right-hand lane's gain decays (m/s).
+const RIGHT_TOLERANCE_MPS: f64 = 5.0 / 3.6;
+/// LC2013's keep-right acceptance time factor and averaging time (s).
+const KEEP_RIGHT_ACCEPTANCE: f64 = 7.0;
+const KEEP_RIGHT_TIME_S: f64 = 5.0;
 
 impl Engine {
     /// Strategic lane changes after the move: a vehicle on a lane without a link to its
@@ -23,6 +51,20 @@ impl Engine {
                 let v = self.lane_q[lane][qi] as usize;
                 let x = &self.vehs[v];
                 if x.next_link != NONE || x.route_idx + 1 >= x.route_len {
+                    if x.changed_at != self.time && (x.lc_speed_gain > 0.0 || x.lc_keep_right > 0.0)
+                    {
+                        if let Some(target) = self.speed_gain(lane as LaneIdx, qi, v) {
+                            self.lane_q[lane].remove(qi);
+                            self.enqueue(target, v as u32);
+                            let link = self.route_link(v, target);
+                            self.set_next_link(v, link);
+                            let x = &mut self.vehs[v];
+                            x.changed_at = self.time;
+                            x.gain_wish = 0.0;
+                            x.keep_right_wish = 0.0;
+                            continue;
+                        }
+                    }
                     qi += 1;
                     continue;
                 }
@@ -37,10 +79,10 @@ impl Engine {
                     .expect("some lane continues");
                 let target_index = if wanted > me { me + 1 } else { me - 1 };
                 let target = self.net.edge_lanes[edge.index()][target_index as usize];
-                if self.secure_on(target, v, None) {
+                if self.secure_on(target, v, None, self.urgent(v)) {
                     self.lane_q[lane].remove(qi);
                     self.enqueue(target, v as u32);
-                    let link = self.net.link_to(target, after).unwrap_or(NONE);
+                    let link = self.route_link(v, target);
                     self.set_next_link(v, link);
                 } else if let Some(u) = self.swap_partner(lane as LaneIdx, target, v) {
                     // Both want each other's lane and block each other: swap them, as
@@ -53,13 +95,9 @@ impl Engine {
                     self.lane_q[lane].remove(qi);
                     self.enqueue(target, v as u32);
                     self.enqueue(lane as LaneIdx, u);
-                    let link = self.net.link_to(target, after).unwrap_or(NONE);
+                    let link = self.route_link(v, target);
                     self.set_next_link(v, link);
-                    let ux = &self.vehs[u as usize];
-                    let u_after = self
-                        .route_edge(ux, ux.route_idx + 1)
-                        .expect("partner's next edge");
-                    let link = self.net.link_to(lane as LaneIdx, u_after).unwrap_or(NONE);
+                    let link = self.route_link(u as usize, lane as LaneIdx);
                     self.set_next_link(u as usize, link);
                     self.totals.swaps += 1;
                 } else {
@@ -93,14 +131,147 @@ impl Engine {
             let toward_me =
                 wanted.is_some_and(|w| (w - t_index).signum() == (my_index - t_index).signum());
             toward_me
-                && self.secure_on(target, v, Some(u))
-                && self.secure_on(lane, u as usize, Some(v as u32))
+                && self.secure_on(target, v, Some(u), self.urgent(v))
+                && self.secure_on(lane, u as usize, Some(v as u32), self.urgent(u as usize))
         })
     }
 
+    /// Whether vehicle `v` waits at its lane's end for a strategic change (SUMO's urgent
+    /// changes): it then only needs the follower on the target lane to be able to stop.
+    fn urgent(&self, v: usize) -> bool {
+        let x = &self.vehs[v];
+        x.speed < HALTING_SPEED_MPS
+            && self.net.lanes[x.lane as usize].length - x.pos < 2.0 * x.length
+    }
+
+    /// Sets what a vehicle that has just come onto `lane` (of a new route edge) needs:
+    /// the link it takes at the lane's end and, where the lane-change model may use
+    /// them, how far each lane of the edge leads along its route.
+    pub(super) fn enter_edge(&mut self, vi: usize, lane: LaneIdx) {
+        let link = self.route_link(vi, lane);
+        self.set_next_link(vi, link);
+        let x = &self.vehs[vi];
+        if x.lc_speed_gain <= 0.0 && x.lc_keep_right <= 0.0 {
+            return;
+        }
+        let lanes = &self.net.edge_lanes[self.net.lanes[lane as usize].edge.index()];
+        let mut reach = [NO_REACH; LC_LANES];
+        if lanes.len() > 1 {
+            let rest = self.route_rest(x);
+            for (r, &l) in reach.iter_mut().zip(lanes) {
+                *r = self.net.reach(l, rest, ROUTE_LOOKAHEAD);
+            }
+        }
+        self.vehs[vi].edge_reach = reach;
+    }
+
+    /// The speed LC2013 expects vehicle `x` to reach on `lane` behind its leader there
+    /// (the nearest vehicle whose front is ahead of `x`'s), and that leader's (gap,
+    /// speed) if there is one.
+    fn expected_speed(&self, x: &Veh, lane: LaneIdx) -> (f64, Option<(f64, f64)>) {
+        let vmax = self.lane_max(x, lane);
+        let q = &self.lane_q[lane as usize];
+        let ahead = q.partition_point(|&u| self.vehs[u as usize].pos > x.pos);
+        let Some(&u) = ahead.checked_sub(1).map(|i| &q[i]) else {
+            return (vmax, None);
+        };
+        let l = &self.vehs[u as usize];
+        let gap = l.pos - l.length - x.pos - x.min_gap;
+        if gap < 0.0 {
+            return (0.0, Some((gap, l.speed)));
+        }
+        let v = krauss::anticipated_follow_speed(&x.p, gap, l.speed, l.p.decel).mn(vmax);
+        (v, Some((gap, l.speed)))
+    }
+
+    /// LC2013's speed-gain and keep-right decision for vehicle `v`, `qi`-th on `lane`
+    /// (which leads on): updates its wishes and returns the neighbouring lane it
+    /// changes to, if the wish is strong enough and the gaps are secure. Only lanes
+    /// that lead at least as far along its route count.
+    pub(super) fn speed_gain(&mut self, lane: LaneIdx, qi: usize, v: usize) -> Option<LaneIdx> {
+        let info = &self.net.lanes[lane as usize];
+        let lanes = &self.net.edge_lanes[info.edge.index()];
+        let me = info.index as usize;
+        if lanes.len() < 2 || me >= LC_LANES {
+            return None;
+        }
+        let x = &self.vehs[v];
+        let mine = x.edge_reach[me];
+        let vmax = self.lane_max(x, lane);
+        let v_this = match qi {
+            0 => vmax,
+            _ => {
+                let l = &self.vehs[self.lane_q[lane as usize][qi - 1] as usize];
+                let gap = l.pos - l.length - x.pos - x.min_gap;
+                krauss::anticipated_follow_speed(&x.p, gap.mx(0.0), l.speed, l.p.decel).mn(vmax)
+            }
+        };
+        let side = |k: usize| {
+            let r = *x.edge_reach.get(k)?;
+            (k < lanes.len() && !mine.better_than(r)).then(|| (lanes[k], r.metres))
+        };
+        let (right, left) = (me.checked_sub(1).and_then(side), side(me + 1));
+        let time_left = |metres: f64| metres / x.speed.mx(0.1) > SPEED_GAIN_MIN_TIME_S;
+        let mut wish = x.gain_wish;
+        let mut keep = x.keep_right_wish;
+        let mut want = None;
+        if let Some((r, metres)) = right {
+            let (v_r, lead) = self.expected_speed(x, r);
+            let gain = (v_r - v_this) / v_r.mx(RELGAIN_MIN_SPEED);
+            if v_this - RIGHT_TOLERANCE_MPS > v_r {
+                if wish < 0.0 {
+                    wish *= 0.5;
+                }
+            } else {
+                if wish < 0.0 || gain > 0.0 {
+                    wish -= gain;
+                }
+                // Keep right: how long it could drive on there at full speed.
+                let accept = KEEP_RIGHT_ACCEPTANCE * (vmax / info.speed.mx(0.1)) * x.speed.mx(1.0);
+                let full = (metres - krauss::brake_gap(vmax, x.p.decel, x.p.tau)).mx(0.0);
+                let mut secs = accept.mn(full / vmax.mx(0.1));
+                if let Some((gap, v_lead)) = lead.filter(|l| l.1 < vmax) {
+                    let secure = (krauss::brake_gap(vmax, x.p.decel, x.p.tau)
+                        - krauss::brake_gap(v_lead, x.p.decel, 0.0))
+                    .mx(0.0);
+                    let g = full.mn(gap - secure);
+                    secs = secs.mn(g / (vmax - v_lead));
+                }
+                keep -= 2.0 * (secs / accept) / KEEP_RIGHT_TIME_S;
+            }
+            let by_gain = wish * x.lc_speed_gain < -SPEED_GAIN_RIGHT && time_left(metres);
+            let by_keep = keep * x.lc_keep_right < -SPEED_GAIN_RIGHT;
+            if by_gain || by_keep {
+                want = Some(r);
+            }
+        }
+        if let Some((l, metres)) = left.filter(|_| want.is_none()) {
+            let (v_l, _) = self.expected_speed(x, l);
+            let gain = (v_l - v_this) / v_l.mx(RELGAIN_MIN_SPEED);
+            if v_this > v_l {
+                if wish > 0.0 {
+                    wish *= 0.5;
+                }
+            } else if v_this == v_l {
+                if wish > 0.0 {
+                    wish *= 0.8;
+                }
+            } else {
+                wish += gain;
+            }
+            if wish * x.lc_speed_gain > SPEED_GAIN_LEFT && gain > 1e-3 && time_left(metres) {
+                want = Some(l);
+            }
+        }
+        let x = &mut self.vehs[v];
+        x.gain_wish = wish;
+        x.keep_right_wish = keep;
+        want.filter(|&t| self.secure_on(t, v, None, false))
+    }
+
     /// Whether vehicle `v` fits on lane `target` at its position with secure gaps,
-    /// ignoring vehicle `exclude`.
-    fn secure_on(&self, target: LaneIdx, v: usize, exclude: Option<u32>) -> bool {
+    /// ignoring vehicle `exclude`; `urgent` ([`Engine::urgent`]) relaxes the follower's.
+    fn secure_on(&self, target: LaneIdx, v: usize, exclude: Option<u32>, urgent: bool) -> bool {
         let x = &self.vehs[v];
         for &u in &self.lane_q[target as usize] {
             if Some(u) == exclude {
@@ -122,8 +293,6 @@ impl Engine {
                 // waiting at the lane end for this change (urgent, as SUMO's strategic
                 // changes) only needs the follower to be able to stop in time.
                 let gap = x.pos - x.length - o.pos;
-                let urgent = x.speed < HALTING_SPEED_MPS
-                    && self.net.lanes[x.lane as usize].length - x.pos < 2.0 * x.length;
                 let need = if urgent {
                     krauss::brake_gap(o.speed, o.p.emergency_decel, 0.0) + o.min_gap
                 } else {

@@ -116,9 +116,7 @@ impl Engine {
                 x.route_idx += 1;
                 self.edge_stats[self.net.lanes[next as usize].edge.index()].entered += 1;
                 x.wait_edge = 0.0;
-                let after = self.route_edge(&self.vehs[vi], self.vehs[vi].route_idx + 1);
-                let link = after.map_or(NONE, |a| self.net.link_to(next, a).unwrap_or(NONE));
-                self.set_next_link(vi, link);
+                self.enter_edge(vi, next);
             }
         }
         let x = &self.vehs[vi];

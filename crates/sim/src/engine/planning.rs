@@ -16,16 +16,19 @@ impl Engine {
             let n = self.lane_q[lane].len();
             for qi in 0..n {
                 let v = self.lane_q[lane][qi] as usize;
-                let v_pos = self.safe_speed(lane as LaneIdx, qi, v);
+                let (v_pos, holds) = self.safe_speed(lane as LaneIdx, qi, v);
                 let r: f64 = self.rng.random();
-                let x = &self.vehs[v];
+                let x = &mut self.vehs[v];
+                x.holds = holds;
                 self.next_speed[v] = krauss::finalize(&x.p, x.speed, v_pos, r);
             }
         }
     }
 
-    /// The Krauss safe speed of vehicle `v`, `qi`-th from the front of `lane`.
-    pub(super) fn safe_speed(&self, lane: LaneIdx, qi: usize, v: usize) -> f64 {
+    /// The Krauss safe speed of vehicle `v`, `qi`-th from the front of `lane`, and
+    /// whether it stops at the link ahead for its right of way (a foe, an occupied
+    /// junction, no room behind; not for a red or yellow light).
+    pub(super) fn safe_speed(&self, lane: LaneIdx, qi: usize, v: usize) -> (f64, bool) {
         let x = &self.vehs[v];
         let info = &self.net.lanes[lane as usize];
         let q = &self.lane_q[lane as usize];
@@ -56,17 +59,17 @@ impl Engine {
                     }
                 }
             }
-            return v_pos;
+            return (v_pos, false);
         }
         if x.next_link == NONE {
             if x.route_idx + 1 < x.route_len {
                 // On a lane that does not lead on: wait at its end for a lane change.
                 v_pos = v_pos.mn(krauss::stop_speed(&x.p, x.speed, (seen - 0.1).mx(0.0)));
             }
-            return v_pos;
+            return (v_pos, false);
         }
         if seen > look {
-            return v_pos;
+            return (v_pos, false);
         }
         let lk = &self.net.links[x.next_link as usize];
         let can_brake = seen > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
@@ -91,24 +94,27 @@ impl Engine {
             },
             Control::Priority(_) => lk.foes.iter().any(|f| f.yields),
         };
-        let minor = minor && !cont;
+        let yields_here = minor && !cont;
+        let mut holds = false;
         if stop.is_none() && can_brake {
             let offset = if minor {
                 0.1
             } else {
                 self.cfg.stop_line_gap_m.mn(seen)
             };
-            if minor && seen > self.cfg.minor_visibility_m {
+            if yields_here && seen > self.cfg.minor_visibility_m {
                 stop = Some(0.1);
-            } else if (minor && self.blocked_by_foes(x, lane_max, seen))
+            } else if (yields_here && self.blocked_by_foes(x, lane_max, seen))
                 || self.junction_occupied(x.next_link)
                 || !self.room_behind(x)
             {
                 stop = Some(offset);
+                holds = true;
             }
         }
         if let Some(off) = stop {
-            return v_pos.mn(krauss::stop_speed(&x.p, x.speed, (seen - off).mx(0.0)));
+            let v_stop = krauss::stop_speed(&x.p, x.speed, (seen - off).mx(0.0));
+            return (v_pos.mn(v_stop), holds);
         }
         let via = &self.net.lanes[lk.via as usize];
         v_pos = v_pos.mn(krauss::free_speed(x.p.decel, seen, via.speed * x.factor)
@@ -124,7 +130,7 @@ impl Engine {
                 v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen + via.length, v));
             }
         }
-        v_pos
+        (v_pos, false)
     }
 
     /// Safe speed toward the lane after a junction: its last vehicle and vehicles on
@@ -141,15 +147,25 @@ impl Engine {
             v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
         }
         let edge = self.net.lanes[target as usize].edge;
+        let mine = self.net.lanes[x.lane as usize]
+            .internal
+            .unwrap_or(x.next_link);
         for &lk in &self.net.edge_incoming_links[edge.index()] {
             let via = self.net.links[lk as usize].via;
             let via_len = self.net.lanes[via as usize].length;
+            // A vehicle waiting at its internal junction for us (ours is one of the links
+            // it yields to there) is not ahead of us.
+            let waits_for_us = self.net.links[lk as usize]
+                .cont
+                .as_ref()
+                .filter(|c| self.cfg.internal_junctions && c.foes.contains(&mine))
+                .map(|c| c.at_m);
             for &u in &self.lane_q[via as usize] {
                 if u as usize == me {
                     continue;
                 }
                 let l = &self.vehs[u as usize];
-                if l.next_lane != target {
+                if l.next_lane != target || waits_for_us.is_some_and(|at| l.pos <= at + 0.1) {
                     continue;
                 }
                 let rest = via_len - l.pos;

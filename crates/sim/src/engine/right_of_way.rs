@@ -46,25 +46,26 @@ impl Engine {
                 let lk = &self.net.links[link as usize];
                 let can_brake =
                     seen > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
-                let will_pass = match lk.control {
-                    Control::Signal(k) => match self.signals[k as usize] {
-                        SignalState::Red => false,
-                        SignalState::Yellow => !can_brake,
-                        _ => true,
-                    },
-                    Control::Priority(_) => true,
-                };
+                let will_pass = !(self.cfg.sumo_requests && x.holds)
+                    && match lk.control {
+                        Control::Signal(k) => match self.signals[k as usize] {
+                            SignalState::Red => false,
+                            SignalState::Yellow => !can_brake,
+                            _ => true,
+                        },
+                        Control::Priority(_) => true,
+                    };
                 if !will_pass {
                     continue;
                 }
                 let via = &self.net.lanes[lk.via as usize];
                 let v_link = lane_max.mn(via.speed * x.factor);
                 let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
-                let cross = arrival_time(
-                    via.length + x.length,
+                let cross = self.crossing_time(
+                    x,
+                    (seen, via.length + x.length),
+                    (v_link, via.speed * x.factor),
                     v_link.mn(x.speed.mx(v_link)),
-                    x.p.accel,
-                    via.speed * x.factor,
                 );
                 self.approaches[link as usize].push(ApproachRec {
                     arrival,
@@ -75,6 +76,30 @@ impl Engine {
         }
     }
 
+    /// How long vehicle `x`, `seen` m before a link, takes to cross `len` m of it (its
+    /// path and its own length), arriving at most at `v_link` and leaving at most at
+    /// `v_path`. SUMO's estimate (`MSLink::getLeaveTime`, with
+    /// `SimConfig::sumo_leave_times`): `len` over the mean of the arrival speed
+    /// (accelerating over `seen`) and the speed after accelerating over `len`; otherwise
+    /// the testbed's calibration, accelerating from `v0`.
+    fn crossing_time(
+        &self,
+        x: &Veh,
+        (seen, len): (f64, f64),
+        (v_link, v_path): (f64, f64),
+        v0: f64,
+    ) -> f64 {
+        if !self.cfg.sumo_leave_times {
+            return arrival_time(len, v0, x.p.accel, v_path);
+        }
+        let a = x.p.accel;
+        let v_arr = (x.speed * x.speed + 2.0 * a * seen.mx(0.0))
+            .sqrt()
+            .mn(v_link);
+        let v_leave = (v_arr * v_arr + 2.0 * a * len).sqrt().mn(v_path);
+        len / (0.5 * (v_arr + v_leave)).mx(1e-3)
+    }
+
     /// Whether a foe this minor link yields to is due at the conflict too soon.
     pub(super) fn blocked_by_foes(&self, x: &Veh, lane_max: f64, seen: f64) -> bool {
         let lk = &self.net.links[x.next_link as usize];
@@ -82,11 +107,11 @@ impl Engine {
         let v_link = lane_max.mn(via.speed * x.factor);
         let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
         let leave = arrival
-            + arrival_time(
-                via.length + x.length,
+            + self.crossing_time(
+                x,
+                (seen, via.length + x.length),
+                (v_link, via.speed * x.factor),
                 x.speed.mn(v_link),
-                x.p.accel,
-                via.speed * x.factor,
             );
         for f in &lk.foes {
             let yields = match (lk.control, self.net.links[f.link as usize].control) {
@@ -132,11 +157,11 @@ impl Engine {
         let v_link = x.lmax.mn(via.speed * x.factor);
         let arrival = self.time + arrival_time(to_wait, x.speed, x.p.accel, v_link);
         let leave = arrival
-            + arrival_time(
-                via.length - c.at_m + x.length,
+            + self.crossing_time(
+                x,
+                (to_wait, via.length - c.at_m + x.length),
+                (v_link, via.speed * x.factor),
                 x.speed.mn(v_link),
-                x.p.accel,
-                via.speed * x.factor,
             );
         c.foes.iter().any(|&f| {
             let merge = self.net.links[f as usize].to_lane == lk.to_lane;
@@ -191,6 +216,9 @@ impl Engine {
         if target == NONE {
             return true;
         }
+        if self.cfg.sumo_keep_clear {
+            return self.room_behind_keep_clear(x);
+        }
         let mut space = match self.lane_q[target as usize].last() {
             Some(&u) => {
                 let l = &self.vehs[u as usize];
@@ -212,6 +240,84 @@ impl Engine {
             }
         }
         space >= x.length + x.min_gap
+    }
+}
+
+impl Engine {
+    /// SUMO's junction blocking rule (`MSVehicle::checkRewindLinkLanes`): a vehicle does
+    /// not enter a junction it would have to stop on. Only links with foes keep the
+    /// junction clear (a lane splitting into a turn bay does not). The space counts from
+    /// the junction path on: minus the vehicles on its own path, then the target lane up
+    /// to its upstream-most standing vehicle minus the moving ones behind that will
+    /// queue there too; where nothing stands on the target lane, its free length and,
+    /// the same way, the next lane along the route. Only where a standing vehicle was
+    /// found can the space run out.
+    fn room_behind_keep_clear(&self, x: &Veh) -> bool {
+        let lk = &self.net.links[x.next_link as usize];
+        if lk.foes.is_empty() {
+            return true;
+        }
+        let mut space = -self.brutto(lk.via);
+        let target = x.next_lane;
+        let (s1, stopped) = self.space_till_standing(target);
+        space += s1;
+        let stopped = stopped || {
+            // Nothing stands on the target lane: look one lane further along the route.
+            let rest = self.route_rest(x);
+            let further = rest
+                .get(1..)
+                .and_then(|r| self.net.route_link(target, r))
+                .map(|l| &self.net.links[l as usize]);
+            match further {
+                Some(l2) if self.passable(l2) => {
+                    let (s2, stopped2) = self.space_till_standing(l2.to_lane);
+                    space += self.net.lanes[l2.via as usize].length - self.brutto(l2.via) + s2;
+                    stopped2
+                }
+                // A red or yellow light at its end: everybody on it will stop there.
+                Some(_) => true,
+                None => false,
+            }
+        };
+        !stopped || space >= x.length + x.min_gap
+    }
+
+    /// Whether a link lets vehicles through now (not red or yellow).
+    fn passable(&self, l: &crate::network::Link) -> bool {
+        match l.control {
+            Control::Signal(k) => !matches!(
+                self.signals[k as usize],
+                SignalState::Red | SignalState::Yellow
+            ),
+            Control::Priority(_) => true,
+        }
+    }
+
+    /// Σ length + minGap of the vehicles on a lane.
+    fn brutto(&self, lane: LaneIdx) -> f64 {
+        self.lane_q[lane as usize]
+            .iter()
+            .map(|&u| {
+                let l = &self.vehs[u as usize];
+                l.length + l.min_gap
+            })
+            .sum()
+    }
+
+    /// SUMO's `getSpaceTillLastStanding`: from the lane's upstream end, the space up to
+    /// the first standing vehicle (< 0.1 m/s) minus the length + minGap of the moving
+    /// vehicles behind it, and `true`; with nothing standing, the lane's length minus
+    /// every vehicle's length + minGap, and `false`.
+    fn space_till_standing(&self, lane: LaneIdx) -> (f64, bool) {
+        let mut moving = 0.0;
+        for &u in self.lane_q[lane as usize].iter().rev() {
+            let l = &self.vehs[u as usize];
+            if l.speed < HALTING_SPEED_MPS {
+                return (l.pos - l.length - moving, true);
+            }
+            moving += l.length + l.min_gap;
+        }
+        (self.net.lanes[lane as usize].length - moving, false)
     }
 }
 

@@ -1,0 +1,104 @@
+//! The native simulator's behaviour parameters: SUMO's defaults, the testbed's
+//! calibration, and the switches that make a SUMO scenario follow SUMO's own rules
+//! where the testbed's calibration differs (each measured in `docs/native.md`).
+
+use serde::{Deserialize, Serialize};
+
+/// Behaviour parameters of the native simulator (SUMO's defaults).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimConfig {
+    /// A lane's front vehicle stuck this long (consecutive waiting) is teleported (s).
+    pub time_to_teleport_s: f64,
+    /// Where vehicles stop before a red or yellow signal (m before the line;
+    /// SUMO's `jmStoplineGap`).
+    pub stop_line_gap_m: f64,
+    /// Distance from which a vehicle at a minor link can see the foes (m); farther
+    /// away it approaches as if to stop (netconvert's default visibility).
+    pub minor_visibility_m: f64,
+    /// Gap a minor vehicle keeps to foes before and after them (s). SUMO's
+    /// `jmTimegapMinor` is 1 s, but SUMO also lets a minor left turn wait inside the
+    /// junction (its internal junction) so the lane behind it keeps flowing; the native
+    /// model waits at the stop line instead, and 0.5 s gives the same node-9 throughput,
+    /// waiting and travel times as SUMO 1.28 on the testbed (mean of seeds 1–3 at 1000
+    /// and 2000 veh/h, fixed time: see the SUMO parity test).
+    pub gap_acceptance_s: f64,
+    /// Waiting time after which a minor vehicle is fully impatient (s).
+    pub time_to_impatience_s: f64,
+    /// Overrides every vehicle type's driver imperfection σ (0 makes runs free of
+    /// dawdling, for scripted checks); `None` keeps the types' values.
+    pub sigma: Option<f64>,
+    /// Overrides the speed-factor deviation (0: every vehicle drives at the limit).
+    pub speed_dev: Option<f64>,
+    /// Whether a link with an internal junction (SUMO's `cont`) is entered without
+    /// yielding at the stop line, its vehicles then waiting inside the junction for the
+    /// links that cross them there, as in SUMO; otherwise they wait at the stop line
+    /// for the whole path. A vehicle inside whose light turns red or yellow clears the
+    /// junction, and the links crossing it wait for it. On for SUMO scenarios
+    /// ([`SimConfig::scenario`]); off on the testbed, whose calibration was made
+    /// without it.
+    pub internal_junctions: bool,
+    /// Insertion as SUMO's: a vehicle departs on the lane that leads farthest along its
+    /// route (`departLane="best"`), and a lane that refused a vehicle in a step refuses
+    /// the later ones only, the others may still enter the edge's other lanes (SUMO's
+    /// per-lane failed-insertion memory). Otherwise (the testbed's calibration) it departs
+    /// on any lane with a link to its next edge and a refused vehicle holds up its whole
+    /// source edge. On for SUMO scenarios, off on the testbed.
+    pub sumo_insertion: bool,
+    /// SUMO's junction blocking rule: only links with foes keep the junction clear, and
+    /// the room behind counts the moving vehicles that will queue on the target lane and
+    /// the lane after it (see `right_of_way`). Otherwise (the testbed's calibration) the
+    /// target lane's room up to a (nearly) standing last vehicle. On for SUMO scenarios,
+    /// off on the testbed.
+    pub sumo_keep_clear: bool,
+    /// SUMO's estimate of how long a vehicle takes to cross a junction path (its length
+    /// plus the vehicle's over the mean of its arrival and leave speeds), in the gaps a
+    /// minor vehicle accepts; otherwise (the testbed's calibration) the time accelerating
+    /// across it. On for SUMO scenarios, off on the testbed.
+    pub sumo_leave_times: bool,
+    /// SUMO's requests: a vehicle that stops at its link for its right of way (a foe, an
+    /// occupied junction, no room behind) does not count as approaching for the others,
+    /// and a vehicle waiting inside a junction whose light has turned still yields there
+    /// as before. Otherwise (the testbed's calibration and the first scenario model)
+    /// every vehicle within its look-ahead counts, and one inside whose light turned
+    /// clears the junction with priority, the links crossing it waiting for it. On for
+    /// SUMO scenarios, off on the testbed.
+    pub sumo_requests: bool,
+}
+
+impl SimConfig {
+    /// The settings for a SUMO scenario (NETWORKS §7): SUMO's junction model where the
+    /// native one has it — internal junctions, SUMO's `jmTimegapMinor` of 1 s — and
+    /// the defaults otherwise. The testbed keeps [`SimConfig::default`], the
+    /// calibration its tables were measured with.
+    pub fn scenario() -> Self {
+        Self {
+            gap_acceptance_s: 1.0,
+            internal_junctions: true,
+            sumo_insertion: true,
+            sumo_keep_clear: true,
+            sumo_leave_times: true,
+            sumo_requests: true,
+            ..Self::default()
+        }
+    }
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            time_to_teleport_s: 300.0,
+            stop_line_gap_m: 1.0,
+            minor_visibility_m: 4.5,
+            gap_acceptance_s: 0.5,
+            time_to_impatience_s: 180.0,
+            sigma: None,
+            speed_dev: None,
+            internal_junctions: false,
+            sumo_insertion: false,
+            sumo_keep_clear: false,
+            sumo_leave_times: false,
+            sumo_requests: false,
+        }
+    }
+}

@@ -1,0 +1,143 @@
+//! The lane-change model and insertion on a small imported network (the T junction:
+//! two-lane arms EC and WC, one-lane arm SC), with values worked out by hand.
+
+use super::*;
+use crate::krauss::Params;
+use vclight_net::Scenario;
+
+/// The T junction's network, an engine with `routes` (edge ids) all departing at 0 s
+/// with SUMO's default vType and no dawdling or speed spread, and the lane and edge
+/// lookups.
+fn tjunction(
+    routes: &[&[&str]],
+    cfg: SimConfig,
+) -> (Engine, impl Fn(&str) -> LaneIdx, impl Fn(&str) -> EdgeId) {
+    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/tjunction/tjunction.net.xml");
+    let s = Scenario::load(&p).unwrap();
+    let (net, imp) = Network::from_net(&s.net).unwrap();
+    let edge = {
+        let (s, imp) = (s.clone(), imp.clone());
+        move |id: &str| imp.edge[s.net.edge(id).unwrap().ix()].unwrap()
+    };
+    let lane = move |id: &str| imp.lane[s.net.lane(id).unwrap().ix()].unwrap();
+    let specs: Vec<VehicleSpec> = routes
+        .iter()
+        .map(|r| VehicleSpec {
+            depart_s: 0.0,
+            route: r.iter().map(|e| edge(e)).collect(),
+            params: Params {
+                accel: 2.6,
+                decel: 4.5,
+                emergency_decel: 9.0,
+                tau: 1.0,
+                sigma: 0.0,
+                max_speed: 55.56,
+            },
+            length_m: 5.0,
+            min_gap_m: 2.5,
+            speed_factor: 1.0,
+            speed_dev: 0.0,
+            lc_speed_gain: 1.0,
+            lc_keep_right: 1.0,
+        })
+        .collect();
+    let n_edges = net.edge_lanes.len();
+    let cfg = SimConfig {
+        sigma: Some(0.0),
+        speed_dev: Some(0.0),
+        ..cfg
+    };
+    let e = Engine::with(net, n_edges, &specs, 0.0, 1, cfg).unwrap();
+    (e, lane, edge)
+}
+
+/// Puts vehicle `v` on `lane` at `pos` with `speed` (as a test scene).
+fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
+    let old = e.vehs[v as usize].lane;
+    e.lane_q[old as usize].retain(|&u| u != v);
+    e.vehs[v as usize].pos = pos;
+    e.vehs[v as usize].speed = speed;
+    e.enqueue(lane, v);
+    e.enter_edge(v as usize, lane);
+}
+
+/// Speed gain to the right, by hand. Vehicle 1 stands on EC_1 2.5 m behind vehicle 0 (a
+/// gap after the minGap; vehicle 0 stands too), EC_0 is empty; both go straight to CW.
+/// - On its lane it expects `max_safe_stop_speed(2.5 − 0.001, 4.5, τ 1)`: n = 0 steps of
+///   braking, so v = gap / τ = 2.499 m/s.
+/// - On EC_0 it expects the limit, 13.89 m/s: gain (13.89 − 2.499) / 13.89 = 0.8201.
+/// - The wish falls by that each step: −0.820, −1.640, −2.460; the change right comes
+///   at the third step, when it passes −2 (LC2013's 0.2 / lcSpeedGainRight 0.1).
+/// - Keep right adds −2·(7/7)/5 = −0.4 a step (standing: acceptance 7·1·max(1, 0) s,
+///   all 7 s of free driving on EC_0), −1.2 by then: not what triggers it.
+///
+/// With `lcSpeedGain` and `lcKeepRight` 0 it never changes.
+#[test]
+fn speed_gain_changes_right_at_the_third_step() {
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CW"]], SimConfig::scenario());
+    let (l0, l1) = (lane("EC_0"), lane("EC_1"));
+    place(&mut e, 0, l1, 200.0, 0.0);
+    place(&mut e, 1, l1, 190.0, 0.0);
+    assert_eq!(e.lane_q[l1 as usize], vec![0, 1]);
+    let mut wishes = Vec::new();
+    for step in 1..=3 {
+        let got = e.speed_gain(l1, 1, 1);
+        wishes.push(e.vehs[1].gain_wish);
+        assert_eq!(got.is_some(), step == 3, "step {step}: {wishes:?}");
+        if step == 3 {
+            assert_eq!(got, Some(l0));
+        }
+    }
+    let gain = (13.89 - 2.499) / 13.89;
+    for (k, w) in wishes.iter().enumerate() {
+        assert!((w + gain * (k + 1) as f64).abs() < 1e-3, "{wishes:?}");
+    }
+    assert!((e.vehs[1].keep_right_wish + 1.2).abs() < 1e-9);
+    // The front vehicle expects the limit on both lanes: no gain, only keep right.
+    assert_eq!(e.speed_gain(l1, 0, 0), None);
+    assert_eq!(e.vehs[0].gain_wish, 0.0);
+
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CW"]], SimConfig::scenario());
+    let l1 = lane("EC_1");
+    for v in 0..2 {
+        e.vehs[v].lc_speed_gain = 0.0;
+        e.vehs[v].lc_keep_right = 0.0;
+    }
+    place(&mut e, 0, l1, 200.0, 0.0);
+    place(&mut e, 1, l1, 190.0, 0.0);
+    assert!((0..20).all(|_| e.speed_gain(l1, 1, 1).is_none()));
+}
+
+/// A lane that leads off the route is no speed-gain target: a left turner (EC → CS,
+/// only EC_1 turns left) behind a standing vehicle never moves to the free EC_0.
+#[test]
+fn speed_gain_never_leaves_the_route() {
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CS"]], SimConfig::scenario());
+    let l1 = lane("EC_1");
+    place(&mut e, 0, l1, 200.0, 0.0);
+    place(&mut e, 1, l1, 190.0, 0.0);
+    assert!((0..20).all(|_| e.speed_gain(l1, 1, 1).is_none()));
+    assert_eq!(e.vehs[1].gain_wish, 0.0);
+}
+
+/// Insertion as SUMO's: three vehicles due at 0 s on EC, a left turner (EC_1 only),
+/// another left turner, then a through vehicle. The first enters EC_1; the second does
+/// not fit behind it and EC_1 refuses it; the through vehicle still enters EC_0 in the
+/// same step. With the testbed's insertion the refused one holds up the edge.
+#[test]
+fn a_refused_lane_does_not_hold_up_the_other_lanes() {
+    let routes: [&[&str]; 3] = [&["EC", "CS"], &["EC", "CS"], &["EC", "CW"]];
+    let (e, lane, _) = tjunction(&routes, SimConfig::scenario());
+    assert_eq!(e.state_counts().1, 1, "one pending");
+    assert_eq!(e.vehs[0].lane, lane("EC_1"));
+    assert_eq!(e.vehs[1].state, VehState::Pending);
+    assert_eq!(e.vehs[2].lane, lane("EC_0"));
+    let testbed = SimConfig {
+        sumo_insertion: false,
+        ..SimConfig::scenario()
+    };
+    let (e, _, _) = tjunction(&routes, testbed);
+    assert_eq!(e.state_counts().1, 2, "two pending");
+    assert_eq!(e.vehs[2].state, VehState::Pending);
+}
