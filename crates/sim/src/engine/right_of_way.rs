@@ -82,7 +82,7 @@ impl Engine {
     /// `SimConfig::sumo_leave_times`): `len` over the mean of the arrival speed
     /// (accelerating over `seen`) and the speed after accelerating over `len`; otherwise
     /// the testbed's calibration, accelerating from `v0`.
-    fn crossing_time(
+    pub(super) fn crossing_time(
         &self,
         x: &Veh,
         (seen, len): (f64, f64),

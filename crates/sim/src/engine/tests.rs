@@ -55,7 +55,15 @@ fn tjunction(
 /// Puts vehicle `v` on `lane` at `pos` with `speed` (as a test scene).
 fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
     let old = e.vehs[v as usize].lane;
-    e.lane_q[old as usize].retain(|&u| u != v);
+    if old == NONE {
+        // Still waiting for insertion.
+        for (_, q) in &mut e.pending {
+            q.retain(|&u| u != v);
+        }
+        e.vehs[v as usize].state = VehState::Running;
+    } else {
+        e.lane_q[old as usize].retain(|&u| u != v);
+    }
     e.vehs[v as usize].pos = pos;
     e.vehs[v as usize].speed = speed;
     e.enqueue(lane, v);
@@ -140,4 +148,102 @@ fn a_refused_lane_does_not_hold_up_the_other_lanes() {
     let (e, _, _) = tjunction(&routes, testbed);
     assert_eq!(e.state_counts().1, 2, "two pending");
     assert_eq!(e.vehs[2].state, VehState::Pending);
+}
+
+/// SUMO's junction blocking rule, by hand. A through vehicle at EC_0's end (→ CW_0,
+/// a link with foes) needs length + minGap = 7.5 m behind the junction. On CW_0 one
+/// vehicle stands with its back at 15 m; a vehicle moving behind it will queue there
+/// too and takes its 7.5 m: 15 − 7.5 = 7.5 m left, room. A second mover takes the rest:
+/// no room. The testbed's rule sees only the last vehicle, moving: room both times.
+#[test]
+fn junction_blocking_counts_the_movers_that_will_queue() {
+    let routes: [&[&str]; 4] = [&["EC", "CW"], &["CW"], &["CW"], &["CW"]];
+    let (mut e, lane, _) = tjunction(&routes, SimConfig::scenario());
+    let (ec0, cw0) = (lane("EC_0"), lane("CW_0"));
+    place(&mut e, 0, ec0, 292.0, 0.0);
+    place(&mut e, 1, cw0, 20.0, 0.0);
+    place(&mut e, 2, cw0, 8.0, 5.0);
+    // Vehicle 3 off the lane for now.
+    place(&mut e, 3, lane("SC_0"), 100.0, 0.0);
+    assert_eq!(e.vehs[0].next_lane, cw0);
+    assert!(e.room_behind(&e.vehs[0]));
+    place(&mut e, 3, cw0, 0.5, 5.0);
+    assert!(!e.room_behind(&e.vehs[0]));
+    e.cfg.sumo_keep_clear = false;
+    assert!(e.room_behind(&e.vehs[0]));
+}
+
+/// SUMO's leave time, by hand: standing 0.1 m before a path of 13.14 m (plus its 5 m),
+/// accelerating at 2.6 m/s²: arrival speed √(2·2.6·0.1) = 0.721 m/s, leave speed
+/// √(0.721² + 2·2.6·18.14) = 9.74, capped at the path's 8.67 m/s; the mean 4.696 m/s
+/// takes 18.14 / 4.696 = 3.863 s. The testbed's estimate accelerates from 0: 3.335 s to
+/// 8.67 m/s over 14.46 m, then 3.68 m at 8.67 m/s, 3.759 s.
+#[test]
+fn leave_times_as_sumo_estimates_them() {
+    let (mut e, _, _) = tjunction(&[&["EC", "CS"]], SimConfig::scenario());
+    e.vehs[0].speed = 0.0;
+    let t = e.crossing_time(&e.vehs[0], (0.1, 18.14), (8.67, 8.67), 0.0);
+    assert!((t - 3.863).abs() < 1e-3, "{t}");
+    e.cfg.sumo_leave_times = false;
+    let t = e.crossing_time(&e.vehs[0], (0.1, 18.14), (8.67, 8.67), 0.0);
+    assert!((t - 3.759).abs() < 1e-3, "{t}");
+}
+
+/// A vehicle held at its link for its right of way does not register as approaching
+/// (SUMO's request); one free to go does. Signals all show green here.
+#[test]
+fn a_held_vehicle_does_not_count_as_approaching() {
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"]], SimConfig::scenario());
+    e.signals.fill(SignalState::Green);
+    place(&mut e, 0, lane("EC_0"), 290.0, 0.0);
+    let link = e.vehs[0].next_link as usize;
+    e.register_approaches();
+    assert_eq!(e.approaches[link].len(), 1);
+    e.vehs[0].holds = true;
+    e.register_approaches();
+    assert!(e.approaches[link].is_empty());
+    e.cfg.sumo_requests = false;
+    e.register_approaches();
+    assert_eq!(e.approaches[link].len(), 1);
+}
+
+/// A permitted left turner (EC → CS) waiting at its internal junction yields there to
+/// the right turn from WC (→ CS as well): it is not that right turner's leader on CS.
+/// Further along its path, past the internal junction, it is.
+#[test]
+fn a_vehicle_waiting_for_us_inside_is_not_our_leader() {
+    let routes: [&[&str]; 2] = [&["EC", "CS"], &["WC", "CS"]];
+    let (mut e, lane, _) = tjunction(&routes, SimConfig::scenario());
+    let cs = lane("CS_0");
+    place(&mut e, 1, lane("WC_0"), 290.0, 5.0);
+    let left = e.route_link(0, lane("EC_1"));
+    let (via, at) = {
+        let lk = &e.net.links[left as usize];
+        (lk.via, lk.cont.as_ref().expect("an internal junction").at_m)
+    };
+    let right = e.vehs[1].next_link;
+    assert!(e.net.links[left as usize]
+        .cont
+        .as_ref()
+        .unwrap()
+        .foes
+        .contains(&right));
+    let x = e.vehs[1].clone();
+    // The right turner 30 m before its path (9.03 m): 39 m from CS, farther than the left
+    // turner, whose path ends 13.2 m on.
+    let dist = 30.0 + e.net.lanes[e.net.links[right as usize].via as usize].length;
+    // Waiting just before its internal junction.
+    e.lane_q[e.vehs[0].lane as usize].retain(|&u| u != 0);
+    e.vehs[0].pos = at - 0.1;
+    e.vehs[0].speed = 0.0;
+    e.vehs[0].next_lane = cs;
+    e.enqueue(via, 0);
+    assert_eq!(e.beyond(&x, cs, dist, 1), f64::INFINITY);
+    // Without internal junctions it would be a leader.
+    e.cfg.internal_junctions = false;
+    assert!(e.beyond(&x, cs, dist, 1).is_finite());
+    e.cfg.internal_junctions = true;
+    // Past it, about to enter CS ahead of the right turner.
+    e.vehs[0].pos = e.net.lanes[via as usize].length - 0.5;
+    assert!(e.beyond(&x, cs, dist, 1).is_finite());
 }
