@@ -99,6 +99,15 @@ pub fn max_safe_stop_speed(gap: f64, b: f64, tau: f64) -> f64 {
     v.mx(0.0)
 }
 
+/// SUMO's secure gap (`getSecureGap`): how far behind a leader at `v_leader` a vehicle
+/// at `v` must be to stop behind it braking at `decel` after `tau`, the leader braking
+/// at `b_leader`; what a lane change needs to the new leader and follower (each plus
+/// the follower's minGap).
+#[inline]
+pub fn secure_gap(v: f64, decel: f64, tau: f64, v_leader: f64, b_leader: f64) -> f64 {
+    (brake_gap(v, decel, tau) - brake_gap(v_leader, b_leader, 0.0)).mx(0.0)
+}
+
 /// The highest speed safe behind a leader at `gap` (back of leader minus minGap)
 /// driving at `v_leader` with deceleration `b_leader`, with no emergency correction
 /// and no cap by the vehicle's own acceleration (SUMO's `maximumSafeFollowSpeed` on
@@ -206,20 +215,22 @@ pub fn dawdle(s: f64, sigma: f64, accel: f64, r: f64) -> f64 {
     s.mx(0.0)
 }
 
+/// SUMO's default passenger car without dawdling, for worked examples in tests.
+#[cfg(test)]
+pub(crate) fn car() -> Params {
+    Params {
+        accel: 2.6,
+        decel: 4.5,
+        emergency_decel: 9.0,
+        tau: 1.0,
+        sigma: 0.0,
+        max_speed: 55.56,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn car() -> Params {
-        Params {
-            accel: 2.6,
-            decel: 4.5,
-            emergency_decel: 9.0,
-            tau: 1.0,
-            sigma: 0.0,
-            max_speed: 55.56,
-        }
-    }
 
     #[test]
     fn primitives_match_worked_values() {

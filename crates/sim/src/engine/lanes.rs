@@ -54,10 +54,7 @@ impl Engine {
                     if x.changed_at != self.time && (x.lc_speed_gain > 0.0 || x.lc_keep_right > 0.0)
                     {
                         if let Some(target) = self.speed_gain(lane as LaneIdx, qi, v) {
-                            self.lane_q[lane].remove(qi);
-                            self.enqueue(target, v as u32);
-                            let link = self.route_link(v, target);
-                            self.set_next_link(v, link);
+                            self.change_to(lane, qi, v, target);
                             let x = &mut self.vehs[v];
                             x.changed_at = self.time;
                             x.gain_wish = 0.0;
@@ -80,10 +77,7 @@ impl Engine {
                 let target_index = if wanted > me { me + 1 } else { me - 1 };
                 let target = self.net.edge_lanes[edge.index()][target_index as usize];
                 if self.secure_on(target, v, None, self.urgent(v)) {
-                    self.lane_q[lane].remove(qi);
-                    self.enqueue(target, v as u32);
-                    let link = self.route_link(v, target);
-                    self.set_next_link(v, link);
+                    self.change_to(lane, qi, v, target);
                 } else if let Some(u) = self.swap_partner(lane as LaneIdx, target, v) {
                     // Both want each other's lane and block each other: swap them, as
                     // SUMO's lane changer does, instead of a deadlock at the lane end.
@@ -134,6 +128,15 @@ impl Engine {
                 && self.secure_on(target, v, Some(u), self.urgent(v))
                 && self.secure_on(lane, u as usize, Some(v as u32), self.urgent(u as usize))
         })
+    }
+
+    /// Moves vehicle `v`, `qi`-th on `lane`, onto `target` beside it, with the link it
+    /// takes from there.
+    fn change_to(&mut self, lane: usize, qi: usize, v: usize, target: LaneIdx) {
+        self.lane_q[lane].remove(qi);
+        self.enqueue(target, v as u32);
+        let link = self.route_link(v, target);
+        self.set_next_link(v, link);
     }
 
     /// Whether vehicle `v` waits at its lane's end for a strategic change (SUMO's urgent
@@ -231,9 +234,7 @@ impl Engine {
                 let full = (metres - krauss::brake_gap(vmax, x.p.decel, x.p.tau)).mx(0.0);
                 let mut secs = accept.mn(full / vmax.mx(0.1));
                 if let Some((gap, v_lead)) = lead.filter(|l| l.1 < vmax) {
-                    let secure = (krauss::brake_gap(vmax, x.p.decel, x.p.tau)
-                        - krauss::brake_gap(v_lead, x.p.decel, 0.0))
-                    .mx(0.0);
+                    let secure = krauss::secure_gap(vmax, x.p.decel, x.p.tau, v_lead, x.p.decel);
                     let g = full.mn(gap - secure);
                     secs = secs.mn(g / (vmax - v_lead));
                 }
@@ -281,10 +282,8 @@ impl Engine {
             if o.pos >= x.pos {
                 // A leader: its back must be a secure gap ahead of our front.
                 let gap = o.pos - o.length - x.pos;
-                let need = (krauss::brake_gap(x.speed, x.p.decel, x.p.tau)
-                    - krauss::brake_gap(o.speed, x.p.decel.mx(o.p.decel), 0.0))
-                .mx(0.0)
-                    + x.min_gap;
+                let b = x.p.decel.mx(o.p.decel);
+                let need = krauss::secure_gap(x.speed, x.p.decel, x.p.tau, o.speed, b) + x.min_gap;
                 if gap < need {
                     return false;
                 }
@@ -296,10 +295,8 @@ impl Engine {
                 let need = if urgent {
                     krauss::brake_gap(o.speed, o.p.emergency_decel, 0.0) + o.min_gap
                 } else {
-                    (krauss::brake_gap(o.speed, o.p.decel, o.p.tau)
-                        - krauss::brake_gap(x.speed, o.p.decel.mx(x.p.decel), 0.0))
-                    .mx(0.0)
-                        + o.min_gap
+                    let b = o.p.decel.mx(x.p.decel);
+                    krauss::secure_gap(o.speed, o.p.decel, o.p.tau, x.speed, b) + o.min_gap
                 };
                 if gap < need {
                     return false;

@@ -2,7 +2,6 @@
 //! two-lane arms EC and WC, one-lane arm SC), with values worked out by hand.
 
 use super::*;
-use crate::krauss::Params;
 use vclight_net::Scenario;
 
 /// The T junction's network, an engine with `routes` (edge ids) all departing at 0 s
@@ -26,14 +25,7 @@ fn tjunction(
         .map(|r| VehicleSpec {
             depart_s: 0.0,
             route: r.iter().map(|e| edge(e)).collect(),
-            params: Params {
-                accel: 2.6,
-                decel: 4.5,
-                emergency_decel: 9.0,
-                tau: 1.0,
-                sigma: 0.0,
-                max_speed: 55.56,
-            },
+            params: crate::krauss::car(),
             length_m: 5.0,
             min_gap_m: 2.5,
             speed_factor: 1.0,
