@@ -183,7 +183,7 @@ fn evaluate_small_grid_writes_everything_and_shards_merge_to_the_same() {
     let mut lines = runs.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "controller,flow,seed,cumulative_queue_veh_s,cumulative_waiting_s,mean_waiting_per_vehicle_s,mean_travel_time_s,throughput,fuel_l"
+        "controller,flow,seed,cumulative_queue_veh_s,cumulative_waiting_s,mean_waiting_per_vehicle_s,mean_travel_time_s,throughput,fuel_l,teleports"
     );
     assert_eq!(lines.count(), 8);
     let summary = read(&full.join("summary.csv"));

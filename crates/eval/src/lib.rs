@@ -34,7 +34,7 @@ pub use grid::{
 };
 pub use summary::{
     compare, mean_std, merge, read_results, summarise, summarise_eval, summary_series,
-    write_outputs, ComparisonRow, Series, Summary,
+    write_outputs, ComparisonRow, Jams, Series, Summary,
 };
 /// A trained model as a signal controller (the one policy-as-controller, `vclight-rl`'s).
 pub use vclight_rl::policy::ModelController;

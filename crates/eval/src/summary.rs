@@ -166,15 +166,19 @@ pub fn write_outputs(out: &Path, order: &[String], results: &[RunResult]) -> Res
             .then(a.run.cmp(&b.run))
             .then(a.seed.cmp(&b.seed))
     });
-    let mut csv = format!("controller,flow,seed,{}\n", Metrics::NAMES.join(","));
+    let mut csv = format!(
+        "controller,flow,seed,{},teleports\n",
+        Metrics::NAMES.join(",")
+    );
     for r in &sorted {
         let vals: Vec<String> = r.metrics.values().iter().map(|v| format!("{v}")).collect();
         csv.push_str(&format!(
-            "{},{},{},{}\n",
+            "{},{},{},{},{}\n",
             r.controller,
             r.flow,
             r.seed,
-            vals.join(",")
+            vals.join(","),
+            r.teleports
         ));
     }
     write_atomic(&out.join("runs.csv"), csv.as_bytes())?;
@@ -183,18 +187,20 @@ pub fn write_outputs(out: &Path, order: &[String], results: &[RunResult]) -> Res
         head.push(format!("{n}_mean"));
         head.push(format!("{n}_std"));
     }
+    head.extend(["teleports_mean", "teleports_std", "runs_with_teleports"].map(String::from));
     let mut s = head.join(",") + "\n";
     for (c, f, st) in &summary {
         let cells: Vec<String> = st
             .iter()
             .flat_map(|(m, d)| [format!("{m}"), format!("{d}")])
             .collect();
-        s.push_str(&format!("{c},{f},{}\n", cells.join(",")));
+        let j = Jams::of(results, c, *f);
+        s.push_str(&format!("{c},{f},{},{}\n", cells.join(","), j.csv()));
     }
     write_atomic(&out.join("summary.csv"), s.as_bytes())?;
     write_atomic(
         &out.join("summary.md"),
-        summary_markdown(&summary, results.len()).as_bytes(),
+        summary_markdown(&summary, results).as_bytes(),
     )?;
     Ok(summary)
 }
@@ -222,13 +228,59 @@ pub fn summary_series(summary: &Summary, k: usize) -> Vec<Series> {
     series
 }
 
-fn summary_markdown(summary: &Summary, n_runs: usize) -> String {
-    let mut md = format!("# Evaluation summary\n\n{n_runs} runs; mean ± standard deviation over the runs of each cell.\n\n");
-    md.push_str("| controller | flow (veh/h) | cumulative queue (veh·s) | cumulative waiting (s) | mean waiting / veh (s) | mean travel time (s) | throughput | fuel (L) |\n");
-    md.push_str("|---|---|---|---|---|---|---|---|\n");
+/// Jam teleports of one controller at one flow: a run whose network jammed somewhere
+/// (the simulator moved a vehicle stuck for 300 s) shows here even when node 9's own
+/// metrics look fine, as happens when the upstream junctions lock up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Jams {
+    /// Mean teleports per run.
+    pub mean: f64,
+    /// Their sample standard deviation.
+    pub std: f64,
+    /// Runs with at least one teleport.
+    pub runs_with: usize,
+    /// Runs.
+    pub runs: usize,
+}
+
+impl Jams {
+    /// The teleports of `controller`'s runs at `flow`.
+    pub fn of(results: &[RunResult], controller: &str, flow: f64) -> Self {
+        let t: Vec<u64> = results
+            .iter()
+            .filter(|r| r.controller == controller && r.flow == flow)
+            .map(|r| r.teleports)
+            .collect();
+        let (mean, std) = mean_std(&t.iter().map(|&x| x as f64).collect::<Vec<_>>());
+        Self {
+            mean,
+            std,
+            runs_with: t.iter().filter(|&&x| x > 0).count(),
+            runs: t.len(),
+        }
+    }
+
+    /// `teleports_mean,teleports_std,runs_with_teleports`.
+    fn csv(&self) -> String {
+        format!("{},{},{}", self.mean, self.std, self.runs_with)
+    }
+
+    /// `mean ± std (runs with any/runs)`.
+    fn markdown(&self) -> String {
+        let Self { mean, std, .. } = self;
+        format!("{mean:.1} ± {std:.1} ({}/{})", self.runs_with, self.runs)
+    }
+}
+
+fn summary_markdown(summary: &Summary, results: &[RunResult]) -> String {
+    let n_runs = results.len();
+    let mut md = format!("# Evaluation summary\n\n{n_runs} runs; mean ± standard deviation over the runs of each cell. Teleports count the whole network's jams (a vehicle stuck 300 s), with the runs that had any.\n\n");
+    md.push_str("| controller | flow (veh/h) | cumulative queue (veh·s) | cumulative waiting (s) | mean waiting / veh (s) | mean travel time (s) | throughput | fuel (L) | teleports (runs with any) |\n");
+    md.push_str("|---|---|---|---|---|---|---|---|---|\n");
     for (c, f, st) in summary {
         let cells: Vec<String> = st.iter().map(|(m, d)| format!("{m:.1} ± {d:.1}")).collect();
-        md.push_str(&format!("| {c} | {f} | {} |\n", cells.join(" | ")));
+        let j = Jams::of(results, c, *f).markdown();
+        md.push_str(&format!("| {c} | {f} | {} | {j} |\n", cells.join(" | ")));
     }
     md
 }
@@ -262,4 +314,52 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Summary> {
         write_atomic(&out.join("config.toml"), t.as_bytes())?;
     }
     write_outputs(out, &order, &results)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(controller: &str, flow: f64, seed: u64, teleports: u64) -> RunResult {
+        RunResult {
+            controller: controller.into(),
+            flow,
+            seed,
+            run: seed as usize,
+            metrics: Metrics::default(),
+            teleports,
+            wall_s: 0.0,
+        }
+    }
+
+    /// Teleports 0, 3 and 5 (by hand): mean 8/3 = 2.667, sample std
+    /// √(((0 − 8/3)² + (3 − 8/3)² + (5 − 8/3)²) / 2) = √(114/18) = 2.517, two runs
+    /// with any; the other controller's and the other flow's runs stay out.
+    #[test]
+    fn teleports_are_summarised_per_controller_and_flow() {
+        let rs = vec![
+            run("fixed", 3000.0, 0, 0),
+            run("fixed", 3000.0, 1, 3),
+            run("fixed", 3000.0, 2, 5),
+            run("fixed", 2000.0, 0, 40),
+            run("actuated", 3000.0, 0, 90),
+        ];
+        let j = Jams::of(&rs, "fixed", 3000.0);
+        assert!((j.mean - 8.0 / 3.0).abs() < 1e-12);
+        assert!((j.std - (114.0f64 / 18.0).sqrt()).abs() < 1e-12);
+        assert_eq!((j.runs_with, j.runs), (2, 3));
+        let dir = tempfile::tempdir().unwrap();
+        write_outputs(dir.path(), &["fixed".into()], &rs).unwrap();
+        let runs = std::fs::read_to_string(dir.path().join("runs.csv")).unwrap();
+        assert!(runs.lines().next().unwrap().ends_with(",teleports"));
+        assert!(runs.contains(",fuel") && runs.lines().any(|l| l.ends_with(",90")));
+        let md = std::fs::read_to_string(dir.path().join("summary.md")).unwrap();
+        assert!(md.contains("| 2.7 ± 2.5 (2/3) |"), "{md}");
+        let csv = std::fs::read_to_string(dir.path().join("summary.csv")).unwrap();
+        assert!(csv
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with(",teleports_mean,teleports_std,runs_with_teleports"));
+    }
 }

@@ -116,6 +116,14 @@ struct ApproachRec {
     arrival: f64,
     arrival_braking: f64,
     leave: f64,
+    /// Speed leaving the link's path (m/s).
+    leave_speed: f64,
+    /// Speed at the link if it brakes now at its decel (0: it can stop before it).
+    arrival_speed_braking: f64,
+    /// Distance to the link when registered (m; 0 on the junction).
+    dist: f64,
+    /// Its deceleration (m/s²).
+    decel: f64,
 }
 
 /// One vehicle for [`Engine::with`]: when it departs, its edges, its type.

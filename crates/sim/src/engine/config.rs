@@ -64,6 +64,13 @@ pub struct SimConfig {
     /// clears the junction with priority, the links crossing it waiting for it. On for
     /// SUMO scenarios, off on the testbed.
     pub sumo_requests: bool,
+    /// SUMO's merge check (`MSLink::blockedByFoe`): a minor vehicle does not merge in
+    /// front of a foe whose braking distance at the link would exceed its own
+    /// (`unsafeMergeSpeeds`), the foe expected to brake for it only at its decel ×
+    /// the waiting vehicle's impatience; every moving vehicle registers at its next link
+    /// however far away it is. Otherwise only foes within their look-ahead count and a
+    /// gap in time suffices. On for SUMO scenarios, off on the testbed.
+    pub sumo_merges: bool,
 }
 
 impl SimConfig {
@@ -79,6 +86,7 @@ impl SimConfig {
             sumo_keep_clear: true,
             sumo_leave_times: true,
             sumo_requests: true,
+            sumo_merges: true,
             ..Self::default()
         }
     }
@@ -99,6 +107,7 @@ impl Default for SimConfig {
             sumo_keep_clear: false,
             sumo_leave_times: false,
             sumo_requests: false,
+            sumo_merges: false,
         }
     }
 }

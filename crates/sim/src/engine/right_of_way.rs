@@ -31,6 +31,10 @@ impl Engine {
                         arrival: x.junction_entry,
                         arrival_braking: x.junction_entry,
                         leave,
+                        leave_speed: x.speed,
+                        arrival_speed_braking: x.speed,
+                        dist: 0.0,
+                        decel: x.p.decel,
                     });
                     continue;
                 }
@@ -39,7 +43,9 @@ impl Engine {
                 }
                 let seen = info.length - x.pos;
                 let lane_max = x.lmax;
-                if seen > x.look {
+                // SUMO registers a moving vehicle at its next link from any distance.
+                let afar = self.cfg.sumo_merges && x.speed > 0.1;
+                if seen > x.look && !afar {
                     continue;
                 }
                 let link = x.next_link;
@@ -67,10 +73,27 @@ impl Engine {
                     (v_link, via.speed * x.factor),
                     v_link.mn(x.speed.mx(v_link)),
                 );
+                let (arrival_speed, leave_speed) =
+                    link_speeds(x, seen, via.length, (v_link, via.speed * x.factor));
+                // SUMO's minimal arrival speed of a vehicle that can no longer stop.
+                let arrival_speed_braking = if can_brake {
+                    0.0
+                } else if seen < x.speed {
+                    arrival_speed
+                } else {
+                    (x.speed * x.speed - 2.0 * x.p.decel * (seen - x.speed * x.p.tau))
+                        .mx(0.0)
+                        .sqrt()
+                        .mn(arrival_speed)
+                };
                 self.approaches[link as usize].push(ApproachRec {
                     arrival,
                     arrival_braking: if can_brake { arrival + 30.0 } else { arrival },
                     leave: arrival + cross,
+                    leave_speed,
+                    arrival_speed_braking,
+                    dist: seen,
+                    decel: x.p.decel,
                 });
             }
         }
@@ -92,11 +115,7 @@ impl Engine {
         if !self.cfg.sumo_leave_times {
             return arrival_time(len, v0, x.p.accel, v_path);
         }
-        let a = x.p.accel;
-        let v_arr = (x.speed * x.speed + 2.0 * a * seen.mx(0.0))
-            .sqrt()
-            .mn(v_link);
-        let v_leave = (v_arr * v_arr + 2.0 * a * len).sqrt().mn(v_path);
+        let (v_arr, v_leave) = link_speeds(x, seen, len, (v_link, v_path));
         len / (0.5 * (v_arr + v_leave)).mx(1e-3)
     }
 
@@ -113,6 +132,7 @@ impl Engine {
                 (v_link, via.speed * x.factor),
                 x.speed.mn(v_link),
             );
+        let speeds = link_speeds(x, seen, via.length, (v_link, via.speed * x.factor));
         for f in &lk.foes {
             let yields = match (lk.control, self.net.links[f.link as usize].control) {
                 (Control::Signal(_), Control::Signal(k)) => {
@@ -120,7 +140,8 @@ impl Engine {
                 }
                 _ => f.yields,
             };
-            if yields && self.foe_due(x, f.link, f.kind == ConflictKind::Merge, (arrival, leave)) {
+            let merge = f.kind == ConflictKind::Merge;
+            if yields && self.foe_due(x, f.link, merge, (arrival, leave), speeds) {
                 return true;
             }
         }
@@ -128,10 +149,41 @@ impl Engine {
     }
 
     /// Whether a vehicle of foe link `foe` is due at the conflict too soon for `x`,
-    /// which would be there over `(arrival, leave)`; `merge`: both end on one lane.
-    fn foe_due(&self, x: &Veh, foe: LinkIdx, merge: bool, (arrival, leave): (f64, f64)) -> bool {
+    /// which would be there over `(arrival, leave)` at speeds `(v_arr, v_leave)`;
+    /// `merge`: both end on one lane.
+    pub(super) fn foe_due(
+        &self,
+        x: &Veh,
+        foe: LinkIdx,
+        merge: bool,
+        (arrival, leave): (f64, f64),
+        (v_arr, v_leave): (f64, f64),
+    ) -> bool {
         let impatience = (x.wait_consec / self.cfg.time_to_impatience_s).clamp(0.0, 1.0);
         let look = self.cfg.gap_acceptance_s;
+        if self.cfg.sumo_merges {
+            // SUMO's `MSLink::blockedByFoe`.
+            let unsafe_merge = |v_lead: f64, v_follow: f64, b_lead: f64, b_follow: f64| {
+                v_lead * v_lead / b_lead <= v_follow * v_follow / b_follow
+            };
+            return self.approaches[foe as usize].iter().any(|a| {
+                let (mut foe_arrival, mut foe_braking_speed) = (a.arrival, a.arrival_speed_braking);
+                if impatience > 0.0 && arrival < a.arrival {
+                    let (t, v) = self.foe_arrival_braking(arrival, a, impatience);
+                    foe_arrival = (1.0 - impatience) * a.arrival + impatience * t;
+                    foe_braking_speed = v;
+                }
+                if a.leave < arrival {
+                    merge
+                        && (arrival - a.leave < look
+                            || unsafe_merge(a.leave_speed, v_arr, a.decel, x.p.decel))
+                } else if foe_arrival > leave + look {
+                    merge && unsafe_merge(v_leave, foe_braking_speed, x.p.decel, a.decel)
+                } else {
+                    true
+                }
+            });
+        }
         self.approaches[foe as usize].iter().any(|a| {
             let foe_arrival = (1.0 - impatience) * a.arrival + impatience * a.arrival_braking;
             if a.leave < arrival {
@@ -163,10 +215,42 @@ impl Engine {
                 (v_link, via.speed * x.factor),
                 x.speed.mn(v_link),
             );
+        let speeds = link_speeds(
+            x,
+            to_wait,
+            via.length - c.at_m,
+            (v_link, via.speed * x.factor),
+        );
         c.foes.iter().any(|&f| {
             let merge = self.net.links[f as usize].to_lane == lk.to_lane;
-            self.foe_due(x, f, merge, (arrival, leave))
+            self.foe_due(x, f, merge, (arrival, leave), speeds)
         })
+    }
+
+    /// When foe `a` would reach its link, and at what speed, if it braked from now on
+    /// at its decel × `impatience` for a vehicle arriving at `arrival` (SUMO's
+    /// `MSLink::computeFoeArrivalTimeBraking`); a foe that can stop in time is 30 s
+    /// later at speed 0.
+    pub(super) fn foe_arrival_braking(
+        &self,
+        arrival: f64,
+        a: &ApproachRec,
+        impatience: f64,
+    ) -> (f64, f64) {
+        if arrival.floor() == a.arrival.floor() {
+            return (a.arrival, a.arrival_speed_braking);
+        }
+        let m = a.decel * impatience;
+        let dt = a.arrival - arrival;
+        let d = dt * m;
+        let area = dt * d / 2.0;
+        let v = a.dist / (a.arrival - self.time + 1.0);
+        let dist2 = a.dist - v * (arrival - self.time);
+        if v * v / (2.0 * m) <= dist2 {
+            return (a.arrival + 30.0, 0.0);
+        }
+        let t = (v - d - 0.5 * (4.0 * (v - d) * (v - d) - 8.0 * m * area).mx(0.0).sqrt()) / m;
+        (a.arrival + t, v - (dt + t) * m)
     }
 
     /// Whether `link`'s light shows red or yellow: its vehicles still inside the
@@ -322,6 +406,16 @@ impl Engine {
 }
 
 /// Time to cover `d` metres from speed `v0`, accelerating at `a` up to `vmax`.
+/// Vehicle `x`'s speed arriving at a link `seen` m ahead (accelerating, at most
+/// `v_link`) and leaving `len` m of its path (at most `v_path`).
+fn link_speeds(x: &Veh, seen: f64, len: f64, (v_link, v_path): (f64, f64)) -> (f64, f64) {
+    let a = x.p.accel;
+    let v_arr = (x.speed * x.speed + 2.0 * a * seen.mx(0.0))
+        .sqrt()
+        .mn(v_link);
+    (v_arr, (v_arr * v_arr + 2.0 * a * len).sqrt().mn(v_path))
+}
+
 fn arrival_time(d: f64, v0: f64, a: f64, vmax: f64) -> f64 {
     if d <= 0.0 {
         return 0.0;

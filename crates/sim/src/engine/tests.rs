@@ -239,3 +239,62 @@ fn a_vehicle_waiting_for_us_inside_is_not_our_leader() {
     e.vehs[0].pos = e.net.lanes[via as usize].length - 0.5;
     assert!(e.beyond(&x, cs, dist, 1).is_finite());
 }
+
+/// SUMO's merge check (`SimConfig::sumo_merges`), by hand. A foe 150 m before its link
+/// at 13.89 m/s (decel 4.5; it could still stop: 13.89² / 9 = 21.4 m < 150) is due in
+/// 10.8 s; we would cross over [0.3, 3] s and leave the junction at 5 m/s.
+/// - Not impatient (no waiting yet): SUMO takes a foe that can stop as braking to 0, and
+///   5² / 4.5 > 0: we may merge in front of it.
+/// - Waited 18 s (impatience 0.1): the foe brakes only at 0.45 m/s². Its mean speed is
+///   150 / 11.8 = 12.712 m/s, and it cannot stop in the 146.19 m left at 0.3 s
+///   (12.712² / 0.9 = 179.5 m). It is delayed x = (7.987 − ½√(4·7.987² − 8·0.45·24.806))
+///   / 0.45 = 3.438 s and arrives at 12.712 − (10.5 + 3.438)·0.45 = 6.44 m/s: its
+///   braking distance exceeds ours (6.44² > 5²), we wait.
+/// - Waited 90 s (0.5): it can stop (12.712² / 4.5 = 35.9 m ≤ 146.19 m): we go again.
+/// - A foe that left 3 s before we arrive, at 3 m/s, while we arrive at 8 m/s: we would
+///   close up on it (3² < 8²), so we wait, although 3 s is more than the 1 s gap.
+///
+/// Without the switch, the first three merge and so does the last (only the 1 s gap).
+#[test]
+fn merges_wait_for_far_foes_that_would_not_brake() {
+    for sumo in [true, false] {
+        let cfg = SimConfig {
+            sumo_merges: sumo,
+            ..SimConfig::scenario()
+        };
+        let (mut e, _, _) = tjunction(&[&["WC", "CS"]], cfg);
+        let now = e.time;
+        let foe = ApproachRec {
+            arrival: now + 10.8,
+            arrival_braking: now + 10.8 + 30.0,
+            leave: now + 12.0,
+            leave_speed: 13.89,
+            arrival_speed_braking: 0.0,
+            dist: 150.0,
+            decel: 4.5,
+        };
+        e.approaches[0] = vec![foe];
+        let due = |e: &Engine, wait: f64, speeds: (f64, f64)| {
+            let mut x = e.vehs[0].clone();
+            x.wait_consec = wait;
+            e.foe_due(&x, 0, true, (now + 0.3, now + 3.0), speeds)
+        };
+        assert!(!due(&e, 0.0, (1.0, 5.0)));
+        assert_eq!(due(&e, 18.0, (1.0, 5.0)), sumo);
+        assert!(!due(&e, 18.0, (1.0, 8.0)), "8² / 4.5 > 6.44² / 4.5");
+        assert!(!due(&e, 90.0, (1.0, 5.0)));
+        let (t, v) = e.foe_arrival_braking(now + 0.3, &foe, 0.1);
+        assert!(
+            (t - now - 14.238).abs() < 2e-3 && (v - 6.44).abs() < 2e-3,
+            "{t} {v}"
+        );
+        e.approaches[0] = vec![ApproachRec {
+            arrival: now - 3.0,
+            arrival_braking: now - 3.0,
+            leave: now - 2.7,
+            leave_speed: 3.0,
+            ..foe
+        }];
+        assert_eq!(due(&e, 0.0, (8.0, 9.0)), sumo);
+    }
+}
