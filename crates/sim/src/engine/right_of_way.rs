@@ -405,7 +405,6 @@ impl Engine {
     }
 }
 
-/// Time to cover `d` metres from speed `v0`, accelerating at `a` up to `vmax`.
 /// Vehicle `x`'s speed arriving at a link `seen` m ahead (accelerating, at most
 /// `v_link`) and leaving `len` m of its path (at most `v_path`).
 fn link_speeds(x: &Veh, seen: f64, len: f64, (v_link, v_path): (f64, f64)) -> (f64, f64) {
@@ -416,6 +415,7 @@ fn link_speeds(x: &Veh, seen: f64, len: f64, (v_link, v_path): (f64, f64)) -> (f
     (v_arr, (v_arr * v_arr + 2.0 * a * len).sqrt().mn(v_path))
 }
 
+/// Time to cover `d` metres from speed `v0`, accelerating at `a` up to `vmax`.
 fn arrival_time(d: f64, v0: f64, a: f64, vmax: f64) -> f64 {
     if d <= 0.0 {
         return 0.0;
