@@ -188,19 +188,23 @@ pub fn write_outputs(out: &Path, order: &[String], results: &[RunResult]) -> Res
         head.push(format!("{n}_std"));
     }
     head.extend(["teleports_mean", "teleports_std", "runs_with_teleports"].map(String::from));
+    // Per summary row, its runs' teleports (for summary.csv and summary.md alike).
+    let jams: Vec<Jams> = summary
+        .iter()
+        .map(|(c, f, _)| Jams::of(results, c, *f))
+        .collect();
     let mut s = head.join(",") + "\n";
-    for (c, f, st) in &summary {
+    for ((c, f, st), j) in summary.iter().zip(&jams) {
         let cells: Vec<String> = st
             .iter()
             .flat_map(|(m, d)| [format!("{m}"), format!("{d}")])
             .collect();
-        let j = Jams::of(results, c, *f);
         s.push_str(&format!("{c},{f},{},{}\n", cells.join(","), j.csv()));
     }
     write_atomic(&out.join("summary.csv"), s.as_bytes())?;
     write_atomic(
         &out.join("summary.md"),
-        summary_markdown(&summary, results).as_bytes(),
+        summary_markdown(&summary, &jams, results.len()).as_bytes(),
     )?;
     Ok(summary)
 }
@@ -272,14 +276,13 @@ impl Jams {
     }
 }
 
-fn summary_markdown(summary: &Summary, results: &[RunResult]) -> String {
-    let n_runs = results.len();
+fn summary_markdown(summary: &Summary, jams: &[Jams], n_runs: usize) -> String {
     let mut md = format!("# Evaluation summary\n\n{n_runs} runs; mean ± standard deviation over the runs of each cell. Teleports count the whole network's jams (a vehicle stuck 300 s), with the runs that had any.\n\n");
     md.push_str("| controller | flow (veh/h) | cumulative queue (veh·s) | cumulative waiting (s) | mean waiting / veh (s) | mean travel time (s) | throughput | fuel (L) | teleports (runs with any) |\n");
     md.push_str("|---|---|---|---|---|---|---|---|---|\n");
-    for (c, f, st) in summary {
+    for ((c, f, st), j) in summary.iter().zip(jams) {
         let cells: Vec<String> = st.iter().map(|(m, d)| format!("{m:.1} ± {d:.1}")).collect();
-        let j = Jams::of(results, c, *f).markdown();
+        let j = j.markdown();
         md.push_str(&format!("| {c} | {f} | {} | {j} |\n", cells.join(" | ")));
     }
     md
