@@ -272,6 +272,16 @@ pub struct TransferConfig {
     /// The study's warm-up (s; the paper's study has none).
     #[serde(default)]
     pub warmup_s: f64,
+    /// The study's training seeds: every study model is trained once per seed, and its
+    /// figures are the mean over them (a gap of a few per cent is below the spread
+    /// between training runs of one seed). Empty: `train.seed` alone. The first seed's
+    /// model keeps the bare label (`PPO-250m`), the others gain `-s<seed>`.
+    #[serde(default)]
+    pub train_seeds: Vec<u64>,
+    /// The range-randomised model's episodes (default: `train.episodes`): one model
+    /// learning every range may be given what the per-range models get together.
+    #[serde(default)]
+    pub randomised_episodes: Option<usize>,
 }
 
 impl TransferConfig {
@@ -289,14 +299,18 @@ impl TransferConfig {
             study_flows: Vec::new(),
             randomised: None,
             warmup_s: 0.0,
+            train_seeds: Vec::new(),
+            randomised_episodes: None,
         }
     }
 
     /// The range study (issue 21's protocol) on the vclight preset with the physical
-    /// (range-aware) state and no phase features: models at 150, 250, 300, 400, 500 and 600 m and one
-    /// randomised over 150–600 m, each run at 150, 250, 400, 500 and 600 m, at 1000,
-    /// 1600 and 2500 veh/h, 2 h with 30 min warm-up, 10 runs, seeds from 10 000 (the
-    /// evaluation seeds, disjoint from every training seed).
+    /// (range-aware) state and no phase features: models at 150, 250, 300, 400, 500 and
+    /// 600 m and one randomised over 150–600 m (given 1600 episodes, what the per-range
+    /// models at 150, 250, 400 and 600 m get together), each trained with seeds 0 and 1;
+    /// each run at 150, 250, 400, 500 and 600 m, at 1000, 1600 and 2500 veh/h, 2 h with
+    /// 30 min warm-up, 10 runs, seeds from 10 000 (the evaluation seeds, disjoint from
+    /// every training seed).
     pub fn ranges() -> Self {
         let mut train = TrainConfig::for_preset(Preset::Vclight);
         train.env.partition.features = vclight_core::state::Features::Physical;
@@ -314,6 +328,8 @@ impl TransferConfig {
             study_flows: vec![1000.0, 1600.0, 2500.0],
             randomised: Some([150.0, 600.0]),
             warmup_s: 1800.0,
+            train_seeds: vec![0, 1],
+            randomised_episodes: Some(1600),
         }
     }
 
@@ -337,8 +353,38 @@ pub fn model_name(range: f64) -> String {
     format!("PPO-{range:.0}m")
 }
 
+/// The label of study model `name` trained with its `k`-th training seed `seed`: the
+/// first keeps `name`, the others are `name-s<seed>` (`PPO-250m-s1`).
+pub fn seed_label(name: &str, k: usize, seed: u64) -> String {
+    if k == 0 {
+        name.to_string()
+    } else {
+        format!("{name}-s{seed}")
+    }
+}
+
 impl TransferConfig {
-    /// The models to train, by label: one PPO per range at the fixed flow, and the
+    /// The study's training seeds (`train_seeds`, or `train.seed` alone).
+    pub fn seeds(&self) -> Vec<u64> {
+        if self.train_seeds.is_empty() {
+            vec![self.train.seed]
+        } else {
+            self.train_seeds.clone()
+        }
+    }
+
+    /// The labels of study model `name`, one per training seed (the first is `name`).
+    pub fn seed_labels(&self, name: &str) -> Vec<String> {
+        let seeds = self.seeds();
+        seeds
+            .iter()
+            .enumerate()
+            .map(|(k, &s)| seed_label(name, k, s))
+            .collect()
+    }
+
+    /// The models to train, by label: one PPO per range at the fixed flow (with a
+    /// study: per range and training seed, and the randomised one per seed), and the
     /// stochastic-demand one at the deployment range when asked for.
     pub fn models(&self) -> Vec<(String, TrainConfig)> {
         let cfg = self;
@@ -360,7 +406,25 @@ impl TransferConfig {
             tc.algo = vclight_rl::checkpoint::Algo::Ppo;
             tc.env.range_m = deploy;
             tc.range_interval_m = Some(iv);
+            if let Some(e) = cfg.randomised_episodes {
+                tc.episodes = e;
+            }
             models.push((crate::range_study::randomised_name(iv), tc));
+        }
+        if cfg.has_study() {
+            // Every range model and the randomised one, once per training seed.
+            let seeds = cfg.seeds();
+            models = models
+                .into_iter()
+                .flat_map(|(name, tc)| {
+                    seeds.iter().enumerate().map(move |(k, &seed)| {
+                        (
+                            seed_label(&name, k, seed),
+                            TrainConfig { seed, ..tc.clone() },
+                        )
+                    })
+                })
+                .collect();
         }
         if cfg.stochastic {
             let mut tc = cfg.train.clone();
@@ -639,26 +703,40 @@ mod tests {
             names,
             [
                 "PPO-300m",
+                "PPO-300m-s1",
                 "PPO-500m",
+                "PPO-500m-s1",
                 "PPO-150m",
+                "PPO-150m-s1",
                 "PPO-250m",
+                "PPO-250m-s1",
                 "PPO-400m",
+                "PPO-400m-s1",
                 "PPO-600m",
-                "PPO-150-600m"
+                "PPO-600m-s1",
+                "PPO-150-600m",
+                "PPO-150-600m-s1"
             ]
         );
         assert!(models.iter().all(|(_, tc)| tc.demand == cfg.train.demand));
-        assert_eq!(models[6].1.range_interval_m, Some([150.0, 600.0]));
+        let seeds: Vec<u64> = models.iter().map(|(_, tc)| tc.seed).collect();
+        assert_eq!(seeds, [0, 1].repeat(7));
+        assert_eq!(models[12].1.range_interval_m, Some([150.0, 600.0]));
+        // The randomised model gets its own budget, the per-range ones the preset's.
+        assert_eq!((models[12].1.episodes, models[11].1.episodes), (1600, 400));
         assert!(models.iter().all(|(_, tc)| tc.validate().is_ok()));
         let evals = cfg.study_eval_configs(Path::new("out"));
         assert_eq!(evals.len(), 5);
         let (d, dir, ec) = &evals[0];
         assert_eq!((*d, ec.env.range_m), (150.0, 150.0));
         assert!(dir.ends_with("eval/range-150m"));
-        assert_eq!(ec.controllers.len(), 5, "{:?}", ec.controllers);
-        assert!(ec.controllers[2].starts_with("model:PPO-300m at 150m="));
+        // fixed, the two seeds of the 150 m model and of each of the three visitors.
+        assert_eq!(ec.controllers.len(), 9, "{:?}", ec.controllers);
+        assert!(ec.controllers[2].starts_with("model:PPO-150m-s1="));
+        assert!(ec.controllers[3].starts_with("model:PPO-300m at 150m="));
+        assert!(ec.controllers[4].starts_with("model:PPO-300m-s1 at 150m="));
         // At 500 m the paper's 500 m model is the reference, not a visitor.
-        assert_eq!(evals[3].2.controllers.len(), 4);
+        assert_eq!(evals[3].2.controllers.len(), 7);
         // The paper's study is unchanged: fixed 1600 veh/h, no randomised model.
         let paper = TransferConfig::paper().models();
         assert!(paper.iter().all(

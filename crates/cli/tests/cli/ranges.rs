@@ -120,3 +120,73 @@ fn training_options_refuse_bad_values() {
         assert!(stderr(&out).contains(says), "{args:?}: {}", stderr(&out));
     }
 }
+
+/// The range study end to end at a toy budget: every study model once per training
+/// seed (the randomised one with its own episodes), every seed run at every study
+/// range, and the report's rows, per-seed figures, cell counts and plot.
+#[test]
+fn range_study_trains_each_seed_and_reports_per_seed_gaps() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut cfg = vclight_eval::experiments::TransferConfig::ranges();
+    cfg.ranges = vec![250.0];
+    cfg.study_ranges = vec![150.0, 250.0];
+    cfg.study_flows = vec![1000.0];
+    cfg.randomised = Some([150.0, 250.0]);
+    cfg.train_seeds = vec![0, 3];
+    cfg.randomised_episodes = Some(2);
+    cfg.train.episodes = 1;
+    cfg.train.envs = 1;
+    cfg.train.env.horizon_s = 120.0;
+    cfg.runs = 1;
+    cfg.duration_s = 240.0;
+    cfg.warmup_s = 0.0;
+    let c = tmp.path().join("study.toml");
+    std::fs::write(&c, toml::to_string(&cfg).unwrap()).unwrap();
+    let out_dir = tmp.path().join("out");
+    let out = vclight(&[
+        "experiment",
+        "transfer",
+        "--config",
+        c.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--jobs",
+        "1",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    // Two ranges and the randomised model, two seeds each.
+    for (dir, episodes, seed) in [
+        ("ppo-250m", 1, 0),
+        ("ppo-250m-s3", 1, 3),
+        ("ppo-150m-s3", 1, 3),
+        ("ppo-150-250m", 2, 0),
+        ("ppo-150-250m-s3", 2, 3),
+    ] {
+        let d = out_dir.join("models").join(dir);
+        assert_eq!(
+            vclight_eval::experiments::episodes_done(&d),
+            episodes,
+            "{dir}"
+        );
+        let t = std::fs::read_to_string(d.join("config.toml")).unwrap();
+        assert!(t.contains(&format!("\nseed = {seed}\n")), "{dir}: {t}");
+    }
+    let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(md.contains("Training seeds [0, 3]"), "{md}");
+    // At 150 m: the 250 m model and the randomised one, each seed's figure beside the
+    // mean ("a / b"); at 250 m only the randomised one visits.
+    let rows: Vec<&str> = md
+        .lines()
+        .filter(|l| l.starts_with("| 150 | 1000 |") || l.starts_with("| 250 | 1000 |"))
+        .collect();
+    assert_eq!(rows.len(), 3, "{md}");
+    assert!(
+        rows.iter().all(|r| r.matches(" / ").count() == 2),
+        "{rows:?}"
+    );
+    assert!(
+        md.contains("| PPO-150-250m | ") && md.contains(" of 2 |"),
+        "{md}"
+    );
+    assert!(out_dir.join("plots/range_gap.png").is_file());
+}
