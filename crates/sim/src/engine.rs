@@ -106,6 +106,12 @@ struct Veh {
     /// Per lane of its current edge (by index, up to [`LC_LANES`]), how far that lane
     /// leads along its route: set when it enters the edge, for the lane-change model.
     edge_reach: [Reach; LC_LANES],
+    /// LC2013's look-ahead speed (m/s): its speed when rising, else 0.9 of the last
+    /// value and 0.1 of its speed; sets how early a strategic change turns urgent.
+    look_ahead_speed: f64,
+    /// The speed a blocked changer asked of it in the last lane-change pass, for this
+    /// step (∞: none; [`SimConfig::sumo_cooperation`]).
+    help_cap: f64,
 }
 
 /// Lanes of an edge the lane-change model compares (wider edges: the first ones).
@@ -394,6 +400,8 @@ impl Engine {
                 keep_right_wish: 0.0,
                 holds: false,
                 changed_at: f64::NEG_INFINITY,
+                look_ahead_speed: 0.0,
+                help_cap: f64::INFINITY,
                 edge_reach: [NO_REACH; LC_LANES],
             });
             routes.extend(edges.iter().copied());

@@ -71,6 +71,15 @@ pub struct SimConfig {
     /// however far away it is. Otherwise only foes within their look-ahead count and a
     /// gap in time suffices. On for SUMO scenarios, off on the testbed.
     pub sumo_merges: bool,
+    /// LC2013's help for a blocked strategic changer (`slowDownForBlocked`, and
+    /// `informFollower`'s "let it in"): a vehicle that must change lanes soon (SUMO's
+    /// urgency: the lane's free length ahead, less what queues on the target lane,
+    /// below its look-ahead distance) and finds the target lane's follower too close
+    /// asks the nearest vehicle behind it there to follow it, as its leader, in the
+    /// next step, when that takes no more than normal braking. Otherwise a changer on a
+    /// queued lane waits at the lane end for a gap that the target queue closes again.
+    /// On for SUMO scenarios, off on the testbed.
+    pub sumo_cooperation: bool,
 }
 
 impl SimConfig {
@@ -87,6 +96,7 @@ impl SimConfig {
             sumo_leave_times: true,
             sumo_requests: true,
             sumo_merges: true,
+            sumo_cooperation: true,
             ..Self::default()
         }
     }
@@ -108,6 +118,7 @@ impl Default for SimConfig {
             sumo_leave_times: false,
             sumo_requests: false,
             sumo_merges: false,
+            sumo_cooperation: false,
         }
     }
 }

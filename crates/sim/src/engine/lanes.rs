@@ -11,8 +11,13 @@
 //!   lane builds up a wish to return there (LC2013's `myKeepRightProbability`,
 //!   scaled by `lcKeepRight`).
 //!
-//! Cooperative changes (making room for a blocked changer) and the speed advice
-//! between changers and their neighbours are not modelled (see `docs/native.md`).
+//! - **help for a blocked changer** (LC2013's `slowDownForBlocked` and
+//!   `informFollower`, with [`super::SimConfig::sumo_cooperation`]): a strategic
+//!   changer whose change has turned urgent asks the nearest vehicle behind it on the
+//!   target lane to follow it, so the gap opens instead of closing.
+//!
+//! Cooperative changes (a vehicle changing lanes to make room for a blocked changer)
+//! and the changer's own speed advice are not modelled (see `docs/native.md`).
 
 use super::{Engine, Veh, LC_LANES, NONE, NO_REACH, ROUTE_LOOKAHEAD};
 use crate::krauss::{self, FastMinMax};
@@ -30,6 +35,10 @@ const SPEED_GAIN_RIGHT: f64 = 2.0;
 const SPEED_GAIN_MIN_TIME_S: f64 = 20.0;
 /// How much faster its own lane must be before a right-hand lane's gain decays (m/s).
 const RIGHT_TOLERANCE_MPS: f64 = 5.0 / 3.6;
+/// LC2013's strategic look-ahead (`LOOK_FORWARD`, s at the look-ahead speed) and its
+/// factor for changes to the left (`lcLookaheadLeft`).
+const LOOK_FORWARD_S: f64 = 10.0;
+const LOOKAHEAD_LEFT: f64 = 2.0;
 /// LC2013's keep-right acceptance time factor and averaging time (s).
 const KEEP_RIGHT_ACCEPTANCE: f64 = 7.0;
 const KEEP_RIGHT_TIME_S: f64 = 5.0;
@@ -95,9 +104,53 @@ impl Engine {
                     self.set_next_link(u as usize, link);
                     self.totals.swaps += 1;
                 } else {
+                    if self.cfg.sumo_cooperation {
+                        let offset = (wanted - me).unsigned_abs() as f64;
+                        self.ask_for_help(lane as LaneIdx, target, v, offset, wanted > me);
+                    }
                     qi += 1;
                 }
             }
+        }
+    }
+
+    /// LC2013's help for blocked changer `v` on `lane`, `offset` lanes from one that
+    /// leads on, toward `target` (to the left when `left`). Its change is urgent when
+    /// the free length ahead on its lane, less what stands ahead of it on the target
+    /// lane (vehicles and their minGaps), per lane to cross, is below its look-ahead
+    /// distance (`laDist`: 10 s at its look-ahead speed, twice that to the left, plus
+    /// two of its lengths with minGap). Then the nearest vehicle behind it on the
+    /// target lane, its front more than 0.1 m behind our back (with its minGap), is
+    /// asked to follow it in the next step, if that needs no more than its decel.
+    fn ask_for_help(&mut self, lane: LaneIdx, target: LaneIdx, v: usize, offset: f64, left: bool) {
+        let x = &self.vehs[v];
+        let la_dist = x.look_ahead_speed * LOOK_FORWARD_S * if left { LOOKAHEAD_LEFT } else { 1.0 }
+            + 2.0 * (x.length + x.min_gap);
+        let q = &self.lane_q[target as usize];
+        let occupied: f64 = q
+            .iter()
+            .map(|&u| &self.vehs[u as usize])
+            .filter(|o| o.pos > x.pos)
+            .map(|o| o.length + o.min_gap)
+            .sum();
+        let usable = self.net.lanes[lane as usize].length - x.pos - occupied;
+        if usable / offset >= la_dist {
+            return;
+        }
+        let back = x.pos - x.length;
+        // The queue runs front first: the first one far enough behind is the nearest.
+        let Some(&u) = q.iter().find(|&&u| {
+            let o = &self.vehs[u as usize];
+            back - o.pos - o.min_gap > 0.1
+        }) else {
+            return;
+        };
+        let o = &self.vehs[u as usize];
+        let gap = back - o.pos - o.min_gap;
+        let r = krauss::follow_speed(&o.p, o.speed, gap, x.speed, x.p.decel);
+        if r >= krauss::min_next_speed(&o.p, o.speed) {
+            let f = &mut self.vehs[u as usize];
+            f.help_cap = f.help_cap.mn(r);
         }
     }
 

@@ -298,3 +298,59 @@ fn merges_wait_for_far_foes_that_would_not_brake() {
         assert_eq!(due(&e, 0.0, (8.0, 9.0)), sumo);
     }
 }
+
+/// LC2013's help for a blocked changer (`SimConfig::sumo_cooperation`), by hand.
+/// Vehicle 0 turns left (EC → CS: only EC_1 turns left) but stands on EC_0 at 280 m of
+/// 292.8; vehicle 1, a left turner too, comes along EC_1 at 6 m/s with its front at
+/// 268 m.
+/// - Vehicle 0's change is urgent: its look-ahead speed is 0, so `laDist` is two of
+///   its lengths with minGap, 15 m, and 12.8 m of lane are left (nothing queues ahead
+///   on EC_1).
+/// - The change is blocked: our back at 275 m is 7 m ahead of vehicle 1's front, below
+///   its secure gap at 6 m/s plus its minGap.
+/// - Vehicle 1 is asked to follow us with the gap 275 − 268 − 2.5 = 4.5 m to a
+///   standing leader: `max_safe_stop_speed(4.5 − 0.001, 4.5, τ 1)`, with n = 0 steps
+///   of braking, is v = g / τ = 4.499 m/s. That needs 1.5 m/s of braking, within its
+///   decel: the request stands.
+///
+/// So vehicle 1 slows behind us and we change in front of it, in the next step. Without
+/// the rule it drives on to the stop line (the light is red) and stands beside us: ten
+/// seconds on, we still wait on EC_0. Further up the lane (200 m), the change is not
+/// urgent yet and nobody is asked.
+#[test]
+fn a_blocked_urgent_changer_is_let_in() {
+    let scene = |coop: bool, at: f64| {
+        let cfg = SimConfig {
+            sumo_cooperation: coop,
+            ..SimConfig::scenario()
+        };
+        let (mut e, lane, _) = tjunction(&[&["EC", "CS"], &["EC", "CS"]], cfg);
+        place(&mut e, 0, lane("EC_0"), at, 0.0);
+        place(&mut e, 1, lane("EC_1"), at - 12.0, 6.0);
+        (e, lane("EC_1"))
+    };
+    let (mut e, l1) = scene(true, 280.0);
+    e.change_lanes();
+    assert!(
+        (e.vehs[1].help_cap - 4.499).abs() < 1e-9,
+        "{}",
+        e.vehs[1].help_cap
+    );
+    assert_eq!(e.lane_q[l1 as usize], vec![1], "still blocked");
+    let (mut e, _) = scene(false, 280.0);
+    e.change_lanes();
+    assert_eq!(e.vehs[1].help_cap, f64::INFINITY);
+    let (mut e, _) = scene(true, 200.0);
+    e.change_lanes();
+    assert_eq!(e.vehs[1].help_cap, f64::INFINITY, "not urgent at 200 m");
+
+    for (coop, order) in [(true, vec![0, 1]), (false, vec![1])] {
+        // The scene as the last step's lane-change pass left it, then ten steps.
+        let (mut e, l1) = scene(coop, 280.0);
+        e.change_lanes();
+        for _ in 0..10 {
+            e.step();
+        }
+        assert_eq!(e.lane_q[l1 as usize], order, "cooperation {coop}");
+    }
+}
