@@ -3,7 +3,9 @@
 //!
 //! - **Lanes**: every normal lane with SUMO's own length and speed (edges in file
 //!   order, lanes by index); `vclight_net` edges that are not roads (internal,
-//!   connectors) get no lane of their own.
+//!   connectors) get no lane of their own, and neither do lanes that no vehicle class
+//!   of the native backend may use (sidewalks, bicycle lanes: `allow`/`disallow`), nor
+//!   edges made only of such lanes. A lane's index counts the edge's drivable lanes.
 //! - **Links**: every connection from a normal lane to a normal lane. Its path across
 //!   the junction is the chain of internal lanes SUMO built (`via`, then the internal
 //!   connections after it), as one internal lane of the chain's total length at the
@@ -59,6 +61,10 @@ fn refuse(net: &NetModel, j: usize, what: &str) -> String {
     )
 }
 
+/// The vehicle classes the native backend runs (`Scenario::check_native` refuses the
+/// others): a lane none of them may use is left out of the simulated network.
+const NATIVE_CLASSES: [&str; 4] = ["passenger", "truck", "bus", "delivery"];
+
 fn turn_of(dir: &str) -> Turn {
     match dir {
         "r" | "R" => Turn::Right,
@@ -88,6 +94,13 @@ impl Network {
             if e.function != EdgeFunction::Normal {
                 continue;
             }
+            let drivable = |l: &vclight_net::LaneIdx| {
+                NATIVE_CLASSES.iter().any(|c| net.lanes[l.ix()].allows(c))
+            };
+            if !e.lanes.iter().any(drivable) {
+                // A footpath or cycle path: not part of the road network.
+                continue;
+            }
             if imp.edge_of.len() >= u16::MAX as usize {
                 return Err(format!(
                     "{} edges: the native backend takes at most {}",
@@ -101,12 +114,20 @@ impl Network {
             let mut mine = Vec::new();
             for &l in &e.lanes {
                 let lane = &net.lanes[l.ix()];
+                if !NATIVE_CLASSES.iter().any(|c| lane.allows(c)) {
+                    // A sidewalk, a bicycle lane: no vehicle of the native backend may
+                    // drive there, so it is no lane to insert on or change to.
+                    continue;
+                }
                 let idx = lanes.len() as LaneIdx;
                 imp.lane[l.ix()] = Some(idx);
+                // The index among the edge's drivable lanes, right to left: what the
+                // lane changer counts neighbours by.
+                let index = mine.len().min(u8::MAX as usize) as u8;
                 mine.push(idx);
                 lanes.push(Lane {
                     edge: id,
-                    index: lane.index.min(u8::MAX as usize) as u8,
+                    index,
                     length: lane.length.max(0.1),
                     speed: lane.speed,
                     internal: None,
@@ -390,6 +411,49 @@ mod tests {
         let r1 = sim.reach(lane("A3B3.150.00_1"), &rest, ROUTE_LOOKAHEAD);
         assert_eq!((r0.steps, r1.steps), (0, 1));
         assert!((r0.metres - 37.2).abs() < 1e-9, "the bay's own length");
+    }
+
+    /// Lanes no native vehicle class may use are left out: with EC_0 a sidewalk
+    /// (`allow="pedestrian"`), EC keeps one lane, EC_1, now the edge's lane 0 for the
+    /// lane changer, and only its links; SC, all sidewalk, is no edge at all. The other
+    /// links keep their junction indices.
+    #[test]
+    fn lanes_no_vehicle_may_use_are_left_out() {
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios/tjunction/tjunction.net.xml");
+        let text = std::fs::read_to_string(&p).unwrap();
+        let (full, full_imp) =
+            Network::from_net(&vclight_net::netxml::parse(&p, &text).unwrap()).unwrap();
+        let text = text
+            .replace(
+                r#"<lane id="EC_0" index="0""#,
+                r#"<lane id="EC_0" index="0" allow="pedestrian""#,
+            )
+            .replace(
+                r#"<lane id="SC_0" index="0""#,
+                r#"<lane id="SC_0" index="0" disallow="all""#,
+            );
+        let net = vclight_net::netxml::parse(&p, &text).unwrap();
+        let (sim, imp) = Network::from_net(&net).unwrap();
+        let lane = |id: &str| imp.lane[net.lane(id).unwrap().ix()];
+        assert_eq!(lane("EC_0"), None);
+        assert_eq!(lane("SC_0"), None);
+        assert_eq!(imp.edge[net.edge("SC").unwrap().ix()], None);
+        let ec = imp.edge[net.edge("EC").unwrap().ix()].unwrap();
+        let ec1 = lane("EC_1").unwrap();
+        assert_eq!(sim.edge_lanes[ec.index()], vec![ec1]);
+        assert_eq!(sim.lanes[ec1 as usize].index, 0);
+        // EC_0's link to CW and SC's two are gone; every other one is still there.
+        assert_eq!(sim.links.len(), full.links.len() - 3);
+        let cw = imp.edge[net.edge("CW").unwrap().ix()].unwrap();
+        assert!(sim.link_to(ec1, cw).is_some());
+        let junction = |i: &Imported| {
+            i.junction_links
+                .iter()
+                .map(|j| j.iter().filter(|l| l.is_some()).count())
+                .sum::<usize>()
+        };
+        assert_eq!(junction(&imp), junction(&full_imp) - 3);
     }
 
     /// The junction-local order assumed here (incoming lanes in `incLanes` order, each
