@@ -91,6 +91,8 @@ struct Veh {
     lmax: f64,
     /// This step's look-ahead distance, set in phase 1.
     look: f64,
+    /// Its vehicle class bit: the lanes it may use.
+    class: u8,
     /// `lcSpeedGain` and `lcKeepRight` of its type.
     lc_speed_gain: f64,
     lc_keep_right: f64,
@@ -155,6 +157,8 @@ pub struct VehicleSpec {
     /// SUMO's `lcKeepRight`: eagerness to return to the right (0: never; SUMO's
     /// default 1).
     pub lc_keep_right: f64,
+    /// Its vehicle class ([`crate::network::class`] bit): which lanes it may use.
+    pub class: u8,
 }
 
 /// A vehicle's trip so far, as SUMO's tripinfo has it.
@@ -316,6 +320,8 @@ impl Engine {
                 // The testbed's vTypes switch speed gain and keep right off (SPEC §9).
                 lc_speed_gain: 0.0,
                 lc_keep_right: 0.0,
+                // Every testbed lane is open to every class.
+                class: crate::network::class::PASSENGER,
             });
         }
         let n_edges = tb.edges.len();
@@ -376,6 +382,7 @@ impl Engine {
                 p,
                 length: t.length_m,
                 min_gap: t.min_gap_m,
+                class: t.class,
                 factor: 1.0,
                 speed_mean: t.speed_factor,
                 speed_dev: t.speed_dev,
@@ -586,8 +593,9 @@ impl Engine {
     /// The link vehicle `vi` takes at the end of `lane` (on its current route edge), or
     /// [`NONE`] where that lane does not lead on: [`Network::route_link`].
     fn route_link(&self, vi: usize, lane: LaneIdx) -> LinkIdx {
+        let x = &self.vehs[vi];
         self.net
-            .route_link(lane, self.route_rest(&self.vehs[vi]))
+            .route_link(lane, self.route_rest(x), x.class)
             .unwrap_or(NONE)
     }
 
@@ -595,12 +603,12 @@ impl Engine {
     /// `departLane="best"`): among the lanes that lead farthest along the route without
     /// a lane change ([`Network::reach`]; all lanes on the last edge), the one with the
     /// most free space at its start; ties go to the rightmost.
-    fn choose_lane(&self, edge: EdgeId, rest: &[EdgeId]) -> LaneIdx {
+    fn choose_lane(&self, edge: EdgeId, rest: &[EdgeId], class: u8) -> LaneIdx {
         let lanes = &self.net.edge_lanes[edge.index()];
-        let far = |l: LaneIdx| self.net.reach(l, rest, ROUTE_LOOKAHEAD);
+        let far = |l: LaneIdx| self.net.reach(l, rest, ROUTE_LOOKAHEAD, class);
         let mut farthest = NO_REACH;
         if self.cfg.sumo_insertion && lanes.len() > 1 {
-            for &l in lanes {
+            for &l in lanes.iter().filter(|&&l| self.net.allows(l, class)) {
                 let r = far(l);
                 if r.better_than(farthest) {
                     farthest = r;
@@ -609,12 +617,12 @@ impl Engine {
         }
         let mut best = NONE;
         let mut best_space = f64::NEG_INFINITY;
-        for &l in lanes {
+        for &l in lanes.iter().filter(|&&l| self.net.allows(l, class)) {
             let leads_on = if self.cfg.sumo_insertion {
                 lanes.len() == 1 || !farthest.better_than(far(l))
             } else {
                 rest.first()
-                    .is_none_or(|&a| self.net.link_to(l, a).is_some())
+                    .is_none_or(|&a| self.net.link_for(l, a, class).is_some())
             };
             if !leads_on {
                 continue;

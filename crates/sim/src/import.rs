@@ -4,8 +4,10 @@
 //! - **Lanes**: every normal lane with SUMO's own length and speed (edges in file
 //!   order, lanes by index); `vclight_net` edges that are not roads (internal,
 //!   connectors) get no lane of their own, and neither do lanes that no vehicle class
-//!   of the native backend may use (sidewalks, bicycle lanes: `allow`/`disallow`), nor
-//!   edges made only of such lanes. A lane's index counts the edge's drivable lanes.
+//!   of the native backend (passenger, truck, bus, delivery) may use (sidewalks,
+//!   bicycle lanes: `allow`/`disallow`), nor edges made only of such lanes. The others
+//!   record which of those classes may use them (a bus lane: buses only). A lane's
+//!   index counts the edge's drivable lanes.
 //! - **Links**: every connection from a normal lane to a normal lane. Its path across
 //!   the junction is the chain of internal lanes SUMO built (`via`, then the internal
 //!   connections after it), as one internal lane of the chain's total length at the
@@ -28,7 +30,9 @@
 //! left_before_right, traffic_light_right_on_red, rail signals, …) are refused naming
 //! the junction, so nothing runs under a rule it does not follow.
 
-use crate::network::{ConflictKind, Cont, Control, Foe, Lane, LaneIdx, Link, LinkIdx, Network};
+use crate::network::{
+    class, ConflictKind, Cont, Control, Foe, Lane, LaneIdx, Link, LinkIdx, Network,
+};
 use std::collections::HashMap;
 use vclight_core::junction::Turn;
 use vclight_core::testbed::EdgeId;
@@ -61,10 +65,6 @@ fn refuse(net: &NetModel, j: usize, what: &str) -> String {
     )
 }
 
-/// The vehicle classes the native backend runs (`Scenario::check_native` refuses the
-/// others): a lane none of them may use is left out of the simulated network.
-const NATIVE_CLASSES: [&str; 4] = ["passenger", "truck", "bus", "delivery"];
-
 fn turn_of(dir: &str) -> Turn {
     match dir {
         "r" | "R" => Turn::Right,
@@ -95,7 +95,9 @@ impl Network {
                 continue;
             }
             let drivable = |l: &vclight_net::LaneIdx| {
-                NATIVE_CLASSES.iter().any(|c| net.lanes[l.ix()].allows(c))
+                class::NAMES
+                    .iter()
+                    .any(|(c, _)| net.lanes[l.ix()].allows(c))
             };
             if !e.lanes.iter().any(drivable) {
                 // A footpath or cycle path: not part of the road network.
@@ -114,7 +116,11 @@ impl Network {
             let mut mine = Vec::new();
             for &l in &e.lanes {
                 let lane = &net.lanes[l.ix()];
-                if !NATIVE_CLASSES.iter().any(|c| lane.allows(c)) {
+                let classes = class::NAMES
+                    .iter()
+                    .filter(|(c, _)| lane.allows(c))
+                    .fold(0, |m, &(_, b)| m | b);
+                if classes == 0 {
                     // A sidewalk, a bicycle lane: no vehicle of the native backend may
                     // drive there, so it is no lane to insert on or change to.
                     continue;
@@ -133,6 +139,7 @@ impl Network {
                     internal: None,
                     node9_incoming: None,
                     node9_exit: None,
+                    classes,
                 });
             }
             edge_lanes.push(mine);
@@ -239,6 +246,8 @@ impl Network {
                         internal: Some(link),
                         node9_incoming: None,
                         node9_exit: None,
+                        // The lane it enters says who may take the link.
+                        classes: class::ALL,
                     });
                     lane_links[from as usize].push(link);
                     edge_incoming_links[to_edge.index()].push(link);
@@ -395,7 +404,7 @@ mod tests {
         let lane = |id: &str| imp.lane[s.net.lane(id).unwrap().ix()].unwrap();
         let target = |rest: &[&str]| {
             let rest: Vec<EdgeId> = rest.iter().map(|e| edge(e)).collect();
-            let link = sim.route_link(lane("A3B3_0"), &rest).unwrap();
+            let link = sim.route_link(lane("A3B3_0"), &rest, class::ALL).unwrap();
             sim.links[link as usize].to_lane
         };
         assert_eq!(target(&["A3B3.150.00", "B3top1"]), lane("A3B3.150.00_1"));
@@ -407,8 +416,8 @@ mod tests {
         assert_eq!(sim.links[first as usize].to_lane, lane("A3B3.150.00_0"));
         // How far each bay lane leads a left turner: lane 1 one more step than lane 0.
         let rest = [edge("B3top1")];
-        let r0 = sim.reach(lane("A3B3.150.00_0"), &rest, ROUTE_LOOKAHEAD);
-        let r1 = sim.reach(lane("A3B3.150.00_1"), &rest, ROUTE_LOOKAHEAD);
+        let r0 = sim.reach(lane("A3B3.150.00_0"), &rest, ROUTE_LOOKAHEAD, class::ALL);
+        let r1 = sim.reach(lane("A3B3.150.00_1"), &rest, ROUTE_LOOKAHEAD, class::ALL);
         assert_eq!((r0.steps, r1.steps), (0, 1));
         assert!((r0.metres - 37.2).abs() < 1e-9, "the bay's own length");
     }

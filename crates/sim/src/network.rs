@@ -73,6 +73,35 @@ pub struct Lane {
     pub node9_incoming: Option<u8>,
     /// For node 9's exit lanes, the index `approach·2 + lane`.
     pub node9_exit: Option<u8>,
+    /// The vehicle classes that may use it ([`class`] bits; `allow`/`disallow` of an
+    /// imported lane, every class elsewhere).
+    pub classes: u8,
+}
+
+/// The vehicle classes the native backend tells apart on lanes, one bit each.
+pub mod class {
+    /// `passenger` (and the testbed's cars).
+    pub const PASSENGER: u8 = 1;
+    /// `truck`.
+    pub const TRUCK: u8 = 2;
+    /// `bus`.
+    pub const BUS: u8 = 4;
+    /// `delivery`.
+    pub const DELIVERY: u8 = 8;
+    /// Every class.
+    pub const ALL: u8 = PASSENGER | TRUCK | BUS | DELIVERY;
+    /// The classes by SUMO name, in bit order.
+    pub const NAMES: [(&str, u8); 4] = [
+        ("passenger", PASSENGER),
+        ("truck", TRUCK),
+        ("bus", BUS),
+        ("delivery", DELIVERY),
+    ];
+
+    /// The bit of SUMO vehicle class `name`, if the native backend runs it.
+    pub fn of(name: &str) -> Option<u8> {
+        NAMES.iter().find(|(n, _)| *n == name).map(|&(_, b)| b)
+    }
 }
 
 /// How a link's right of way is decided.
@@ -219,6 +248,7 @@ impl Network {
                     internal: None,
                     node9_incoming: incoming,
                     node9_exit: exit,
+                    classes: class::ALL,
                 });
                 edge_lanes[e.id.index()].push(idx);
             }
@@ -282,6 +312,7 @@ impl Network {
                 internal: Some(link_idx),
                 node9_incoming: None,
                 node9_exit: None,
+                classes: class::ALL,
             });
             let from_lane = edge_lanes[from.id.index()][c.from_lane as usize];
             let to_lane = edge_lanes[to.id.index()][c.to_lane as usize];
@@ -402,17 +433,31 @@ impl Network {
             .find(|&l| self.links[l as usize].to_edge == to)
     }
 
+    /// Whether a vehicle of class bits `class` may drive on `lane`.
+    pub fn allows(&self, lane: LaneIdx, class: u8) -> bool {
+        self.lanes[lane as usize].classes & class != 0
+    }
+
+    /// The link from `lane` to edge `to` onto a lane that class `class` may use.
+    pub fn link_for(&self, lane: LaneIdx, to: EdgeId, class: u8) -> Option<LinkIdx> {
+        self.lane_links[lane as usize].iter().copied().find(|&l| {
+            let lk = &self.links[l as usize];
+            lk.to_edge == to && self.allows(lk.to_lane, class)
+        })
+    }
+
     /// The link a vehicle on `lane` takes toward `rest[0]`, the rest of its route
     /// following: where the lane has several links to that edge (a lane that splits
     /// into a turn bay), the one whose target lane leads on along the route the
     /// farthest without a lane change, as SUMO's best lanes choose the continuation;
-    /// the first in file order among equals.
-    pub fn route_link(&self, lane: LaneIdx, rest: &[EdgeId]) -> Option<LinkIdx> {
+    /// the first in file order among equals. Only links onto lanes that class bits
+    /// `class` may use count.
+    pub fn route_link(&self, lane: LaneIdx, rest: &[EdgeId], class: u8) -> Option<LinkIdx> {
         let to = *rest.first()?;
-        let mut links = self.lane_links[lane as usize]
-            .iter()
-            .copied()
-            .filter(|&l| self.links[l as usize].to_edge == to);
+        let mut links = self.lane_links[lane as usize].iter().copied().filter(|&l| {
+            let lk = &self.links[l as usize];
+            lk.to_edge == to && self.allows(lk.to_lane, class)
+        });
         let first = links.next()?;
         let mut best = (first, None);
         for l in links {
@@ -421,9 +466,15 @@ impl Network {
                     self.links[first as usize].to_lane,
                     &rest[1..],
                     ROUTE_LOOKAHEAD,
+                    class,
                 )
             });
-            let r = self.reach(self.links[l as usize].to_lane, &rest[1..], ROUTE_LOOKAHEAD);
+            let r = self.reach(
+                self.links[l as usize].to_lane,
+                &rest[1..],
+                ROUTE_LOOKAHEAD,
+                class,
+            );
             if r.better_than(reach_best) {
                 best = (l, Some(r));
             }
@@ -432,8 +483,9 @@ impl Network {
     }
 
     /// How far a vehicle on `lane` can follow `rest` (the route edges after the lane's)
-    /// without changing lanes, looking `depth` steps ahead: SUMO's best-lanes length.
-    pub fn reach(&self, lane: LaneIdx, rest: &[EdgeId], depth: usize) -> Reach {
+    /// without changing lanes, looking `depth` steps ahead: SUMO's best-lanes length,
+    /// over lanes that class bits `class` may use.
+    pub fn reach(&self, lane: LaneIdx, rest: &[EdgeId], depth: usize, class: u8) -> Reach {
         let here = Reach {
             steps: 0,
             metres: self.lanes[lane as usize].length,
@@ -444,10 +496,10 @@ impl Network {
         let mut best = here;
         for &l in &self.lane_links[lane as usize] {
             let lk = &self.links[l as usize];
-            if lk.to_edge != to {
+            if lk.to_edge != to || !self.allows(lk.to_lane, class) {
                 continue;
             }
-            let on = self.reach(lk.to_lane, &rest[1..], depth - 1);
+            let on = self.reach(lk.to_lane, &rest[1..], depth - 1, class);
             let r = Reach {
                 steps: on.steps + 1,
                 metres: here.metres + self.lanes[lk.via as usize].length + on.metres,

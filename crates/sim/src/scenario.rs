@@ -110,6 +110,9 @@ fn vehicles(s: &Scenario, imp: &Imported) -> Result<Vec<VehicleSpec>, String> {
                 speed_dev: t.speed_dev,
                 lc_speed_gain: lc("lcSpeedGain")?,
                 lc_keep_right: lc("lcKeepRight")?,
+                class: crate::network::class::of(&t.vclass).ok_or_else(|| {
+                    format!("vType {}: vClass {} on the native backend", t.id, t.vclass)
+                })?,
             })
         })
         .collect()

@@ -104,7 +104,7 @@ impl Engine {
     fn depart_lane(&self, v: u32) -> crate::network::LaneIdx {
         let x = &self.vehs[v as usize];
         let edge = self.route_edge(x, x.route_idx).expect("route edge");
-        self.choose_lane(edge, self.route_rest(x))
+        self.choose_lane(edge, self.route_rest(x), x.class)
     }
 
     /// Puts a vehicle at the start of its current route edge (front at length + 0.1 m,

@@ -79,12 +79,17 @@ impl Engine {
                 let me = self.net.lanes[lane].index as i32;
                 let wanted = self.net.edge_lanes[edge.index()]
                     .iter()
-                    .filter(|&&l| self.net.link_to(l, after).is_some())
+                    .filter(|&&l| self.net.link_for(l, after, x.class).is_some())
                     .map(|&l| self.net.lanes[l as usize].index as i32)
                     .min_by_key(|&i| (i - me).abs())
                     .expect("some lane continues");
                 let target_index = if wanted > me { me + 1 } else { me - 1 };
                 let target = self.net.edge_lanes[edge.index()][target_index as usize];
+                if !self.net.allows(target, x.class) {
+                    // A lane it may not use lies between (a bus lane): no way across.
+                    qi += 1;
+                    continue;
+                }
                 if self.secure_on(target, v, None, self.urgent(v)) {
                     self.change_to(lane, qi, v, target);
                 } else if let Some(u) = self.swap_partner(lane as LaneIdx, target, v) {
@@ -172,12 +177,14 @@ impl Engine {
             let after = self.route_edge(o, o.route_idx + 1).expect("next edge");
             let wanted = self.net.edge_lanes[edge.index()]
                 .iter()
-                .filter(|&&l| self.net.link_to(l, after).is_some())
+                .filter(|&&l| self.net.link_for(l, after, o.class).is_some())
                 .map(|&l| self.net.lanes[l as usize].index as i32)
                 .min_by_key(|&i| (i - t_index).abs());
             let toward_me =
                 wanted.is_some_and(|w| (w - t_index).signum() == (my_index - t_index).signum());
             toward_me
+                && self.net.allows(lane, o.class)
+                && self.net.allows(target, x.class)
                 && self.secure_on(target, v, Some(u), self.urgent(v))
                 && self.secure_on(lane, u as usize, Some(v as u32), self.urgent(u as usize))
         })
@@ -215,7 +222,7 @@ impl Engine {
         if lanes.len() > 1 {
             let rest = self.route_rest(x);
             for (r, &l) in reach.iter_mut().zip(lanes) {
-                *r = self.net.reach(l, rest, ROUTE_LOOKAHEAD);
+                *r = self.net.reach(l, rest, ROUTE_LOOKAHEAD, x.class);
             }
         }
         self.vehs[vi].edge_reach = reach;
@@ -264,7 +271,8 @@ impl Engine {
         };
         let side = |k: usize| {
             let r = *x.edge_reach.get(k)?;
-            (k < lanes.len() && !mine.better_than(r)).then(|| (lanes[k], r.metres))
+            (k < lanes.len() && self.net.allows(lanes[k], x.class) && !mine.better_than(r))
+                .then(|| (lanes[k], r.metres))
         };
         let (right, left) = (me.checked_sub(1).and_then(side), side(me + 1));
         let time_left = |metres: f64| metres / x.speed.mx(0.1) > SPEED_GAIN_MIN_TIME_S;

@@ -350,7 +350,7 @@ impl Engine {
             let rest = self.route_rest(x);
             let further = rest
                 .get(1..)
-                .and_then(|r| self.net.route_link(target, r))
+                .and_then(|r| self.net.route_link(target, r, x.class))
                 .map(|l| &self.net.links[l as usize]);
             match further {
                 Some(l2) if self.passable(l2) => {

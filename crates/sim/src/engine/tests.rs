@@ -32,6 +32,7 @@ fn tjunction(
             speed_dev: 0.0,
             lc_speed_gain: 1.0,
             lc_keep_right: 1.0,
+            class: crate::network::class::PASSENGER,
         })
         .collect();
     let n_edges = net.edge_lanes.len();
@@ -352,5 +353,68 @@ fn a_blocked_urgent_changer_is_let_in() {
             e.step();
         }
         assert_eq!(e.lane_q[l1 as usize], order, "cooperation {coop}");
+    }
+}
+
+/// Lane permissions between the native classes: with EC_0 a bus lane
+/// (`allow="bus"`), two cars and a bus due at 0 s on EC toward CW (both lanes lead
+/// there). The first car takes EC_1, the only lane it may use; the second follows it
+/// there a step later rather than take the free bus lane; the bus takes EC_0, free,
+/// the rightmost. For a minute, with keep right and speed gain on, no car is ever on
+/// EC_0. Without the restriction the first car departs on EC_0, the rightmost of two
+/// free lanes.
+#[test]
+fn cars_keep_off_a_bus_lane() {
+    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/tjunction/tjunction.net.xml");
+    let text = std::fs::read_to_string(&p).unwrap();
+    for bus_lane in [true, false] {
+        let text = if bus_lane {
+            text.replace(
+                r#"<lane id="EC_0" index="0""#,
+                r#"<lane id="EC_0" index="0" allow="bus""#,
+            )
+        } else {
+            text.clone()
+        };
+        let model = vclight_net::netxml::parse(&p, &text).unwrap();
+        let (net, imp) = Network::from_net(&model).unwrap();
+        let edge = |id: &str| imp.edge[model.edge(id).unwrap().ix()].unwrap();
+        let lane = |id: &str| imp.lane[model.lane(id).unwrap().ix()].unwrap();
+        let spec = |class| VehicleSpec {
+            depart_s: 0.0,
+            route: vec![edge("EC"), edge("CW")],
+            params: crate::krauss::car(),
+            length_m: 5.0,
+            min_gap_m: 2.5,
+            speed_factor: 1.0,
+            speed_dev: 0.0,
+            lc_speed_gain: 1.0,
+            lc_keep_right: 1.0,
+            class,
+        };
+        use crate::network::class::{BUS, PASSENGER};
+        let specs = [spec(PASSENGER), spec(PASSENGER), spec(BUS)];
+        let cfg = SimConfig {
+            sigma: Some(0.0),
+            speed_dev: Some(0.0),
+            ..SimConfig::scenario()
+        };
+        let n_edges = net.edge_lanes.len();
+        let mut e = Engine::with(net, n_edges, &specs, 0.0, 1, cfg).unwrap();
+        let (l0, l1) = (lane("EC_0"), lane("EC_1"));
+        e.step();
+        if bus_lane {
+            assert_eq!(e.lane_q[l1 as usize], vec![0, 1], "the cars");
+            assert_eq!(e.lane_q[l0 as usize], vec![2], "the bus");
+            for _ in 0..60 {
+                e.step();
+                for v in [0, 1] {
+                    assert_ne!(e.vehs[v].lane, l0, "car {v} at {} s", e.time);
+                }
+            }
+        } else {
+            assert_eq!(e.vehs[0].lane, l0, "the first car takes the rightmost lane");
+        }
     }
 }
