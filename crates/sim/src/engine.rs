@@ -294,7 +294,7 @@ impl Engine {
             if i > 0 && trips[i - 1].depart_s > t.depart_s {
                 return Err(format!("trips must be sorted by departure (trip {i})"));
             }
-            if let Some((k, from, to)) = net.unconnected_step(&edges) {
+            if let Some((k, from, to)) = net.unconnected_step(&edges, crate::network::class::ALL) {
                 return Err(format!(
                     "trip {i}: no lane of edge {} leads to edge {} (step {k} of its route; \
                      U-turns are not allowed at the testbed's junctions)",
@@ -362,10 +362,19 @@ impl Engine {
             if edges.len() > u16::MAX as usize {
                 return Err(format!("vehicle {i}: a route of {} edges", edges.len()));
             }
-            if let Some((k, from, to)) = net.unconnected_step(edges) {
+            if let Some((k, from, to)) = net.unconnected_step(edges, t.class) {
                 return Err(format!(
-                    "vehicle {i}: no lane of edge {} leads to edge {} (step {k} of its route)",
+                    "vehicle {i}: no lane of edge {} that its class may use leads to edge {} (step {k} of its route)",
                     from.0, to.0
+                ));
+            }
+            if !net.edge_lanes[edges[0].index()]
+                .iter()
+                .any(|&l| net.allows(l, t.class))
+            {
+                return Err(format!(
+                    "vehicle {i}: no lane of its first edge {} is open to its class",
+                    edges[0].0
                 ));
             }
             if !sources.contains(&edges[0]) {

@@ -414,13 +414,14 @@ impl Network {
         }
     }
 
-    /// The first step of `edges` that no lane connects (e.g. a U-turn, which the
-    /// testbed's junctions do not allow), as `(k, from, to)`: `edges[k]` → `edges[k+1]`.
-    pub fn unconnected_step(&self, edges: &[EdgeId]) -> Option<(usize, EdgeId, EdgeId)> {
+    /// The first step of `edges` that no lane connects for class bits `class` (e.g. a
+    /// U-turn, which the testbed's junctions do not allow, or a bus-only connection for
+    /// a car), as `(k, from, to)`: `edges[k]` → `edges[k+1]`.
+    pub fn unconnected_step(&self, edges: &[EdgeId], class: u8) -> Option<(usize, EdgeId, EdgeId)> {
         edges.windows(2).enumerate().find_map(|(k, w)| {
             let connected = self.edge_lanes[w[0].index()]
                 .iter()
-                .any(|&l| self.link_to(l, w[1]).is_some());
+                .any(|&l| self.allows(l, class) && self.link_for(l, w[1], class).is_some());
             (!connected).then_some((k, w[0], w[1]))
         })
     }

@@ -418,3 +418,56 @@ fn cars_keep_off_a_bus_lane() {
         }
     }
 }
+
+/// A route its class may not drive is refused when the engine is built, naming the
+/// vehicle: a car on EC when both of EC's lanes are bus lanes.
+#[test]
+fn a_route_closed_to_its_class_is_refused() {
+    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/tjunction/tjunction.net.xml");
+    let text = std::fs::read_to_string(&p)
+        .unwrap()
+        .replace(
+            r#"<lane id="EC_0" index="0""#,
+            r#"<lane id="EC_0" index="0" allow="bus""#,
+        )
+        .replace(
+            r#"<lane id="EC_1" index="1""#,
+            r#"<lane id="EC_1" index="1" allow="bus""#,
+        );
+    let model = vclight_net::netxml::parse(&p, &text).unwrap();
+    let (net, imp) = Network::from_net(&model).unwrap();
+    let edge = |id: &str| imp.edge[model.edge(id).unwrap().ix()].unwrap();
+    let spec = |route: Vec<EdgeId>| VehicleSpec {
+        depart_s: 0.0,
+        route,
+        params: crate::krauss::car(),
+        length_m: 5.0,
+        min_gap_m: 2.5,
+        speed_factor: 1.0,
+        speed_dev: 0.0,
+        lc_speed_gain: 1.0,
+        lc_keep_right: 1.0,
+        class: crate::network::class::PASSENGER,
+    };
+    let n = net.edge_lanes.len();
+    for (route, want) in [
+        (vec![edge("EC"), edge("CW")], "no lane of edge"),
+        (vec![edge("EC")], "no lane of its first edge"),
+    ] {
+        let err = Engine::with(
+            net.clone(),
+            n,
+            &[spec(route)],
+            0.0,
+            1,
+            SimConfig::scenario(),
+        )
+        .err()
+        .expect("refused");
+        assert!(
+            err.starts_with("vehicle 0: ") && err.contains(want),
+            "{err}"
+        );
+    }
+}
