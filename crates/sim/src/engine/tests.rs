@@ -455,16 +455,17 @@ fn a_route_closed_to_its_class_is_refused() {
         (vec![edge("EC"), edge("CW")], "no lane of edge"),
         (vec![edge("EC")], "no lane of its first edge"),
     ] {
-        let err = Engine::with(
+        let built = Engine::with(
             net.clone(),
             n,
             &[spec(route)],
             0.0,
             1,
             SimConfig::scenario(),
-        )
-        .err()
-        .expect("refused");
+        );
+        let Err(err) = built else {
+            panic!("accepted a route closed to its class ({want})");
+        };
         assert!(
             err.starts_with("vehicle 0: ") && err.contains(want),
             "{err}"
