@@ -65,6 +65,15 @@ fn refuse(net: &NetModel, j: usize, what: &str) -> String {
     )
 }
 
+/// The native vehicle classes ([`class`] bits) that may use `lane` (0: none, a
+/// sidewalk or a bicycle lane).
+fn classes_of(lane: &vclight_net::Lane) -> u8 {
+    class::NAMES
+        .iter()
+        .filter(|(c, _)| lane.allows(c))
+        .fold(0, |m, &(_, b)| m | b)
+}
+
 fn turn_of(dir: &str) -> Turn {
     match dir {
         "r" | "R" => Turn::Right,
@@ -94,12 +103,7 @@ impl Network {
             if e.function != EdgeFunction::Normal {
                 continue;
             }
-            let drivable = |l: &vclight_net::LaneIdx| {
-                class::NAMES
-                    .iter()
-                    .any(|(c, _)| net.lanes[l.ix()].allows(c))
-            };
-            if !e.lanes.iter().any(drivable) {
+            if e.lanes.iter().all(|l| classes_of(&net.lanes[l.ix()]) == 0) {
                 // A footpath or cycle path: not part of the road network.
                 continue;
             }
@@ -116,10 +120,7 @@ impl Network {
             let mut mine = Vec::new();
             for &l in &e.lanes {
                 let lane = &net.lanes[l.ix()];
-                let classes = class::NAMES
-                    .iter()
-                    .filter(|(c, _)| lane.allows(c))
-                    .fold(0, |m, &(_, b)| m | b);
+                let classes = classes_of(lane);
                 if classes == 0 {
                     // A sidewalk, a bicycle lane: no vehicle of the native backend may
                     // drive there, so it is no lane to insert on or change to.
@@ -365,11 +366,26 @@ impl Network {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::network::ROUTE_LOOKAHEAD;
     use std::path::PathBuf;
     use vclight_net::Scenario;
+
+    /// The T junction's network model with lanes' attributes added: each `(lane id,
+    /// attribute)` gives that lane, say, `allow="bus"` (lane permissions by hand).
+    pub(crate) fn tjunction_with(extra: &[(&str, &str)]) -> NetModel {
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios/tjunction/tjunction.net.xml");
+        let mut text = std::fs::read_to_string(&p).unwrap();
+        for (id, attr) in extra {
+            let index = id.rsplit('_').next().unwrap();
+            let tag = format!(r#"<lane id="{id}" index="{index}""#);
+            assert!(text.contains(&tag), "no lane {id}");
+            text = text.replace(&tag, &format!("{tag} {attr}"));
+        }
+        vclight_net::netxml::parse(&p, &text).unwrap()
+    }
 
     fn scenario(name: &str) -> Scenario {
         let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -428,21 +444,11 @@ mod tests {
     /// links keep their junction indices.
     #[test]
     fn lanes_no_vehicle_may_use_are_left_out() {
-        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("../../scenarios/tjunction/tjunction.net.xml");
-        let text = std::fs::read_to_string(&p).unwrap();
-        let (full, full_imp) =
-            Network::from_net(&vclight_net::netxml::parse(&p, &text).unwrap()).unwrap();
-        let text = text
-            .replace(
-                r#"<lane id="EC_0" index="0""#,
-                r#"<lane id="EC_0" index="0" allow="pedestrian""#,
-            )
-            .replace(
-                r#"<lane id="SC_0" index="0""#,
-                r#"<lane id="SC_0" index="0" disallow="all""#,
-            );
-        let net = vclight_net::netxml::parse(&p, &text).unwrap();
+        let (full, full_imp) = Network::from_net(&tjunction_with(&[])).unwrap();
+        let net = tjunction_with(&[
+            ("EC_0", r#"allow="pedestrian""#),
+            ("SC_0", r#"disallow="all""#),
+        ]);
         let (sim, imp) = Network::from_net(&net).unwrap();
         let lane = |id: &str| imp.lane[net.lane(id).unwrap().ix()];
         assert_eq!(lane("EC_0"), None);

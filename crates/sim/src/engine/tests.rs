@@ -2,6 +2,8 @@
 //! two-lane arms EC and WC, one-lane arm SC), with values worked out by hand.
 
 use super::*;
+use crate::import::tests::tjunction_with;
+use crate::network::class;
 use vclight_net::Scenario;
 
 /// The T junction's network, an engine with `routes` (edge ids) all departing at 0 s
@@ -22,18 +24,7 @@ fn tjunction(
     let lane = move |id: &str| imp.lane[s.net.lane(id).unwrap().ix()].unwrap();
     let specs: Vec<VehicleSpec> = routes
         .iter()
-        .map(|r| VehicleSpec {
-            depart_s: 0.0,
-            route: r.iter().map(|e| edge(e)).collect(),
-            params: crate::krauss::car(),
-            length_m: 5.0,
-            min_gap_m: 2.5,
-            speed_factor: 1.0,
-            speed_dev: 0.0,
-            lc_speed_gain: 1.0,
-            lc_keep_right: 1.0,
-            class: crate::network::class::PASSENGER,
-        })
+        .map(|r| car_spec(r.iter().map(|e| edge(e)).collect(), class::PASSENGER))
         .collect();
     let n_edges = net.edge_lanes.len();
     let cfg = SimConfig {
@@ -43,6 +34,23 @@ fn tjunction(
     };
     let e = Engine::with(net, n_edges, &specs, 0.0, 1, cfg).unwrap();
     (e, lane, edge)
+}
+
+/// A vehicle of SUMO's default vType (no speed spread) of class bit `class` on
+/// `route`, due at 0 s.
+fn car_spec(route: Vec<EdgeId>, class: u8) -> VehicleSpec {
+    VehicleSpec {
+        depart_s: 0.0,
+        route,
+        params: crate::krauss::car(),
+        length_m: 5.0,
+        min_gap_m: 2.5,
+        speed_factor: 1.0,
+        speed_dev: 0.0,
+        lc_speed_gain: 1.0,
+        lc_keep_right: 1.0,
+        class,
+    }
 }
 
 /// Puts vehicle `v` on `lane` at `pos` with `speed` (as a test scene).
@@ -365,36 +373,22 @@ fn a_blocked_urgent_changer_is_let_in() {
 /// free lanes.
 #[test]
 fn cars_keep_off_a_bus_lane() {
-    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios/tjunction/tjunction.net.xml");
-    let text = std::fs::read_to_string(&p).unwrap();
     for bus_lane in [true, false] {
-        let text = if bus_lane {
-            text.replace(
-                r#"<lane id="EC_0" index="0""#,
-                r#"<lane id="EC_0" index="0" allow="bus""#,
-            )
+        let extra: &[(&str, &str)] = if bus_lane {
+            &[("EC_0", r#"allow="bus""#)]
         } else {
-            text.clone()
+            &[]
         };
-        let model = vclight_net::netxml::parse(&p, &text).unwrap();
+        let model = tjunction_with(extra);
         let (net, imp) = Network::from_net(&model).unwrap();
         let edge = |id: &str| imp.edge[model.edge(id).unwrap().ix()].unwrap();
         let lane = |id: &str| imp.lane[model.lane(id).unwrap().ix()].unwrap();
-        let spec = |class| VehicleSpec {
-            depart_s: 0.0,
-            route: vec![edge("EC"), edge("CW")],
-            params: crate::krauss::car(),
-            length_m: 5.0,
-            min_gap_m: 2.5,
-            speed_factor: 1.0,
-            speed_dev: 0.0,
-            lc_speed_gain: 1.0,
-            lc_keep_right: 1.0,
-            class,
-        };
-        use crate::network::class::{BUS, PASSENGER};
-        let specs = [spec(PASSENGER), spec(PASSENGER), spec(BUS)];
+        let spec = |class| car_spec(vec![edge("EC"), edge("CW")], class);
+        let specs = [
+            spec(class::PASSENGER),
+            spec(class::PASSENGER),
+            spec(class::BUS),
+        ];
         let cfg = SimConfig {
             sigma: Some(0.0),
             speed_dev: Some(0.0),
@@ -423,33 +417,10 @@ fn cars_keep_off_a_bus_lane() {
 /// vehicle: a car on EC when both of EC's lanes are bus lanes.
 #[test]
 fn a_route_closed_to_its_class_is_refused() {
-    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios/tjunction/tjunction.net.xml");
-    let text = std::fs::read_to_string(&p)
-        .unwrap()
-        .replace(
-            r#"<lane id="EC_0" index="0""#,
-            r#"<lane id="EC_0" index="0" allow="bus""#,
-        )
-        .replace(
-            r#"<lane id="EC_1" index="1""#,
-            r#"<lane id="EC_1" index="1" allow="bus""#,
-        );
-    let model = vclight_net::netxml::parse(&p, &text).unwrap();
+    let model = tjunction_with(&[("EC_0", r#"allow="bus""#), ("EC_1", r#"allow="bus""#)]);
     let (net, imp) = Network::from_net(&model).unwrap();
     let edge = |id: &str| imp.edge[model.edge(id).unwrap().ix()].unwrap();
-    let spec = |route: Vec<EdgeId>| VehicleSpec {
-        depart_s: 0.0,
-        route,
-        params: crate::krauss::car(),
-        length_m: 5.0,
-        min_gap_m: 2.5,
-        speed_factor: 1.0,
-        speed_dev: 0.0,
-        lc_speed_gain: 1.0,
-        lc_keep_right: 1.0,
-        class: crate::network::class::PASSENGER,
-    };
+    let spec = |route| car_spec(route, class::PASSENGER);
     let n = net.edge_lanes.len();
     for (route, want) in [
         (vec![edge("EC"), edge("CW")], "no lane of edge"),
