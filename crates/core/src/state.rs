@@ -182,6 +182,20 @@ impl StateTensor {
         let n = self.lanes * self.cells;
         &self.data[c * n..(c + 1) * n]
     }
+
+    /// The same cells with the rows in another order: row `i` of the result is row
+    /// `order[i]` here, in every channel (a model reading a junction's rows in its own
+    /// order, [`crate::layout::LayoutMap`]).
+    pub fn rows_in(&self, order: &[usize]) -> StateTensor {
+        let mut out = StateTensor::zeros(order.len(), self.cells);
+        for c in 0..N_CHANNELS {
+            for (i, &r) in order.iter().enumerate() {
+                let (to, from) = (out.idx(c, i, 0), self.idx(c, r, 0));
+                out.data[to..to + self.cells].copy_from_slice(&self.data[from..from + self.cells]);
+            }
+        }
+        out
+    }
 }
 
 /// Encodes one lane's detections into row `lane` of `out` (which must be zeroed there).

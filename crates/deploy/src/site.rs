@@ -372,8 +372,9 @@ impl SiteSpec {
 }
 
 /// Checks the sites given to a model at start-up: each must have a layout the model's
-/// maps onto ([`Meta::actions_at`]: the same rows, actions mapped by the movements
-/// they serve, or any layout within a phase-scoring model's size; a testbed model
+/// maps onto ([`Meta::actions_at`]: the same rows, or the same approaches from another
+/// starting one, actions mapped by the movements they serve, or any layout within a
+/// phase-scoring model's size; a testbed model
 /// takes none), its range must fit the model's partition,
 /// and no intersection may have two. Indexed by intersection id.
 pub(crate) fn check_sites(
@@ -413,9 +414,19 @@ pub(crate) fn check_sites(
     }
     let mut out = BTreeMap::new();
     for mut s in sites {
-        s.map = meta
+        let mapped = meta
             .actions_at(&s.site.layout.signature())
             .map_err(|m| s.refuse(m))?;
+        if !mapped.rows_in_order() {
+            // The model reads the site's rows in its own order (the same approaches
+            // from another starting one): the site as the model sees it, its frames
+            // still naming lanes by id.
+            let mut site = s.site.clone();
+            site.layout = site.layout.reordered(&mapped.rows);
+            s = SiteSpec::new(site, Some(&s.intersection), &s.file)
+                .map_err(|e| s.refuse(e.message))?;
+        }
+        s.map = mapped.actions;
         let pad = s.padding(meta).map_err(|m| s.refuse(m))?;
         if meta.phase_scoring() {
             s.incidence = pad.incidence(&s.site.layout.phase_rows(), &s.map);

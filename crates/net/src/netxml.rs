@@ -392,3 +392,64 @@ fn parse_shape(e: &Element<'_>, s: &str) -> Result<Vec<[f64; 2]>, NetError> {
         })
         .collect()
 }
+
+/// The `.net.xml` text `net` turned by 90° clockwise about the origin: every junction
+/// position (`x="…" y="…"`) and shape point (`shape="x,y[,z] …"`) (x, y) becomes
+/// (y, −x); lengths, lanes, links, requests and programs are left as written. The
+/// same junctions from another side: a simulator runs it exactly as `net`, while the
+/// bearings of its approaches turn by 90° — how a model's independence of a
+/// junction's orientation is checked (NETWORKS §6's row mapping by approach rank). A
+/// coordinate that is not a number is an error naming it.
+pub fn turned_quarter(net: &str) -> Result<String, String> {
+    let num = |s: &str| {
+        s.parse::<f64>()
+            .map_err(|e| format!("coordinate {s:?}: {e}"))
+    };
+    let point = |p: &str| -> Result<String, String> {
+        let c = p
+            .split(',')
+            .map(num)
+            .collect::<Result<Vec<f64>, String>>()?;
+        if c.len() < 2 {
+            return Err(format!("shape point {p:?} has no y"));
+        }
+        let mut out = vec![format!("{:.2}", c[1]), format!("{:.2}", -c[0])];
+        out.extend(c[2..].iter().map(|z| format!("{z:.2}")));
+        Ok(out.join(","))
+    };
+    let unclosed = |what: &str| format!("an unclosed {what} attribute");
+    let mut out = String::with_capacity(net.len());
+    let mut rest = net;
+    loop {
+        let (xy, sh) = (rest.find(" x=\""), rest.find(" shape=\""));
+        let at = match (xy, sh) {
+            (None, None) => break,
+            (Some(a), Some(b)) => a.min(b),
+            (a, b) => a.or(b).expect("one found"),
+        };
+        out.push_str(&rest[..at]);
+        rest = &rest[at..];
+        if Some(at) == sh {
+            let body = &rest[" shape=\"".len()..];
+            let end = body.find('"').ok_or_else(|| unclosed("shape"))?;
+            let pts = body[..end]
+                .split_whitespace()
+                .map(point)
+                .collect::<Result<Vec<String>, String>>()?;
+            out.push_str(&format!(" shape=\"{}\"", pts.join(" ")));
+            rest = &body[end + 1..];
+        } else {
+            let body = &rest[" x=\"".len()..];
+            let xe = body.find('"').ok_or_else(|| unclosed("x"))?;
+            let after = body[xe + 1..]
+                .strip_prefix(" y=\"")
+                .ok_or_else(|| format!("x=\"{}\" without a y after it", &body[..xe]))?;
+            let ye = after.find('"').ok_or_else(|| unclosed("y"))?;
+            let (x, y) = (num(&body[..xe])?, num(&after[..ye])?);
+            out.push_str(&format!(" x=\"{y:.2}\" y=\"{:.2}\"", -x));
+            rest = &after[ye + 1..];
+        }
+    }
+    out.push_str(rest);
+    Ok(out)
+}

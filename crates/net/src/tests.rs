@@ -312,3 +312,37 @@ fn demand_scale() {
     assert_eq!(s.scaled(0.5, 1).unwrap().vehicles, half.vehicles);
     assert!(s.scaled(0.0, 1).is_err() && s.scaled(f64::NAN, 1).is_err());
 }
+
+/// A network turned by 90° clockwise ([`crate::netxml::turned_quarter`]), worked by
+/// hand: (300, 300) → (300, −300), shape points (1, 2) → (2, −1) and (3, 4, 5) →
+/// (4, −3, 5); the T junction turned parses to the same lanes with the same lengths,
+/// its junction C at (300, −300); a coordinate that is not a number is named.
+#[test]
+fn turned_quarter_rotates_positions_and_shapes_only() {
+    let t = crate::netxml::turned_quarter(
+        r#"<junction id="C" x="300.00" y="300.00" shape="1,2 3,4,5"/><lane length="9.5"/>"#,
+    )
+    .unwrap();
+    assert_eq!(
+        t,
+        r#"<junction id="C" x="300.00" y="-300.00" shape="2.00,-1.00 4.00,-3.00,5.00"/><lane length="9.5"/>"#
+    );
+    let path = scenario("tjunction").with_file_name("tjunction.net.xml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (a, b) = (
+        crate::netxml::parse(&path, &text).unwrap(),
+        crate::netxml::parse(&path, &crate::netxml::turned_quarter(&text).unwrap()).unwrap(),
+    );
+    assert_eq!(a.lanes.len(), b.lanes.len());
+    for (x, y) in a.lanes.iter().zip(&b.lanes) {
+        assert_eq!((&x.id, x.length), (&y.id, y.length));
+    }
+    let c = |n: &crate::model::Network| {
+        let j = n.junctions.iter().find(|j| j.id == "C").unwrap();
+        (j.x, j.y)
+    };
+    assert_eq!(c(&a), (300.0, 300.0));
+    assert_eq!(c(&b), (300.0, -300.0));
+    let e = crate::netxml::turned_quarter(r#"<junction x="east" y="1"/>"#).unwrap_err();
+    assert!(e.contains("\"east\""), "{e}");
+}

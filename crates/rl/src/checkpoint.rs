@@ -200,16 +200,19 @@ impl Meta {
         vclight_core::phase_obs::side_inputs(self.phase_obs)
     }
 
-    /// How the model's action slots map onto the junction `at`: [`Meta::map_layout`];
-    /// a phase-scoring model also runs at a layout it was not trained at (it scores
-    /// each action from the rows it serves), choosing between that junction's own
-    /// actions in their order.
+    /// How the model's rows and action slots map onto the junction `at`:
+    /// [`Meta::map_layout`]; a phase-scoring model also runs at a layout it was not
+    /// trained at (it scores each action from the rows it serves), reading that
+    /// junction's rows and choosing between its actions in their own order.
     pub fn actions_at(
         &self,
         at: &vclight_core::layout::LayoutSignature,
-    ) -> std::result::Result<Vec<usize>, String> {
+    ) -> std::result::Result<vclight_core::layout::LayoutMap, String> {
         match self.map_layout(at) {
-            Err(_) if self.phase_scoring() => Ok((0..at.actions.len()).collect()),
+            Err(_) if self.phase_scoring() => Ok(vclight_core::layout::LayoutMap::identity(
+                at.rows.len(),
+                at.actions.len(),
+            )),
             r => r,
         }
     }
@@ -243,15 +246,17 @@ impl Meta {
         self.over_layouts(at, "matches", |l| l.check(at))
     }
 
-    /// How the model's actions map onto the junction `at` ([`LayoutSignature::mapping`]):
-    /// per model action slot, `at`'s action; identical layouts map one to one. A
-    /// junction none of its layouts maps onto is an error naming the difference.
+    /// How the model's rows and actions map onto the junction `at`
+    /// ([`LayoutSignature::mapping`]): per model row, `at`'s row (by approach rank and
+    /// movement set), and per model action slot, `at`'s action (by the movements it
+    /// serves); identical layouts map one to one. A junction none of its layouts maps
+    /// onto is an error naming the difference.
     ///
     /// [`LayoutSignature::mapping`]: vclight_core::layout::LayoutSignature::mapping
     pub fn map_layout(
         &self,
         at: &vclight_core::layout::LayoutSignature,
-    ) -> std::result::Result<Vec<usize>, String> {
+    ) -> std::result::Result<vclight_core::layout::LayoutMap, String> {
         self.over_layouts(at, "maps onto", |l| l.mapping(at))
     }
 

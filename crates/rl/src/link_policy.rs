@@ -5,11 +5,12 @@
 //! [`LinkController`] — so a model runs through the same loop and the same guard as
 //! the classical controllers on a scenario.
 //!
-//! A model runs at a junction whose layout maps onto one it was trained at: the same
-//! rows (movement sets, in order), and actions mapped by the movements they serve
-//! (NETWORKS §6, [`Meta::map_layout`]) — so another link numbering or another order of
-//! the program's phases is no obstacle; a layout that does not map is refused when
-//! the controller is built, with the first difference named. A
+//! A model runs at a junction whose layout maps onto one it was trained at: rows by
+//! approach rank and movement set (the same rows in order, or the same approaches
+//! starting from another one: the junction turned), and actions by the movements they
+//! serve (NETWORKS §6, [`Meta::map_layout`]) — so another link numbering, another order
+//! of the program's phases or another orientation is no obstacle; a layout that does
+//! not map is refused when the controller is built, with the first difference named. A
 //! shared model over several layouts runs at any of them, the junction's input padded
 //! to the model's shape and its choice among the junction's own actions
 //! ([`vclight_core::padding`], as in training).
@@ -34,6 +35,8 @@ pub struct LinkModelController {
     buf: Vec<f32>,
     /// Per model action slot, the junction's action serving the same movements.
     map: Vec<usize>,
+    /// Per model row, the junction's row it reads (`None`: the junction's own order).
+    rows: Option<Vec<usize>>,
     /// A phase-scoring model's input after the phase features: which rows each model
     /// slot serves (empty for the CNN).
     incidence: Vec<f32>,
@@ -53,9 +56,11 @@ impl LinkModelController {
     ) -> Result<Self, ModelError> {
         let range_m = layout.range_m;
         let meta: &Meta = model.meta();
-        let map = meta.actions_at(&layout.signature()).map_err(|e| {
+        let mapped = meta.actions_at(&layout.signature()).map_err(|e| {
             ModelError::Layout(format!("model {name} at traffic light {}: {e}", layout.id))
         })?;
+        let rows = (!mapped.rows_in_order()).then(|| mapped.rows.clone());
+        let map = mapped.actions;
         let partition = meta.partition.build(range_m).map_err(|e| {
             ModelError::Range(format!("model {name} cannot run at range {range_m} m: {e}"))
         })?;
@@ -73,7 +78,9 @@ impl LinkModelController {
             }
         };
         let incidence = if model.meta().phase_scoring() {
-            pad.incidence(&layout.phase_rows(), &map)
+            let in_model_order = rows.as_ref().map(|r| layout.reordered(r));
+            let phase_rows = in_model_order.as_ref().unwrap_or(layout).phase_rows();
+            pad.incidence(&phase_rows, &map)
         } else {
             Vec::new()
         };
@@ -86,6 +93,7 @@ impl LinkModelController {
             actions,
             buf: Vec::new(),
             map,
+            rows,
         })
     }
 
@@ -95,12 +103,16 @@ impl LinkModelController {
     }
 
     /// What the model reads at the junction now, before padding and normalising: the
-    /// state `[3, rows, cells]`, the phase features in the model's action order (or
+    /// state `[3, rows, cells]` with the rows in the model's order, the phase features
+    /// in the model's action order (or
     /// none), and what follows them as the model takes it — the exit features in the
     /// model's order (with `exit_obs`) and the phase–row incidence (phase-scoring).
     /// Training's environment builds the same (tested in lockstep).
     pub fn input(&self, v: &LinkView<'_>) -> (StateTensor, Vec<f32>, Vec<f32>) {
-        let state = self.encoder.encode(&v.view.rows);
+        let mut state = self.encoder.encode(&v.view.rows);
+        if let Some(order) = &self.rows {
+            state = state.rows_in(order);
+        }
         let mut phase = Vec::new();
         if self.model.meta().phase_obs {
             let mut own = Vec::new();

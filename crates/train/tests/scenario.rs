@@ -337,11 +337,16 @@ fn one_model_over_several_scenarios() {
     }
 }
 
-/// A model runs at a junction whose actions map onto its own by the movements they
-/// serve (NETWORKS §6): the T junction with its program's two green phases listed the
-/// other way round (so its actions are swapped, refused by the exact check) runs the
-/// T junction's model, and the run is the same run: every trip identical, on the
-/// native simulator with the same seed.
+/// A model runs at a junction whose layout maps onto its own (NETWORKS §6), and the run
+/// is the same run there: every trip identical, on the native simulator with the same
+/// seed —
+/// - actions by the movements they serve: the T junction with its program's two green
+///   phases listed the other way round (so its actions are swapped, refused by the
+///   exact check);
+/// - rows by approach rank and movement set: the T junction turned by 90°
+///   ([`vclight_net::netxml::turned_quarter`]),
+///   whose rows start at the west approach instead of the east one (the model's rows
+///   0–4 read its rows 2, 3, 4, 0, 1).
 #[test]
 fn a_model_runs_where_its_actions_map() {
     use vclight_core::netcontrol::Control;
@@ -366,6 +371,16 @@ fn a_model_runs_where_its_actions_map() {
     let other = net.replacen(&format!("{a}{b}"), &format!("{b}{a}"), 1);
     assert_ne!(other, net, "the T junction's program as this test knows it");
     std::fs::write(swapped.join("tjunction.net.xml"), other).unwrap();
+    let turn = tmp.path().join("turned");
+    std::fs::create_dir_all(&turn).unwrap();
+    for f in ["tjunction.sumocfg", "tjunction.trips.xml"] {
+        std::fs::copy(root.join(f), turn.join(f)).unwrap();
+    }
+    std::fs::write(
+        turn.join("tjunction.net.xml"),
+        vclight_net::netxml::turned_quarter(&net).unwrap(),
+    )
+    .unwrap();
     let trips = |path: std::path::PathBuf| {
         let prep = prepared(path, 600.0);
         let ctl =
@@ -383,6 +398,66 @@ fn a_model_runs_where_its_actions_map() {
     );
     assert!(own.len() > 100, "{}", own.len());
     assert_eq!(own, theirs);
+    // Turned: the same rows from another approach, so the row order differs.
+    let here = prepared(root.join("tjunction.sumocfg"), 600.0).layouts[0].signature();
+    let there = prepared(turn.join("tjunction.sumocfg"), 600.0).layouts[0].signature();
+    assert_eq!(here.approaches, [0, 0, 1, 2, 2]);
+    assert_ne!(here.rows, there.rows);
+    assert!(here.check(&there).is_err());
+    assert_eq!(here.mapping(&there).unwrap().rows, [2, 3, 4, 0, 1]);
+    let (turned_actions, turned_trips) = trips(turn.join("tjunction.sumocfg"));
+    assert_eq!(turned_actions, own_actions);
+    assert_eq!(own, turned_trips);
+    // And what the model reads there is what it reads at home, decision by decision
+    // (both runs driven by the same action sequence): the rows in its own order.
+    let (a, b) = (
+        prepared(root.join("tjunction.sumocfg"), 600.0),
+        prepared(turn.join("tjunction.sumocfg"), 600.0),
+    );
+    let ctl = |p: &vclight_train::scenario::Prepared| {
+        vclight_rl::link_policy::LinkModelController::new("m", model.clone(), &p.layouts[0])
+            .unwrap()
+    };
+    let (ca, cb) = (ctl(&a), ctl(&b));
+    let (mut ea, mut eb) = (native_env(&a, &c, 600.0), native_env(&b, &c, 600.0));
+    let mut decisions = 0usize;
+    while !ea.done() {
+        assert_eq!(ea.due(), eb.due());
+        let mut acts = Vec::new();
+        for k in ea.due() {
+            let (xa, xb) = (ca.input(&ea.view(k)), cb.input(&eb.view(k)));
+            assert_eq!(xa, xb, "decision {decisions}");
+            acts.push((k, (decisions / 3) % 2));
+            decisions += 1;
+        }
+        ea.step(&acts).unwrap();
+        eb.step(&acts).unwrap();
+    }
+    assert!(decisions > 30, "{decisions} decisions");
+}
+
+/// The training environment over `prep`'s native run of `[0, end)` s (engine seed 3).
+fn native_env(
+    prep: &vclight_train::scenario::Prepared,
+    c: &TrainConfig,
+    end: f64,
+) -> vclight_core::netenv::NetEnv<vclight_sim::NativeRun> {
+    let run = vclight_sim::NativeRun::start(
+        &prep.scenario,
+        &prep.layouts,
+        (0.0, end, 0.0),
+        3,
+        vclight_sim::SimConfig::scenario(),
+    )
+    .unwrap();
+    vclight_core::netenv::NetEnv::new(
+        run,
+        &prep.scenario,
+        &prep.layouts,
+        vclight_train::scenario::net_env_config(&c.env),
+        end,
+    )
+    .unwrap()
 }
 
 /// The phase-scoring design (issue 19): one PPO over the spider's 9 layouts trains the
@@ -472,22 +547,7 @@ fn exit_features_are_the_same_in_training_and_evaluation() {
     let prep = preps.remove(0);
     let layout = &prep.layouts[prep.agents[0]];
     let ctrl = vclight_rl::link_policy::LinkModelController::new("x", model, layout).unwrap();
-    let run = vclight_sim::NativeRun::start(
-        &prep.scenario,
-        &prep.layouts,
-        (0.0, 600.0, 0.0),
-        3,
-        vclight_sim::SimConfig::scenario(),
-    )
-    .unwrap();
-    let mut env = vclight_core::netenv::NetEnv::new(
-        run,
-        &prep.scenario,
-        &prep.layouts,
-        vclight_train::scenario::net_env_config(&c.env),
-        600.0,
-    )
-    .unwrap();
+    let mut env = native_env(&prep, &c, 600.0);
     let n = layout.actions.len();
     let (mut decisions, mut exits_seen) = (0usize, false);
     while !env.done() {

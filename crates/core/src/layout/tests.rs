@@ -381,6 +381,7 @@ fn signature_differences_are_named() {
             .collect(),
         actions: actions.iter().map(|a| a.to_string()).collect(),
         served: Vec::new(),
+        approaches: Vec::new(),
     };
     let t = sig(&["ls", "s", "lr"], &["GGr", "rrG"]);
     assert!(t.check(&t).is_ok());
@@ -494,8 +495,9 @@ fn actions_map_by_the_movements_they_serve() {
     assert_eq!(own.actions, ["GGgrrGGG", "rrrGGGrr"]);
     assert_eq!(other.actions, ["rrrGGGrr", "GGgrrGGG"]);
     assert!(own.check(&other).is_err());
-    assert_eq!(own.mapping(&other).unwrap(), [1, 0]);
-    assert_eq!(own.mapping(&own).unwrap(), [0, 1]);
+    assert_eq!(own.mapping(&other).unwrap().actions, [1, 0]);
+    assert_eq!(own.mapping(&own).unwrap(), LayoutMap::identity(5, 2));
+    assert_eq!(own.mapping(&other).unwrap().rows, [0, 1, 2, 3, 4]);
     // Each action serves movements of the rows: phase 0 greens row 0's through.
     assert!(
         own.served[0].iter().any(|m| m.ends_with('s')),
@@ -507,4 +509,98 @@ fn actions_map_by_the_movements_they_serve() {
     odd.served[0] = vec!["9x".into()];
     let e = own.mapping(&odd).unwrap_err();
     assert!(e.contains("action") && e.contains("serves"), "{e}");
+}
+
+/// Rows map by approach rank and movement set (NETWORKS §6), worked by hand on a T
+/// junction's signature: approaches E (rows `ls`, `s`), S (`lr`), W (`s`, `rs`); the
+/// same junction seen from another start of the bearing order lists W, E, S — its
+/// rows 0–1 are W's, 2–3 E's, 4 S's — with its links numbered otherwise (the main
+/// road's phase second). The model's rows 0–4 read its rows 2, 3, 4, 0, 1, and its
+/// main-road action (serving, in model rows, 0l 0s 1s 3s 4r 4s) is their action 1.
+/// Approaches that match under no rotation, or actions serving other movements, are
+/// refused naming the difference; a signature without ranks maps only in order.
+#[test]
+fn rows_map_by_approach_rank() {
+    let v = |x: &[&str]| x.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    let rows = |x: &[&str]| {
+        x.iter()
+            .map(|r| r.chars().map(|c| c.to_string()).collect())
+            .collect::<Vec<Vec<String>>>()
+    };
+    let model = LayoutSignature {
+        tls: "C".into(),
+        rows: rows(&["ls", "s", "lr", "s", "rs"]),
+        actions: v(&["GGgrrGGG", "rrrGGGrr"]),
+        served: vec![v(&["0l", "0s", "1s", "3s", "4r", "4s"]), v(&["2l", "2r"])],
+        approaches: vec![0, 0, 1, 2, 2],
+    };
+    let turned = LayoutSignature {
+        tls: "T".into(),
+        rows: rows(&["s", "rs", "ls", "s", "lr"]),
+        actions: v(&["GGrrrrrG", "rrGGGGGr"]),
+        // Its rows: 0–1 W, 2–3 E, 4 S; action 0 the side road's.
+        served: vec![v(&["4l", "4r"]), v(&["0s", "1r", "1s", "2l", "2s", "3s"])],
+        approaches: vec![0, 0, 1, 1, 2],
+    };
+    assert!(model.check(&turned).is_err());
+    let m = model.mapping(&turned).unwrap();
+    assert_eq!(m.rows, [2, 3, 4, 0, 1]);
+    assert_eq!(m.actions, [1, 0]);
+    assert!(!m.rows_in_order());
+    // The same approaches in order map one to one.
+    assert!(model.mapping(&model).unwrap().rows_in_order());
+    // An approach with other lanes: no rotation fits, the first row named.
+    let mut other = turned.clone();
+    other.rows[4] = vec!["r".into()];
+    let e = model.mapping(&other).unwrap_err();
+    assert!(e.contains("row 0"), "{e}");
+    // Rows that map, an action that does not.
+    let mut odd = turned.clone();
+    odd.served[0] = v(&["4l"]);
+    let e = model.mapping(&odd).unwrap_err();
+    assert!(e.contains("action 1") && e.contains("2l 2r"), "{e}");
+    // Without recorded ranks (an older checkpoint): rows only in order.
+    let mut old = model.clone();
+    old.approaches.clear();
+    assert!(old.mapping(&turned).is_err());
+}
+
+/// A layout with its rows in another order ([`JunctionLayout::reordered`]): rows and
+/// their sensors move together, each link's movements name the rows' new places, and
+/// the signature of the result is the model's order of [`rows_map_by_approach_rank`]
+/// (the actions and links untouched). A tensor's rows move as the model reads them
+/// ([`crate::state::StateTensor::rows_in`]).
+#[test]
+fn reordered_layouts_and_tensors() {
+    let s = Scenario::load(&scenarios().join("tjunction/tjunction.sumocfg")).unwrap();
+    let l = JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default())
+        .unwrap()
+        .remove(0);
+    let order = [3, 4, 0, 1, 2];
+    let r = l.reordered(&order);
+    for (i, &k) in order.iter().enumerate() {
+        assert_eq!(r.rows[i], l.rows[k]);
+        assert_eq!(r.detection[i], l.detection[k]);
+    }
+    assert_eq!((&r.actions, r.links), (&l.actions, l.links));
+    for (a, b) in l.link_movements.iter().zip(&r.link_movements) {
+        let back: Vec<(usize, String)> =
+            b.iter().map(|(row, d)| (order[*row], d.clone())).collect();
+        assert_eq!(&back, a);
+    }
+    assert_eq!(r.reordered(&[2, 3, 4, 0, 1]), l);
+    let (a, b) = (l.signature(), r.signature());
+    assert_eq!(b.approaches, [0, 0, 1, 1, 2]);
+    assert_eq!(a.mapping(&b).unwrap().rows, [2, 3, 4, 0, 1]);
+    let mut t = crate::state::StateTensor::zeros(3, 2);
+    for (i, x) in t.data.iter_mut().enumerate() {
+        *x = i as f32;
+    }
+    // Channel c, row l, cell k at (c · 3 + l) · 2 + k.
+    let u = t.rows_in(&[2, 0]);
+    assert_eq!((u.lanes, u.cells), (2, 2));
+    assert_eq!(
+        u.data,
+        [4., 5., 0., 1., 10., 11., 6., 7., 16., 17., 12., 13.]
+    );
 }

@@ -669,6 +669,54 @@ fn a_model_serves_a_site_whose_actions_map() {
     assert!(!seen.is_empty());
 }
 
+/// A model serves a site whose rows map onto its own by approach rank (NETWORKS §6):
+/// one model trained at the T junction serves the T junction turned by 90°
+/// ([`vclight_net::netxml::turned_quarter`]: the same lanes, its rows listed from the
+/// west approach instead of the east one), and at every decision both sites answer
+/// the same frames alike — what the model reads there is its own rows in its order.
+#[test]
+fn a_model_serves_a_turned_site() {
+    let tmp = tempfile::tempdir().unwrap();
+    let net = std::fs::read_to_string(scenario("tjunction/tjunction.net.xml")).unwrap();
+    let turned_net = tmp.path().join("turned.net.xml");
+    std::fs::write(
+        &turned_net,
+        vclight_net::netxml::turned_quarter(&net).unwrap(),
+    )
+    .unwrap();
+    let own = site_of("tjunction/tjunction.sumocfg", "C");
+    let turned = netinfo_site(&turned_net.display().to_string(), "C");
+    let lanes =
+        |s: &Site| -> Vec<String> { s.layout.rows.iter().map(|r| r.lane.clone()).collect() };
+    assert_eq!(lanes(&own), T_ROWS);
+    assert_eq!(lanes(&turned), ["WC_1", "WC_0", "EC_1", "EC_0", "SC_0"]);
+    let dir = tmp.path().join("m");
+    model_with(&dir, Some(own.layout.signature()), 7, true);
+    let cfg = DeployConfig::default();
+    let mut at_own = Decider::load_sites(&dir, cfg, vec![spec(own)]).unwrap();
+    let mut at_turned = Decider::load_sites(&dir, cfg, vec![spec(turned)]).unwrap();
+    let mut t = 0.0;
+    let mut probabilities = std::collections::BTreeSet::new();
+    for k in 0..12 {
+        // A queue on one approach at a time, so the rows' order matters.
+        let queue: &[(f64, f64)] = &[(5.0, 0.0), (12.0, 0.0), (19.0, 0.0)];
+        let on = T_ROWS[k % 5];
+        let lanes: Vec<(&str, &[(f64, f64)])> = T_ROWS
+            .iter()
+            .map(|l| (*l, if *l == on { queue } else { &[(30.0, 9.0)][..] }))
+            .collect();
+        let f = frame("C", t, &lanes);
+        let x = at_own.decide(&f).unwrap();
+        let y = at_turned.decide(&f).unwrap();
+        assert_eq!((x.mode.as_str(), y.mode.as_str()), ("model", "model"));
+        assert_eq!(x.phase_name, y.phase_name, "at {t} s");
+        assert_eq!(x.probabilities, y.probabilities, "at {t} s");
+        probabilities.insert(format!("{:?}", x.probabilities));
+        t += at_own.last_link_plan("C").unwrap().duration_s();
+    }
+    assert!(probabilities.len() > 3, "{probabilities:?}");
+}
+
 /// A phase-scoring model serves a site whose layout it never saw (NETWORKS §6 without
 /// a mapping): trained at a grid light (8 rows, its own actions), it serves the T
 /// junction (5 rows, 2 actions) with the model's answers, its probabilities over the
