@@ -338,15 +338,14 @@ impl JunctionLayout {
                 })
                 .collect()
         };
-        let mut approaches = Vec::with_capacity(self.rows.len());
-        for (i, r) in self.rows.iter().enumerate() {
-            let rank = match approaches.last() {
-                None => 0,
-                Some(&k) if self.rows[i - 1].edge == r.edge => k,
-                Some(&k) => k + 1,
-            };
-            approaches.push(rank);
-        }
+        // Rows come grouped by approach (NETWORKS §3): a new edge is the next rank.
+        let mut rank = 0;
+        let approaches = (0..self.rows.len())
+            .map(|i| {
+                rank += usize::from(i > 0 && self.rows[i - 1].edge != self.rows[i].edge);
+                rank
+            })
+            .collect();
         LayoutSignature {
             tls: self.id.clone(),
             rows: self.rows.iter().map(|r| r.movements.clone()).collect(),

@@ -399,8 +399,11 @@ fn a_model_runs_where_its_actions_map() {
     assert!(own.len() > 100, "{}", own.len());
     assert_eq!(own, theirs);
     // Turned: the same rows from another approach, so the row order differs.
-    let here = prepared(root.join("tjunction.sumocfg"), 600.0).layouts[0].signature();
-    let there = prepared(turn.join("tjunction.sumocfg"), 600.0).layouts[0].signature();
+    let (a, b) = (
+        prepared(root.join("tjunction.sumocfg"), 600.0),
+        prepared(turn.join("tjunction.sumocfg"), 600.0),
+    );
+    let (here, there) = (a.layouts[0].signature(), b.layouts[0].signature());
     assert_eq!(here.approaches, [0, 0, 1, 2, 2]);
     assert_ne!(here.rows, there.rows);
     assert!(here.check(&there).is_err());
@@ -410,10 +413,6 @@ fn a_model_runs_where_its_actions_map() {
     assert_eq!(own, turned_trips);
     // And what the model reads there is what it reads at home, decision by decision
     // (both runs driven by the same action sequence): the rows in its own order.
-    let (a, b) = (
-        prepared(root.join("tjunction.sumocfg"), 600.0),
-        prepared(turn.join("tjunction.sumocfg"), 600.0),
-    );
     let ctl = |p: &vclight_train::scenario::Prepared| {
         vclight_rl::link_policy::LinkModelController::new("m", model.clone(), &p.layouts[0])
             .unwrap()

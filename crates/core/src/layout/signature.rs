@@ -117,10 +117,7 @@ impl LayoutSignature {
             return Ok(LayoutMap::identity(a.rows.len(), a.actions.len()));
         }
         let orders = a.row_orders(b);
-        if orders.is_empty() || a.served.is_empty() || b.served.is_empty() {
-            return Err(exact.expect_err("checked"));
-        }
-        if a.served.len() != b.served.len() {
+        if orders.is_empty() || a.served.is_empty() || a.served.len() != b.served.len() {
             return Err(exact.expect_err("checked"));
         }
         let mut first_err = None;
