@@ -355,38 +355,6 @@ impl JunctionLayout {
         }
     }
 
-    /// The same junction with its rows in another order: row `i` of the result is row
-    /// `order[i]` here (their sensors and the movements of each link follow them). How
-    /// a model whose rows map onto this junction's in another order
-    /// ([`LayoutSignature::mapping`]) reads it; the actions, links and scoring lanes do
-    /// not change.
-    ///
-    /// # Panics
-    /// If `order` is not a permutation of the rows (a broken mapping).
-    pub fn reordered(&self, order: &[usize]) -> JunctionLayout {
-        let n = self.rows.len();
-        let mut new_index = vec![usize::MAX; n];
-        for (i, &r) in order.iter().enumerate() {
-            assert!(
-                r < n && new_index[r] == usize::MAX,
-                "{order:?} is not a row order of {n} rows"
-            );
-            new_index[r] = i;
-        }
-        assert_eq!(order.len(), n, "{order:?} is not a row order of {n} rows");
-        let mut out = self.clone();
-        out.rows = order.iter().map(|&r| self.rows[r].clone()).collect();
-        if self.detection.len() == n {
-            out.detection = order.iter().map(|&r| self.detection[r].clone()).collect();
-        }
-        for ms in &mut out.link_movements {
-            for (row, _) in ms.iter_mut() {
-                *row = new_index[*row];
-            }
-        }
-        out
-    }
-
     /// Per action, the rows it gives a green (any of the row's links green), in row
     /// order: what a phase-scoring model scores each action from
     /// ([`crate::padding::Padding::incidence`]).

@@ -235,17 +235,6 @@ impl Meta {
             .map_or(vclight_core::junction::N_PHASES, |l| l.actions.len())
     }
 
-    /// Checks that the model can run at a junction whose layout has signature `at`: a
-    /// model without a recorded layout is the testbed's and runs only there; a padded
-    /// shared model runs at any of the layouts it was trained at (the error names the
-    /// difference to the nearest: one with `at`'s row count if any).
-    pub fn check_layout(
-        &self,
-        at: &vclight_core::layout::LayoutSignature,
-    ) -> std::result::Result<(), String> {
-        self.over_layouts(at, "matches", |l| l.check(at))
-    }
-
     /// How the model's rows and actions map onto the junction `at`
     /// ([`LayoutSignature::mapping`]): per model row, `at`'s row (by approach rank and
     /// movement set), and per model action slot, `at`'s action (by the movements it
@@ -541,6 +530,13 @@ fn new_agent(meta: &Meta, mp: &Path, replay: Option<usize>) -> Result<Agent> {
             )?)
         }
     })
+}
+
+/// Reads only the metadata of the checkpoint folder `dir` (or its `.old` twin): what a
+/// run needs to know of a model before building the environments it feeds it (its
+/// layouts, to read a junction in the model's row order).
+pub fn load_meta(dir: &Path) -> Result<Meta> {
+    Ok(read_meta(dir)?.2)
 }
 
 /// Loads only what acting needs from the checkpoint folder `dir` (or its `.old` twin):

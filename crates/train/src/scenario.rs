@@ -189,6 +189,46 @@ pub fn with_incidence(preps: &mut [Prepared]) {
     }
 }
 
+/// Reads each agent's junction in the order of the model it will be fed to (`meta`:
+/// the `--init` model, or the checkpoint a run resumes): a junction whose rows map onto
+/// the model's in another order or whose actions are the model's in other slots
+/// (NETWORKS §6, [`vclight_core::layout::LayoutSignature::mapping`]) gets its layout
+/// [`JunctionLayout::mapped`], so the environment feeds the model its own rows and
+/// takes its own action numbers, and the shape records the layouts so read. Returns one
+/// line per junction so mapped. A junction the model does not map onto is left as it is
+/// (the model's check then names the difference).
+pub fn in_model_order(preps: &mut [Prepared], meta: &vclight_rl::checkpoint::Meta) -> Vec<String> {
+    let mut mapped = Vec::new();
+    for p in preps.iter_mut() {
+        for &i in &p.agents {
+            let l = &p.layouts[i];
+            let Ok(map) = meta.map_layout(&l.signature()) else {
+                continue;
+            };
+            if map.is_identity() {
+                continue;
+            }
+            mapped.push(format!(
+                "{}: traffic light {:?} read in the model's order (per model row, its row {:?}; per model action, its action {:?})",
+                p.scenario.path.display(),
+                l.id,
+                map.rows,
+                map.actions
+            ));
+            p.layouts[i] = l.mapped(&map);
+        }
+    }
+    let mine: Vec<&JunctionLayout> = preps
+        .iter()
+        .flat_map(|p| p.agents.iter().map(|&i| &p.layouts[i]))
+        .collect();
+    let layouts = ModelShape::of_layouts(&mine, false).layouts;
+    for p in preps.iter_mut() {
+        p.shape.layouts = layouts.clone();
+    }
+    mapped
+}
+
 /// Loads `t`'s scenarios (`path`, then `also`) with sensors of range `range_m` and
 /// picks the agents' lights (`--tls`, or every controllable one) for one model with the
 /// phase features or not, shaped over every agent of every scenario; a missing file, a
@@ -300,13 +340,6 @@ pub fn train_scenario(
         return Err(Error::Other("train_scenario without a scenario".into()));
     };
     let mut preps = prepare(st, cfg.env.range_m, cfg.phase_obs)?;
-    if cfg.exit_obs {
-        with_exits(&mut preps);
-    }
-    if cfg.ppo.design == vclight_rl::ppo::Design::PhaseScoring {
-        with_incidence(&mut preps);
-    }
-    let shape = &preps[0].shape;
     // SUMO's tools only where SUMO runs the episodes.
     let tools = if cfg.backend == "sumo" {
         Some(vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?)
@@ -324,6 +357,28 @@ pub fn train_scenario(
     } else {
         resume
     };
+    // The model the run starts from reads each junction in its own row order.
+    let model = if resume {
+        Some((out.join("checkpoint"), "--resume"))
+    } else {
+        cfg.init
+            .as_ref()
+            .map(|d| (crate::checkpoint_dir(d), "--init"))
+    };
+    if let Some((dir, flag)) = model {
+        let meta = vclight_rl::checkpoint::load_meta(&dir)
+            .map_err(|e| Error::Input(format!("{flag} {}: {}", dir.display(), crate::chain(&e))))?;
+        for line in in_model_order(&mut preps, &meta) {
+            observer.notice(&line);
+        }
+    }
+    if cfg.exit_obs {
+        with_exits(&mut preps);
+    }
+    if cfg.ppo.design == vclight_rl::ppo::Design::PhaseScoring {
+        with_incidence(&mut preps);
+    }
+    let shape = &preps[0].shape;
     let mut earlier = Timing::default();
     let (mut agent, mut norm, mut rng, mut curve, start) = if resume {
         let r = resume_from(cfg, out, shape)?;

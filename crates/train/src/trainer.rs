@@ -335,9 +335,18 @@ pub(crate) fn state_difference(
             design(cfg.ppo.design)
         ));
     }
+    // Each junction as the run reads it ([`crate::scenario::in_model_order`]): in the
+    // model's rows and action slots, whatever its link numbering.
     for at in &shape.layouts {
-        if let Err(e) = meta.check_layout(at) {
-            return Some(e);
+        match meta.map_layout(at) {
+            Ok(map) if map.is_identity() => {}
+            Ok(map) => {
+                return Some(format!(
+                    "{:?} maps onto the model only with its rows read as {:?} and its actions as {:?}, and this run reads them in its own order",
+                    at.tls, map.rows, map.actions
+                ))
+            }
+            Err(e) => return Some(e),
         }
     }
     if meta.actions() != shape.actions {

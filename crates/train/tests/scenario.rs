@@ -358,29 +358,10 @@ fn a_model_runs_where_its_actions_map() {
     train_scenario(&c, &dir, false, &mut Quiet).unwrap();
     let model = vclight_rl::policy::ModelPolicy::load(&dir).unwrap();
     // The swapped scenario: the same files, the program's green phases reordered.
-    let swapped = tmp.path().join("swapped");
-    std::fs::create_dir_all(&swapped).unwrap();
-    for f in ["tjunction.sumocfg", "tjunction.trips.xml"] {
-        std::fs::copy(root.join(f), swapped.join(f)).unwrap();
-    }
-    let net = std::fs::read_to_string(root.join("tjunction.net.xml")).unwrap();
-    let (a, b) = (
-        "        <phase duration=\"42\" state=\"GGgrrGGG\"/>\n        <phase duration=\"3\"  state=\"yyyrrGyy\"/>\n",
-        "        <phase duration=\"42\" state=\"rrrGGGrr\"/>\n        <phase duration=\"3\"  state=\"rrryyGrr\"/>\n",
-    );
-    let other = net.replacen(&format!("{a}{b}"), &format!("{b}{a}"), 1);
-    assert_ne!(other, net, "the T junction's program as this test knows it");
-    std::fs::write(swapped.join("tjunction.net.xml"), other).unwrap();
-    let turn = tmp.path().join("turned");
-    std::fs::create_dir_all(&turn).unwrap();
-    for f in ["tjunction.sumocfg", "tjunction.trips.xml"] {
-        std::fs::copy(root.join(f), turn.join(f)).unwrap();
-    }
-    std::fs::write(
-        turn.join("tjunction.net.xml"),
-        vclight_net::netxml::turned_quarter(&net).unwrap(),
-    )
-    .unwrap();
+    let swapped = tjunction_copy(tmp.path(), "swapped", swapped_phases);
+    let turn = tjunction_copy(tmp.path(), "turned", |n| {
+        vclight_net::netxml::turned_quarter(n).unwrap()
+    });
     let trips = |path: std::path::PathBuf| {
         let prep = prepared(path, 600.0);
         let ctl =
@@ -433,6 +414,91 @@ fn a_model_runs_where_its_actions_map() {
         eb.step(&acts).unwrap();
     }
     assert!(decisions > 30, "{decisions} decisions");
+}
+
+/// A copy of the T junction under `dir`/`name`, its network edited by `edit`.
+fn tjunction_copy(
+    dir: &std::path::Path,
+    name: &str,
+    edit: impl Fn(&str) -> String,
+) -> std::path::PathBuf {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/tjunction");
+    let out = dir.join(name);
+    std::fs::create_dir_all(&out).unwrap();
+    for f in ["tjunction.sumocfg", "tjunction.trips.xml"] {
+        std::fs::copy(root.join(f), out.join(f)).unwrap();
+    }
+    let net = std::fs::read_to_string(root.join("tjunction.net.xml")).unwrap();
+    std::fs::write(out.join("tjunction.net.xml"), edit(&net)).unwrap();
+    out
+}
+
+/// The T junction's network with its program's two green phases (and their yellows)
+/// in the other order: the same actions, listed the other way round.
+fn swapped_phases(net: &str) -> String {
+    let (a, b) = (
+        "        <phase duration=\"42\" state=\"GGgrrGGG\"/>\n        <phase duration=\"3\"  state=\"yyyrrGyy\"/>\n",
+        "        <phase duration=\"42\" state=\"rrrGGGrr\"/>\n        <phase duration=\"3\"  state=\"rrryyGrr\"/>\n",
+    );
+    let other = net.replacen(&format!("{a}{b}"), &format!("{b}{a}"), 1);
+    assert_ne!(other, net, "the T junction's program as this test knows it");
+    other
+}
+
+/// Fine-tuning where a model's rows and actions map in another order (issue 19,
+/// NETWORKS §6): the T junction's model fine-tuned (`--init`) at the T junction turned
+/// by 90°, and at the T junction with its phases listed the other way round, reads the
+/// junction in its own rows and action slots, so it learns exactly what it learns
+/// fine-tuned at home — the same weights, bit for bit (the native runs are the same
+/// trips, and the inputs are equal decision by decision,
+/// `a_model_runs_where_its_actions_map`) — and records the model's rows; resumed there, it goes on in that order. A junction it
+/// does not map onto is refused naming the difference.
+#[test]
+fn a_model_fine_tunes_where_its_rows_map() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut c = cfg(Algo::Ppo, 2);
+    c.backend = "native".into();
+    let m = tmp.path().join("m");
+    train_scenario(&c, &m, false, &mut Quiet).unwrap();
+    let turn = tjunction_copy(tmp.path(), "turned", |n| {
+        vclight_net::netxml::turned_quarter(n).unwrap()
+    });
+    let swapped = tjunction_copy(tmp.path(), "swapped", swapped_phases);
+    let mut f = c.clone();
+    f.init = Some(m.clone());
+    f.episodes = 4;
+    let home = tmp.path().join("home");
+    train_scenario(&f, &home, false, &mut Quiet).unwrap();
+    f.scenario.as_mut().unwrap().path = turn.join("tjunction.sumocfg");
+    let there = tmp.path().join("there");
+    train_scenario(&f, &there, false, &mut Quiet).unwrap();
+    assert!(weights(&home) != weights(&m), "fine-tuning changed nothing");
+    assert!(weights(&home) == weights(&there), "turned: other weights");
+    // Its phases listed the other way round: the actions in the model's slots.
+    f.scenario.as_mut().unwrap().path = swapped.join("tjunction.sumocfg");
+    let other = tmp.path().join("other");
+    train_scenario(&f, &other, false, &mut Quiet).unwrap();
+    assert!(weights(&home) == weights(&other), "swapped: other weights");
+    let layout = |d: &std::path::Path| {
+        vclight_rl::checkpoint::load_meta(&d.join("checkpoint"))
+            .unwrap()
+            .layout
+            .unwrap()
+    };
+    let (mine, theirs) = (layout(&m), layout(&there));
+    assert_eq!((&theirs.rows, &theirs.served), (&mine.rows, &mine.served));
+    // Stopped after its first round and resumed at the turned junction: the same end.
+    let again = tmp.path().join("again");
+    assert!(train_scenario(&f, &again, false, &mut StopAt(4)).is_err());
+    train_scenario(&f, &again, true, &mut Quiet).unwrap();
+    assert!(weights(&again) == weights(&there), "resumed: other weights");
+    // The grid's lights have 8 rows: nothing maps.
+    f.scenario.as_mut().unwrap().path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/grid4/grid4.sumocfg");
+    let e = train_scenario(&f, &tmp.path().join("grid"), false, &mut Quiet)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--init") && e.contains("rows"), "{e}");
 }
 
 /// The training environment over `prep`'s native run of `[0, end)` s (engine seed 3).

@@ -1,8 +1,9 @@
 //! What a model learned at a junction depends on, and how it runs at another
 //! (NETWORKS.md §6): the signature a checkpoint records, its exact check, and the
 //! mapping of its rows by approach rank and movement set and of its actions by the
-//! movements they serve.
+//! movements they serve; a junction's layout read in a model's order.
 
+use super::JunctionLayout;
 use serde::{Deserialize, Serialize};
 
 /// What a model learned at a junction depends on (NETWORKS.md §6): its rows in tensor
@@ -53,6 +54,11 @@ impl LayoutMap {
     /// Whether the rows are read in the junction's own order.
     pub fn rows_in_order(&self) -> bool {
         self.rows.iter().enumerate().all(|(i, &r)| i == r)
+    }
+
+    /// Whether rows and actions are both read in the junction's own order.
+    pub fn is_identity(&self) -> bool {
+        self.rows_in_order() && self.actions.iter().enumerate().all(|(i, &a)| i == a)
     }
 }
 
@@ -237,5 +243,72 @@ impl LayoutSignature {
             }
         }
         Ok(map)
+    }
+}
+
+impl JunctionLayout {
+    /// The same junction with its rows in another order: row `i` of the result is row
+    /// `order[i]` here (their sensors and the movements of each link follow them). How
+    /// a model whose rows map onto this junction's in another order
+    /// ([`LayoutSignature::mapping`]) reads it; the actions, links and scoring lanes do
+    /// not change.
+    ///
+    /// # Panics
+    /// If `order` is not a permutation of the rows (a broken mapping).
+    pub fn reordered(&self, order: &[usize]) -> JunctionLayout {
+        let n = self.rows.len();
+        let mut new_index = vec![usize::MAX; n];
+        for (i, &r) in order.iter().enumerate() {
+            assert!(
+                r < n && new_index[r] == usize::MAX,
+                "{order:?} is not a row order of {n} rows"
+            );
+            new_index[r] = i;
+        }
+        assert_eq!(order.len(), n, "{order:?} is not a row order of {n} rows");
+        let mut out = self.clone();
+        out.rows = order.iter().map(|&r| self.rows[r].clone()).collect();
+        if self.detection.len() == n {
+            out.detection = order.iter().map(|&r| self.detection[r].clone()).collect();
+        }
+        for ms in &mut out.link_movements {
+            for (row, _) in ms.iter_mut() {
+                *row = new_index[*row];
+            }
+        }
+        out
+    }
+
+    /// The same junction as a model whose rows and actions map onto it by `map`
+    /// ([`LayoutSignature::mapping`]) sees it: its rows in the model's order
+    /// ([`JunctionLayout::reordered`]) and its actions in the model's action slots. An
+    /// environment over it feeds the model its own rows and takes its own action
+    /// numbers: how a model is fine-tuned at a junction it maps onto (`train --init`).
+    ///
+    /// # Panics
+    /// If `map` is not a permutation of the rows and of the actions.
+    pub fn mapped(&self, map: &LayoutMap) -> JunctionLayout {
+        let mut out = self.reordered(&map.rows);
+        let mut seen = vec![false; self.actions.len()];
+        for &a in &map.actions {
+            assert!(
+                a < seen.len() && !std::mem::replace(&mut seen[a], true),
+                "{:?} is not an action order of {} actions",
+                map.actions,
+                seen.len()
+            );
+        }
+        assert_eq!(
+            map.actions.len(),
+            seen.len(),
+            "{:?} is not an action order",
+            map.actions
+        );
+        out.actions = map
+            .actions
+            .iter()
+            .map(|&a| self.actions[a].clone())
+            .collect();
+        out
     }
 }

@@ -592,6 +592,18 @@ fn reordered_layouts_and_tensors() {
     let (a, b) = (l.signature(), r.signature());
     assert_eq!(b.approaches, [0, 0, 1, 1, 2]);
     assert_eq!(a.mapping(&b).unwrap().rows, [2, 3, 4, 0, 1]);
+    // Mapped: the rows in the model's order and the actions in its slots, so the
+    // model's own signature comes back (the T junction's two actions swapped here).
+    let m = LayoutMap {
+        rows: vec![2, 3, 4, 0, 1],
+        actions: vec![1, 0],
+    };
+    let mut swapped = r.clone();
+    swapped.actions.reverse();
+    let back = swapped.mapped(&m);
+    assert_eq!(back.actions, l.actions);
+    assert_eq!(back.rows, l.rows);
+    assert_eq!(back.signature(), a);
     let mut t = crate::state::StateTensor::zeros(3, 2);
     for (i, x) in t.data.iter_mut().enumerate() {
         *x = i as f32;
