@@ -238,44 +238,42 @@ impl Meta {
     /// How the model's rows and actions map onto the junction `at`
     /// ([`LayoutSignature::mapping`]): per model row, `at`'s row (by approach rank and
     /// movement set), and per model action slot, `at`'s action (by the movements it
-    /// serves); identical layouts map one to one. A junction none of its layouts maps
-    /// onto is an error naming the difference.
+    /// serves); identical layouts map one to one. A padded model maps `at` onto the
+    /// first of its layouts whose rows are `at`'s in order, else onto the first it maps
+    /// onto in another order: trained at a junction and at another one turned (the
+    /// spider's B1 and B2), it reads each as it was trained there. A junction none of
+    /// its layouts maps onto is an error naming the difference (to the nearest layout:
+    /// one with `at`'s row count if any). A model without a recorded layout is the
+    /// testbed's and maps onto nothing else.
     ///
     /// [`LayoutSignature::mapping`]: vclight_core::layout::LayoutSignature::mapping
     pub fn map_layout(
         &self,
         at: &vclight_core::layout::LayoutSignature,
     ) -> std::result::Result<vclight_core::layout::LayoutMap, String> {
-        self.over_layouts(at, "maps onto", |l| l.mapping(at))
-    }
-
-    /// `fit` at the first of the model's layouts it succeeds for; else its error at the
-    /// nearest (one with `at`'s row count if any), the relation (`verb`) named. A model
-    /// without a recorded layout is the testbed's and fits nothing else.
-    fn over_layouts<T>(
-        &self,
-        at: &vclight_core::layout::LayoutSignature,
-        verb: &str,
-        fit: impl Fn(&vclight_core::layout::LayoutSignature) -> std::result::Result<T, String>,
-    ) -> std::result::Result<T, String> {
         if !self.layouts.is_empty() {
-            if let Some(t) = self.layouts.iter().find_map(|l| fit(l).ok()) {
-                return Ok(t);
+            let maps: Vec<_> = self
+                .layouts
+                .iter()
+                .filter_map(|l| l.mapping(at).ok())
+                .collect();
+            if let Some(m) = maps.iter().find(|m| m.rows_in_order()).or(maps.first()) {
+                return Ok(m.clone());
             }
             let near = self
                 .layouts
                 .iter()
                 .find(|l| l.rows.len() == at.rows.len())
                 .unwrap_or(&self.layouts[0]);
-            let e = fit(near).err().expect("no layout fits");
+            let e = near.mapping(at).expect_err("no layout maps");
             return Err(format!(
-                "none of the model's {} layouts {verb} {:?}; nearest: {e}",
+                "none of the model's {} layouts maps onto {:?}; nearest: {e}",
                 self.layouts.len(),
                 at.tls
             ));
         }
         match &self.layout {
-            Some(l) => fit(l),
+            Some(l) => l.mapping(at),
             None => Err(format!(
                 "the model was trained on the testbed's node 9 (12 rows, 8 phases); {:?} has {} rows and {} actions",
                 at.tls,

@@ -189,15 +189,23 @@ pub fn with_incidence(preps: &mut [Prepared]) {
     }
 }
 
-/// Reads each agent's junction in the order of the model it will be fed to (`meta`:
-/// the `--init` model, or the checkpoint a run resumes): a junction whose rows map onto
-/// the model's in another order or whose actions are the model's in other slots
-/// (NETWORKS §6, [`vclight_core::layout::LayoutSignature::mapping`]) gets its layout
-/// [`JunctionLayout::mapped`], so the environment feeds the model its own rows and
-/// takes its own action numbers, and the shape records the layouts so read. Returns one
-/// line per junction so mapped. A junction the model does not map onto is left as it is
-/// (the model's check then names the difference).
-pub fn in_model_order(preps: &mut [Prepared], meta: &vclight_rl::checkpoint::Meta) -> Vec<String> {
+/// Fits the agents' junctions to the model they will be fed to (`meta`: the `--init`
+/// model, or the checkpoint a run resumes):
+/// - **order:** a junction whose rows map onto the model's in another order, or whose
+///   actions are the model's in other slots (NETWORKS §6,
+///   [`vclight_core::layout::LayoutSignature::mapping`]), gets its layout
+///   [`JunctionLayout::mapped`], so the environment feeds the model its own rows and
+///   takes its own action numbers;
+/// - **shape:** a padded shared model keeps its shape and every layout it records,
+///   when the run trains at some of them only: the junctions are padded to its rows and
+///   actions, and the fine-tuned model still runs at the others.
+///
+/// Returns one line per junction read in another order. A junction the model does not
+/// map onto is left as it is (the model's check then names the difference).
+pub fn fit_to_model(
+    preps: &mut [Prepared],
+    meta: &vclight_rl::checkpoint::Meta,
+) -> Result<Vec<String>> {
     let mut mapped = Vec::new();
     for p in preps.iter_mut() {
         for &i in &p.agents {
@@ -218,15 +226,46 @@ pub fn in_model_order(preps: &mut [Prepared], meta: &vclight_rl::checkpoint::Met
             p.layouts[i] = l.mapped(&map);
         }
     }
+    let phase_obs = preps.first().is_some_and(|p| p.phase_obs);
     let mine: Vec<&JunctionLayout> = preps
         .iter()
         .flat_map(|p| p.agents.iter().map(|&i| &p.layouts[i]))
         .collect();
-    let layouts = ModelShape::of_layouts(&mine, false).layouts;
-    for p in preps.iter_mut() {
-        p.shape.layouts = layouts.clone();
+    let mut shape = ModelShape::of_layouts(&mine, phase_obs);
+    if !meta.layouts.is_empty() {
+        for l in &meta.layouts {
+            if !shape.layouts.iter().any(|r| r.check(l).is_ok()) {
+                shape.layouts.push(l.clone());
+            }
+        }
+        shape.lanes = shape.lanes.max(meta.lanes);
+        shape.actions = shape.actions.max(meta.actions());
+        if phase_obs {
+            shape.extra = vclight_core::phase_obs::n_phase_features(shape.actions);
+        }
     }
-    mapped
+    reshape(preps, &shape)?;
+    Ok(mapped)
+}
+
+/// Pads every agent of `preps` to `shape`, which becomes each scenario's.
+fn reshape(preps: &mut [Prepared], shape: &ModelShape) -> Result<()> {
+    for p in preps.iter_mut() {
+        p.pads = p
+            .agents
+            .iter()
+            .map(|&i| {
+                let l = &p.layouts[i];
+                Padding::new(
+                    (l.rows.len(), l.actions.len()),
+                    (shape.lanes, shape.actions),
+                )
+            })
+            .collect::<std::result::Result<_, _>>()
+            .map_err(Error::Other)?;
+        p.shape = shape.clone();
+    }
+    Ok(())
 }
 
 /// Loads `t`'s scenarios (`path`, then `also`) with sensors of range `range_m` and
@@ -245,21 +284,9 @@ pub fn prepare(t: &ScenarioTraining, range_m: f64, phase_obs: bool) -> Result<Ve
         .collect();
     let shape = ModelShape::of_layouts(&mine, phase_obs);
     for p in &mut preps {
-        p.pads = p
-            .agents
-            .iter()
-            .map(|&i| {
-                let l = &p.layouts[i];
-                Padding::new(
-                    (l.rows.len(), l.actions.len()),
-                    (shape.lanes, shape.actions),
-                )
-            })
-            .collect::<std::result::Result<_, _>>()
-            .map_err(Error::Other)?;
-        p.shape = shape.clone();
         p.phase_obs = phase_obs;
     }
+    reshape(&mut preps, &shape)?;
     Ok(preps)
 }
 
@@ -357,7 +384,7 @@ pub fn train_scenario(
     } else {
         resume
     };
-    // The model the run starts from reads each junction in its own row order.
+    // The model the run starts from reads each junction in its own order and shape.
     let model = if resume {
         Some((out.join("checkpoint"), "--resume"))
     } else {
@@ -368,7 +395,7 @@ pub fn train_scenario(
     if let Some((dir, flag)) = model {
         let meta = vclight_rl::checkpoint::load_meta(&dir)
             .map_err(|e| Error::Input(format!("{flag} {}: {}", dir.display(), crate::chain(&e))))?;
-        for line in in_model_order(&mut preps, &meta) {
+        for line in fit_to_model(&mut preps, &meta)? {
             observer.notice(&line);
         }
     }

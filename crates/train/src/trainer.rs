@@ -335,7 +335,7 @@ pub(crate) fn state_difference(
             design(cfg.ppo.design)
         ));
     }
-    // Each junction as the run reads it ([`crate::scenario::in_model_order`]): in the
+    // Each junction as the run reads it ([`crate::scenario::fit_to_model`]): in the
     // model's rows and action slots, whatever its link numbering.
     for at in &shape.layouts {
         match meta.map_layout(at) {

@@ -501,6 +501,58 @@ fn a_model_fine_tunes_where_its_rows_map() {
     assert!(e.contains("--init") && e.contains("rows"), "{e}");
 }
 
+/// A padded shared model fine-tuned at some of its junctions only (issue 19): one PPO
+/// over the T junction (5 rows, 2 actions) and the spider (5 rows, 3 actions at most),
+/// fine-tuned at the T junction alone, keeps its shape (the junction padded to 3
+/// actions, which its own check would refuse otherwise) and every layout it records,
+/// so it still runs at each of the spider's lights; at the T junction turned it learns
+/// the same weights, bit for bit.
+#[test]
+fn a_padded_model_fine_tunes_at_some_of_its_junctions() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let tmp = tempfile::tempdir().unwrap();
+    let mut c = cfg(Algo::Ppo, 2);
+    c.backend = "native".into();
+    {
+        let s = c.scenario.as_mut().unwrap();
+        s.also = vec![root.join("spider/spider.sumocfg")];
+        s.begin = Some(0.0);
+        s.end = Some(180.0);
+    }
+    let m = tmp.path().join("m");
+    train_scenario(&c, &m, false, &mut Quiet).unwrap();
+    let mut f = c.clone();
+    f.scenario.as_mut().unwrap().also.clear();
+    f.init = Some(m.clone());
+    let home = tmp.path().join("home");
+    train_scenario(&f, &home, false, &mut Quiet).unwrap();
+    assert!(weights(&home) != weights(&m), "fine-tuning changed nothing");
+    let meta =
+        |d: &std::path::Path| vclight_rl::checkpoint::load_meta(&d.join("checkpoint")).unwrap();
+    let (before, after) = (meta(&m), meta(&home));
+    assert_eq!((after.lanes, after.actions()), (5, 3));
+    assert_eq!(after.layouts.len(), before.layouts.len());
+    let names: Vec<&str> = after.layouts.iter().map(|l| l.tls.as_str()).collect();
+    assert_eq!(after.layouts.len(), 10, "{names:?}");
+    let model = vclight_rl::policy::ModelPolicy::load(&home).unwrap();
+    let spider = prepared(root.join("spider/spider.sumocfg"), 180.0);
+    for &i in &spider.agents {
+        let l = &spider.layouts[i];
+        // Each light read as it was trained, though B2 and B4 are B1 turned.
+        let map = before.map_layout(&l.signature()).unwrap();
+        assert!(map.rows_in_order(), "{}: {map:?}", l.id);
+        vclight_rl::link_policy::LinkModelController::new("m", model.clone(), l)
+            .unwrap_or_else(|e| panic!("{}: {e}", l.id));
+    }
+    let turn = tjunction_copy(tmp.path(), "turned", |n| {
+        vclight_net::netxml::turned_quarter(n).unwrap()
+    });
+    f.scenario.as_mut().unwrap().path = turn.join("tjunction.sumocfg");
+    let there = tmp.path().join("there");
+    train_scenario(&f, &there, false, &mut Quiet).unwrap();
+    assert!(weights(&home) == weights(&there), "turned: other weights");
+}
+
 /// The training environment over `prep`'s native run of `[0, end)` s (engine seed 3).
 fn native_env(
     prep: &vclight_train::scenario::Prepared,
