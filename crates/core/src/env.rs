@@ -456,6 +456,7 @@ impl<B: Backend> Env<B> {
         let start = self.backend.time_s();
         self.seen.clear();
         self.fuel_ml = 0.0;
+        let mut crossed = 0usize;
         let (metrics, fuel, seen, timeline, red, served) = (
             &mut self.metrics,
             &mut self.fuel_ml,
@@ -473,6 +474,7 @@ impl<B: Backend> Env<B> {
             |b| {
                 let o = b.observation();
                 metrics.observe(o);
+                crossed += o.crossings.len();
                 for lane in &o.incoming {
                     for v in lane {
                         *fuel += v.fuel_ml;
@@ -523,6 +525,8 @@ impl<B: Backend> Env<B> {
             incoming: &self.scored,
             outgoing: o.exit_vehicles.iter().map(|&x| x as usize).sum(),
             paper: Some(inputs),
+            crossed,
+            network: (o.running + o.waiting_to_insert) as usize,
         };
         let r = score(
             &self.cfg.reward_spec,

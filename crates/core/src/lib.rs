@@ -9,7 +9,7 @@
 //!   testbed's checked-in network and phase set;
 //! - [`guard`]: the phase guard, the one place signal safety is decided;
 //! - [`reward`]: the paper's weighted reward;
-//! - [`rewards`]: the rewards of NETWORKS §4 (paper, diff-waiting, queue, pressure, delay, sums) on any junction;
+//! - [`rewards`]: the rewards of NETWORKS §4 (paper, diff-waiting, queue, pressure, delay, sums; throughput and network on the testbed) on any junction;
 //! - [`testbed`]: the paper's 13-node network as data;
 //! - [`demand`]: random-walk trips and demand sampling;
 //! - [`backend`]: the contract every simulator implements;

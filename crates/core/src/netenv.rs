@@ -65,6 +65,9 @@ pub enum NetEnvError<E: std::error::Error + 'static> {
     /// The partition does not fit the range.
     #[error("{0}")]
     Partition(#[from] PartitionError),
+    /// A reward the environment cannot measure.
+    #[error("{0}")]
+    Reward(String),
     /// An action for an agent that is not due, or out of range.
     #[error("agent {agent}: {message}")]
     BadAction {
@@ -160,6 +163,12 @@ impl<B: NetworkBackend> NetEnv<B> {
         end_s: f64,
     ) -> Result<Self, NetEnvError<B::Error>> {
         let guard = PhaseGuard::new(cfg.guard)?;
+        if let Some(k) = cfg.reward.testbed_term() {
+            return Err(NetEnvError::Reward(format!(
+                "the {:?} reward term is measured on the testbed only (a scenario's lights have no stop-line counts or network total yet); use paper, diff-waiting, queue, pressure or delay",
+                k.name()
+            )));
+        }
         let now = backend.time_s();
         let mut agents = Vec::new();
         for (i, l) in layouts.iter().enumerate() {
@@ -343,6 +352,8 @@ impl<B: NetworkBackend> NetEnv<B> {
                             incoming: &view.scored,
                             outgoing: view.outgoing,
                             paper: None,
+                            crossed: 0,
+                            network: 0,
                         };
                         AgentStep {
                             agent: k,

@@ -8,12 +8,21 @@
 //! - `pressure`: vehicles on the outgoing lanes − vehicles on the incoming lanes (as
 //!   sumo-rl defines it);
 //! - `delay`: −Σ over the vehicles there of (1 − speed / lane speed limit);
+//! - `throughput` (the testbed's): vehicles that crossed the junction's stop lines
+//!   during the interval — what a long green gains and a switch's yellow loses;
+//! - `network` (the testbed's): −(vehicles on the whole network + vehicles waiting to
+//!   be inserted) / 100 at the end of the interval: summed over an episode, minus the
+//!   vehicle-seconds every trip spends (Little's law), the network's travel time rather
+//!   than the junction's;
 //! - a weighted sum of them, written `0.5*queue+0.5*diff-waiting`.
 
 use crate::reward::{reward, RewardConfig, RewardInputs};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use thiserror::Error;
+
+/// How many reward terms there are.
+pub const N_KINDS: usize = 7;
 
 /// SUMO's halting threshold (m/s).
 pub const HALTING_MPS: f64 = 0.1;
@@ -32,17 +41,29 @@ pub enum RewardKind {
     Pressure,
     /// Minus the summed relative speed deficit.
     Delay,
+    /// Vehicles that crossed the stop lines during the interval.
+    Throughput,
+    /// Minus the vehicles on (and waiting to enter) the network, / 100.
+    Network,
 }
 
 impl RewardKind {
     /// Every kind, by name.
-    pub const ALL: [(&'static str, RewardKind); 5] = [
+    pub const ALL: [(&'static str, RewardKind); N_KINDS] = [
         ("paper", RewardKind::Paper),
         ("diff-waiting", RewardKind::DiffWaiting),
         ("queue", RewardKind::Queue),
         ("pressure", RewardKind::Pressure),
         ("delay", RewardKind::Delay),
+        ("throughput", RewardKind::Throughput),
+        ("network", RewardKind::Network),
     ];
+
+    /// Whether the term needs what only the testbed's environment measures (stop-line
+    /// crossings, the whole network's vehicles).
+    pub fn testbed_only(self) -> bool {
+        matches!(self, RewardKind::Throughput | RewardKind::Network)
+    }
 
     /// Its position in [`RewardKind::ALL`].
     pub fn index(self) -> usize {
@@ -64,7 +85,7 @@ impl RewardKind {
 
 /// A reward specification that cannot be parsed.
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("reward {spec:?}: {message} (terms: paper, diff-waiting, queue, pressure, delay; e.g. 0.5*queue+0.5*diff-waiting)")]
+#[error("reward {spec:?}: {message} (terms: paper, diff-waiting, queue, pressure, delay, throughput, network; e.g. 0.5*queue+0.5*diff-waiting)")]
 pub struct RewardSpecError {
     /// What was given.
     pub spec: String,
@@ -79,7 +100,7 @@ pub struct RewardSpecError {
 #[serde(try_from = "String", into = "String")]
 pub struct RewardSpec {
     /// Weight of each kind, in [`RewardKind::ALL`]'s order (0: not used).
-    pub weights: [f64; 5],
+    pub weights: [f64; N_KINDS],
 }
 
 impl Default for RewardSpec {
@@ -96,7 +117,7 @@ impl RewardSpec {
 
     /// One term of weight 1.
     pub fn only(kind: RewardKind) -> Self {
-        let mut weights = [0.0; 5];
+        let mut weights = [0.0; N_KINDS];
         weights[kind.index()] = 1.0;
         Self { weights }
     }
@@ -104,6 +125,12 @@ impl RewardSpec {
     /// Whether this is the paper's reward alone (left out of saved files).
     pub fn is_paper(&self) -> bool {
         *self == Self::paper()
+    }
+
+    /// The first term only the testbed's environment measures
+    /// ([`RewardKind::testbed_only`]), if any: a scenario's environment refuses it.
+    pub fn testbed_term(&self) -> Option<RewardKind> {
+        self.terms().map(|(_, k)| k).find(|k| k.testbed_only())
     }
 
     /// The terms used, as (weight, kind), in [`RewardKind::ALL`]'s order.
@@ -121,7 +148,7 @@ impl RewardSpec {
             spec: s.to_string(),
             message,
         };
-        let mut weights = [0.0; 5];
+        let mut weights = [0.0; N_KINDS];
         for part in s.split('+').map(str::trim) {
             let (w, name) = match part.split_once('*') {
                 Some((w, n)) => (
@@ -202,6 +229,11 @@ pub struct JunctionSample<'a> {
     /// testbed's SPEC §5: fuel over the distinct vehicles seen during the interval);
     /// `None`: from `incoming`.
     pub paper: Option<RewardInputs>,
+    /// Vehicles that crossed the stop lines during the interval (the testbed's).
+    pub crossed: usize,
+    /// Vehicles on the network and waiting to be inserted at the end of the interval
+    /// (the testbed's).
+    pub network: usize,
 }
 
 /// What a reward remembers between intervals (the previous total waiting).
@@ -262,6 +294,8 @@ pub fn score(
                         }
                     })
                     .sum::<f64>(),
+                RewardKind::Throughput => s.crossed as f64,
+                RewardKind::Network => -(s.network as f64) / 100.0,
             }
         })
         .sum()
@@ -292,6 +326,8 @@ mod tests {
             incoming: &cars,
             outgoing: 4,
             paper: None,
+            crossed: 5,
+            network: 250,
         };
         let cfg = RewardConfig::default();
         let one = |name: &str, before: Option<f64>| {
@@ -302,6 +338,10 @@ mod tests {
         };
         assert_eq!(one("queue", None), -2.0);
         assert_eq!(one("pressure", None), 1.0);
+        // 5 crossed; 250 vehicles on the network: −2.5.
+        assert_eq!(one("throughput", None), 5.0);
+        assert_eq!(one("network", None), -2.5);
+        assert_eq!(one("0.1*throughput+network", None), -2.0);
         assert!((one("delay", None) - -2.495).abs() < 1e-12);
         assert!((one("diff-waiting", Some(60.0)) - 0.2).abs() < 1e-12);
         let paper = -0.7 * (40.0 / 3.0) / 200.0 + 0.2 * (5.05 / 3.0) / 20.0 - 0.1 * 2.0 / 100.0;
@@ -317,6 +357,8 @@ mod tests {
             incoming: &[],
             outgoing: 0,
             paper: None,
+            crossed: 0,
+            network: 0,
         };
         assert!((score(&RewardSpec::paper(), &cfg, &empty, &mut m) - 0.2).abs() < 1e-12);
     }

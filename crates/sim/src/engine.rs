@@ -132,6 +132,8 @@ struct ApproachRec {
     dist: f64,
     /// Its deceleration (m/s²).
     decel: f64,
+    /// Its speed when registered (m/s).
+    speed: f64,
 }
 
 /// One vehicle for [`Engine::with`]: when it departs, its edges, its type.

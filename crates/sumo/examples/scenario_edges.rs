@@ -71,12 +71,18 @@ fn main() {
         ),
     )
     .unwrap();
+    // `--additional-files` replaces the configuration's: keep the programs it names.
+    let additional = if dir.join("programs.add.xml").is_file() {
+        "programs.add.xml,edges.add.xml"
+    } else {
+        "edges.add.xml"
+    };
     let st = Command::new(tools.tool("sumo"))
         .arg("-c")
         .arg(&f.config)
         .args([
             "--additional-files",
-            "edges.add.xml",
+            additional,
             "--summary-output",
             "summary.xml",
         ])

@@ -699,3 +699,35 @@ fn exit_features_are_the_same_in_training_and_evaluation() {
         .to_string();
     assert!(e.contains("exit features"), "{e}");
 }
+
+/// The testbed's reward terms (stop-line crossings, the whole network's vehicles) are
+/// refused at a scenario's lights, naming the term: by the training configuration
+/// before anything runs, and by the scenario environment itself.
+#[test]
+fn testbed_reward_terms_are_refused_at_a_scenario() {
+    let mut c = cfg(Algo::Ppo, 2);
+    c.backend = "native".into();
+    c.env.reward_spec = vclight_core::rewards::RewardSpec::parse("paper+0.1*network").unwrap();
+    let e = c.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("\"network\"") && e.contains("testbed only"),
+        "{e}"
+    );
+    let path = c.scenario.as_ref().unwrap().path.clone();
+    let prep = prepared(path, 60.0);
+    let run = vclight_sim::NativeRun::start(
+        &prep.scenario,
+        &prep.layouts,
+        (0.0, 60.0, 0.0),
+        3,
+        vclight_sim::SimConfig::scenario(),
+    )
+    .unwrap();
+    let mut env_cfg = vclight_train::scenario::net_env_config(&c.env);
+    env_cfg.reward = vclight_core::rewards::RewardSpec::parse("throughput").unwrap();
+    let e = vclight_core::netenv::NetEnv::new(run, &prep.scenario, &prep.layouts, env_cfg, 60.0)
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(e.contains("\"throughput\""), "{e}");
+}

@@ -71,7 +71,7 @@ def _env_fields(
     if reward is not None:
         if not isinstance(reward, str):
             raise ValueError(
-                f"reward {reward!r}: a name or weighted sum of paper, diff-waiting, queue, pressure, delay"
+                f"reward {reward!r}: a name or weighted sum of paper, diff-waiting, queue, pressure, delay, throughput, network"
             )
         env["reward_spec"] = reward
     if range_m is not None:

@@ -80,6 +80,34 @@ pub struct SimConfig {
     /// queued lane waits at the lane end for a gap that the target queue closes again.
     /// On for SUMO scenarios, off on the testbed.
     pub sumo_cooperation: bool,
+    /// SUMO's estimate for a vehicle waiting at its internal junction
+    /// (`MSVehicle::planMoveInternal`, `adaptToLeader`): it arrives from the speed it
+    /// plans for this step (its speed plus its acceleration), not the speed it has, and
+    /// a vehicle ahead on its way caps its leave speed at the speed that follows it, so
+    /// behind a leader it leaves the conflict late and every foe then counts. Otherwise
+    /// it arrives from its current speed and leaves as fast as its path allows. Off by
+    /// default, for scenarios too: with it, the T junction's permitted left turn comes
+    /// closer to SUMO's, the saturated 4×4 grid and testbed farther (`docs/native.md`).
+    pub sumo_inside_estimate: bool,
+    /// SUMO's check of a vehicle inside the junction whose light has turned
+    /// (`MSLink::blockedAtTime`, `lastWasContRed`): at yellow it still yields to every
+    /// foe as before; at red to the moving ones only (a foe at 0.1 m/s or less is
+    /// skipped). Otherwise it clears the junction as soon as its light turns. Off by
+    /// default, for scenarios too: with [`SimConfig::sumo_inside_estimate`] it brings the
+    /// T junction's permitted left turn to SUMO's, but the saturated T junction and
+    /// testbed9 jam more than in SUMO (`docs/native.md`).
+    pub sumo_clearing: bool,
+    /// SUMO's leaders across a lane split (`MSLink::setRequestInformation`'s internal
+    /// lanes from the same source lane, `getLeaderInfo`'s `sameSource`): the front
+    /// vehicle of a lane follows a vehicle on another path from its lane while that
+    /// vehicle's back is still on the lane, and, where the lane only splits (a turn bay
+    /// beginning: paths without foes, which run side by side to their end), until its back
+    /// has left that path. So a left turner standing at the start of its full bay holds
+    /// the through vehicle behind it, as in SUMO. Otherwise the front vehicle sees only
+    /// its own path and passes through it. Off by default, for scenarios too: it brings
+    /// rand, the spider and the testbed closer to SUMO at saturation, the arterial and
+    /// testbed9 farther (`docs/native.md`).
+    pub sumo_split_leaders: bool,
 }
 
 impl SimConfig {
@@ -119,6 +147,9 @@ impl Default for SimConfig {
             sumo_requests: false,
             sumo_merges: false,
             sumo_cooperation: false,
+            sumo_inside_estimate: false,
+            sumo_clearing: false,
+            sumo_split_leaders: false,
         }
     }
 }

@@ -47,25 +47,29 @@ impl Engine {
         let lane_max = x.lmax;
         let mut v_pos = krauss::max_next_speed(&x.p, x.speed).mn(lane_max);
         let look = x.look;
+        // The speed that follows the vehicles ahead (no acceleration bound).
+        let mut v_lead = f64::INFINITY;
         if qi > 0 {
             let l = &self.vehs[q[qi - 1] as usize];
             let gap = l.pos - l.length - x.pos - x.min_gap;
             // Beyond the look-ahead (SUMO's own horizon) a leader cannot bind.
             if gap < look {
-                v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+                v_lead = krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel);
+                v_pos = v_pos.mn(v_lead);
             }
         }
         let seen = info.length - x.pos;
         if let Some(link) = info.internal {
             if qi == 0 {
-                v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen, v));
+                v_lead = self.beyond(x, x.next_lane, seen, v);
+                v_pos = v_pos.mn(v_lead);
             }
             if self.cfg.internal_junctions {
                 if let Some(c) = &self.net.links[link as usize].cont {
                     let to_wait = c.at_m - x.pos;
                     let can_brake =
                         to_wait > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
-                    if to_wait > 0.0 && can_brake && self.blocked_inside(x, link, to_wait) {
+                    if to_wait > 0.0 && can_brake && self.blocked_inside(x, link, to_wait, v_lead) {
                         v_pos =
                             v_pos.mn(krauss::stop_speed(&x.p, x.speed, (to_wait - 0.1).mx(0.0)));
                     }
@@ -141,8 +145,46 @@ impl Engine {
             } else if x.next_lane != NONE {
                 v_pos = v_pos.mn(self.beyond(x, x.next_lane, seen + via.length, v));
             }
+            if self.cfg.sumo_split_leaders {
+                v_pos = v_pos.mn(self.split_leaders(x, lane, seen));
+            }
         }
         (v_pos, false)
+    }
+
+    /// The safe speed of `x`, the front vehicle of `lane` `seen` m before its link,
+    /// behind the vehicles on the lane's other paths ([`SimConfig::sumo_split_leaders`]):
+    /// each path's upstream-most vehicle is a leader while its back is still on `lane`,
+    /// or, where both paths are a plain split (no foes), until its back leaves the path.
+    pub(super) fn split_leaders(&self, x: &Veh, lane: LaneIdx, seen: f64) -> f64 {
+        let mine = &self.net.links[x.next_link as usize];
+        let mut v_pos = f64::INFINITY;
+        for &sl in &self.net.lane_links[lane as usize] {
+            let sib = &self.net.links[sl as usize];
+            if sl == x.next_link || sib.via == mine.via {
+                continue;
+            }
+            let split = mine.foes.is_empty() && sib.foes.is_empty();
+            let path = self.net.lanes[sib.via as usize].length;
+            // Its back, in metres along the sibling path from its start.
+            let back = if let Some(&u) = self.lane_q[sib.via as usize].last() {
+                let l = &self.vehs[u as usize];
+                Some((l.pos - l.length, l))
+            } else {
+                self.lane_q[sib.to_lane as usize].last().map(|&u| {
+                    let l = &self.vehs[u as usize];
+                    (path + l.pos - l.length, l)
+                })
+            };
+            let Some((back, l)) = back else {
+                continue;
+            };
+            if back < 0.0 || (split && back < path) {
+                let gap = seen + back - x.min_gap;
+                v_pos = v_pos.mn(krauss::follow_speed(&x.p, x.speed, gap, l.speed, l.p.decel));
+            }
+        }
+        v_pos
     }
 
     /// Safe speed toward the lane after a junction: its last vehicle and vehicles on

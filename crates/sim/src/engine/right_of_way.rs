@@ -35,6 +35,7 @@ impl Engine {
                         arrival_speed_braking: x.speed,
                         dist: 0.0,
                         decel: x.p.decel,
+                        speed: x.speed,
                     });
                     continue;
                 }
@@ -94,6 +95,7 @@ impl Engine {
                     arrival_speed_braking,
                     dist: seen,
                     decel: x.p.decel,
+                    speed: x.speed,
                 });
             }
         }
@@ -141,7 +143,7 @@ impl Engine {
                 _ => f.yields,
             };
             let merge = f.kind == ConflictKind::Merge;
-            if yields && self.foe_due(x, f.link, merge, (arrival, leave), speeds) {
+            if yields && self.foe_due(x, f.link, merge, (arrival, leave), speeds, false) {
                 return true;
             }
         }
@@ -158,6 +160,7 @@ impl Engine {
         merge: bool,
         (arrival, leave): (f64, f64),
         (v_arr, v_leave): (f64, f64),
+        moving_only: bool,
     ) -> bool {
         let impatience = (x.wait_consec / self.cfg.time_to_impatience_s).clamp(0.0, 1.0);
         let look = self.cfg.gap_acceptance_s;
@@ -167,6 +170,9 @@ impl Engine {
                 v_lead * v_lead / b_lead <= v_follow * v_follow / b_follow
             };
             return self.approaches[foe as usize].iter().any(|a| {
+                if moving_only && a.speed <= HALTING_SPEED_MPS {
+                    return false;
+                }
                 let (mut foe_arrival, mut foe_braking_speed) = (a.arrival, a.arrival_speed_braking);
                 if impatience > 0.0 && arrival < a.arrival {
                     let (t, v) = self.foe_arrival_braking(arrival, a, impatience);
@@ -185,6 +191,9 @@ impl Engine {
             });
         }
         self.approaches[foe as usize].iter().any(|a| {
+            if moving_only && a.speed <= HALTING_SPEED_MPS {
+                return false;
+            }
             let foe_arrival = (1.0 - impatience) * a.arrival + impatience * a.arrival_braking;
             if a.leave < arrival {
                 merge && arrival - a.leave < look
@@ -195,35 +204,58 @@ impl Engine {
     }
 
     /// Whether a vehicle on `link`'s path, `to_wait` m before its internal junction,
-    /// must wait there: a link crossing it there has a vehicle due too soon.
-    pub(super) fn blocked_inside(&self, x: &Veh, link: LinkIdx, to_wait: f64) -> bool {
+    /// must wait there: a link crossing it there has a vehicle due too soon. `v_ahead`:
+    /// the speed that follows the vehicles ahead of it (its leave speed's cap with
+    /// `SimConfig::sumo_inside_estimate`).
+    pub(super) fn blocked_inside(
+        &self,
+        x: &Veh,
+        link: LinkIdx,
+        to_wait: f64,
+        v_ahead: f64,
+    ) -> bool {
         let lk = &self.net.links[link as usize];
         let Some(c) = &lk.cont else {
             return false;
         };
-        if self.clearing(link) {
+        let turned = self.clearing(link);
+        if turned && !self.cfg.sumo_clearing {
             // Its light turned: it clears the junction, the crossing links wait for it.
             return false;
         }
+        // At red only moving foes still count (SUMO's `lastWasContRed`).
+        let red = turned
+            && matches!(lk.control, Control::Signal(k) if self.signals[k as usize] == SignalState::Red);
         let via = &self.net.lanes[lk.via as usize];
         let v_link = x.lmax.mn(via.speed * x.factor);
-        let arrival = self.time + arrival_time(to_wait, x.speed, x.p.accel, v_link);
-        let leave = arrival
-            + self.crossing_time(
-                x,
-                (to_wait, via.length - c.at_m + x.length),
-                (v_link, via.speed * x.factor),
-                x.speed.mn(v_link),
-            );
-        let speeds = link_speeds(
-            x,
-            to_wait,
-            via.length - c.at_m,
-            (v_link, via.speed * x.factor),
-        );
+        let v_path = via.speed * x.factor;
+        let len = via.length - c.at_m;
+        let (arrival, leave, speeds) = if self.cfg.sumo_inside_estimate {
+            // From the speed it plans for this step; a leader caps its leave speed.
+            let v0 = krauss::max_next_speed(&x.p, x.speed).mn(v_link);
+            let arrival = self.time + arrival_time(to_wait, v0, x.p.accel, v_link);
+            let (v_arr, v_leave) = speeds_from(v0, x.p.accel, to_wait, len, (v_link, v_path));
+            let v_leave = v_leave.mn(v_ahead.mx(0.0));
+            let leave = arrival + (len + x.length) / (0.5 * (v_arr + v_leave)).mx(1e-3);
+            (arrival, leave, (v_arr, v_leave))
+        } else {
+            let arrival = self.time + arrival_time(to_wait, x.speed, x.p.accel, v_link);
+            let leave = arrival
+                + self.crossing_time(
+                    x,
+                    (to_wait, len + x.length),
+                    (v_link, v_path),
+                    x.speed.mn(v_link),
+                );
+            (
+                arrival,
+                leave,
+                link_speeds(x, to_wait, len, (v_link, v_path)),
+            )
+        };
         c.foes.iter().any(|&f| {
             let merge = self.net.links[f as usize].to_lane == lk.to_lane;
-            self.foe_due(x, f, merge, (arrival, leave), speeds)
+            self.foe_due(x, f, merge, (arrival, leave), speeds, red)
         })
     }
 
@@ -240,12 +272,20 @@ impl Engine {
         if arrival.floor() == a.arrival.floor() {
             return (a.arrival, a.arrival_speed_braking);
         }
+        // SUMO stamps arrivals from the step's start (t − 1 at its `SIMSTEP` t), so its
+        // `dist / (foeArrival − SIMSTEP + 1)` is the foe's own speed, and it rounds the
+        // waiting vehicle's arrival up to a step.
+        let arrival = if arrival.fract() > 0.0 {
+            arrival.floor() + 1.0
+        } else {
+            arrival
+        };
         let m = a.decel * impatience;
         let dt = a.arrival - arrival;
         let d = dt * m;
         let area = dt * d / 2.0;
-        let v = a.dist / (a.arrival - self.time + 1.0);
-        let dist2 = a.dist - v * (arrival - self.time);
+        let v = a.dist / (a.arrival - self.time).mx(1e-3);
+        let dist2 = a.dist - v * (arrival - self.time - 1.0);
         if v * v / (2.0 * m) <= dist2 {
             return (a.arrival + 30.0, 0.0);
         }
@@ -407,11 +447,13 @@ impl Engine {
 
 /// Vehicle `x`'s speed arriving at a link `seen` m ahead (accelerating, at most
 /// `v_link`) and leaving `len` m of its path (at most `v_path`).
-fn link_speeds(x: &Veh, seen: f64, len: f64, (v_link, v_path): (f64, f64)) -> (f64, f64) {
-    let a = x.p.accel;
-    let v_arr = (x.speed * x.speed + 2.0 * a * seen.mx(0.0))
-        .sqrt()
-        .mn(v_link);
+fn link_speeds(x: &Veh, seen: f64, len: f64, limits: (f64, f64)) -> (f64, f64) {
+    speeds_from(x.speed, x.p.accel, seen, len, limits)
+}
+
+/// [`link_speeds`] from speed `v0`, accelerating at `a`.
+fn speeds_from(v0: f64, a: f64, seen: f64, len: f64, (v_link, v_path): (f64, f64)) -> (f64, f64) {
+    let v_arr = (v0 * v0 + 2.0 * a * seen.mx(0.0)).sqrt().mn(v_link);
     (v_arr, (v_arr * v_arr + 2.0 * a * len).sqrt().mn(v_path))
 }
 

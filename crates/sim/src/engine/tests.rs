@@ -71,6 +71,26 @@ fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
     e.enter_edge(v as usize, lane);
 }
 
+/// Puts vehicle `v`, standing, on `link`'s junction path at `pos` (as a test scene).
+fn place_inside(e: &mut Engine, v: u32, link: LinkIdx, pos: f64) {
+    let old = e.vehs[v as usize].lane;
+    if old == NONE {
+        for (_, q) in &mut e.pending {
+            q.retain(|&u| u != v);
+        }
+        e.vehs[v as usize].state = VehState::Running;
+    } else {
+        e.lane_q[old as usize].retain(|&u| u != v);
+    }
+    let (via, to) = (
+        e.net.links[link as usize].via,
+        e.net.links[link as usize].to_lane,
+    );
+    let x = &mut e.vehs[v as usize];
+    (x.pos, x.speed, x.next_lane) = (pos, 0.0, to);
+    e.enqueue(via, v);
+}
+
 /// Speed gain to the right, by hand. Vehicle 1 stands on EC_1 2.5 m behind vehicle 0 (a
 /// gap after the minGap; vehicle 0 stands too), EC_0 is empty; both go straight to CW.
 /// - On its lane it expects `max_safe_stop_speed(2.5 − 0.001, 4.5, τ 1)`: n = 0 steps of
@@ -254,12 +274,12 @@ fn a_vehicle_waiting_for_us_inside_is_not_our_leader() {
 /// 10.8 s; we would cross over [0.3, 3] s and leave the junction at 5 m/s.
 /// - Not impatient (no waiting yet): SUMO takes a foe that can stop as braking to 0, and
 ///   5² / 4.5 > 0: we may merge in front of it.
-/// - Waited 18 s (impatience 0.1): the foe brakes only at 0.45 m/s². Its mean speed is
-///   150 / 11.8 = 12.712 m/s, and it cannot stop in the 146.19 m left at 0.3 s
-///   (12.712² / 0.9 = 179.5 m). It is delayed x = (7.987 − ½√(4·7.987² − 8·0.45·24.806))
-///   / 0.45 = 3.438 s and arrives at 12.712 − (10.5 + 3.438)·0.45 = 6.44 m/s: its
-///   braking distance exceeds ours (6.44² > 5²), we wait.
-/// - Waited 90 s (0.5): it can stop (12.712² / 4.5 = 35.9 m ≤ 146.19 m): we go again.
+/// - Waited 18 s (impatience 0.1): the foe brakes only at 0.45 m/s². Its speed is
+///   150 / 10.8 = 13.889 m/s, and it cannot stop in the 150 m it has when our arrival
+///   (rounded up to the step, 1 s) comes (13.889² / 0.9 = 214.3 m). It is delayed
+///   2.418 s and arrives at 8.39 m/s (worked in the body): its braking distance exceeds
+///   ours (8.39² > 5²), we wait; leaving at 9 m/s we would not.
+/// - Waited 90 s (0.5): it can stop (13.889² / 4.5 = 42.9 m ≤ 150 m): we go again.
 /// - A foe that left 3 s before we arrive, at 3 m/s, while we arrive at 8 m/s: we would
 ///   close up on it (3² < 8²), so we wait, although 3 s is more than the 1 s gap.
 ///
@@ -281,22 +301,35 @@ fn merges_wait_for_far_foes_that_would_not_brake() {
             arrival_speed_braking: 0.0,
             dist: 150.0,
             decel: 4.5,
+            speed: 13.89,
         };
         e.approaches[0] = vec![foe];
-        let due = |e: &Engine, wait: f64, speeds: (f64, f64)| {
+        let due = |e: &Engine, wait: f64, speeds: (f64, f64), moving_only: bool| {
             let mut x = e.vehs[0].clone();
             x.wait_consec = wait;
-            e.foe_due(&x, 0, true, (now + 0.3, now + 3.0), speeds)
+            e.foe_due(&x, 0, true, (now + 0.3, now + 3.0), speeds, moving_only)
         };
-        assert!(!due(&e, 0.0, (1.0, 5.0)));
-        assert_eq!(due(&e, 18.0, (1.0, 5.0)), sumo);
-        assert!(!due(&e, 18.0, (1.0, 8.0)), "8² / 4.5 > 6.44² / 4.5");
-        assert!(!due(&e, 90.0, (1.0, 5.0)));
+        assert!(!due(&e, 0.0, (1.0, 5.0), false));
+        assert_eq!(due(&e, 18.0, (1.0, 5.0), false), sumo);
+        assert!(!due(&e, 18.0, (1.0, 9.0), false), "9² / 4.5 > 8.39² / 4.5");
+        assert!(!due(&e, 90.0, (1.0, 5.0), false));
+        // By hand, SUMO's `computeFoeArrivalTimeBraking` at impatience 0.1: our arrival
+        // 0.3 s rounds up to 1 s; m = 4.5 · 0.1 = 0.45; dt = 10.8 − 1 = 9.8, d = 4.41,
+        // area = 9.8 · 4.41 / 2 = 21.609; the foe's speed v = 150 / 10.8 = 13.889 (SUMO's
+        // arrival stamps start a step earlier, so its `+ DELTA_T` gives the foe's own
+        // speed), dist2 = 150 − v · 0 = 150 < v² / 2m = 214.3: it cannot stop.
+        // x = (v − d − ½√(4(v − d)² − 8 m · area)) / m = 2.4185 s, so it arrives at 13.219
+        // s at v − (dt + x) m = 8.391 m/s.
         let (t, v) = e.foe_arrival_braking(now + 0.3, &foe, 0.1);
         assert!(
-            (t - now - 14.238).abs() < 2e-3 && (v - 6.44).abs() < 2e-3,
+            (t - now - 13.2185).abs() < 2e-3 && (v - 8.3905).abs() < 2e-3,
             "{t} {v}"
         );
+        // A foe standing does not count where only moving ones do (at red inside).
+        e.approaches[0] = vec![ApproachRec { speed: 0.0, ..foe }];
+        assert!(!due(&e, 18.0, (1.0, 5.0), true));
+        assert_eq!(due(&e, 18.0, (1.0, 5.0), false), sumo);
+        e.approaches[0] = vec![foe];
         e.approaches[0] = vec![ApproachRec {
             arrival: now - 3.0,
             arrival_braking: now - 3.0,
@@ -304,7 +337,7 @@ fn merges_wait_for_far_foes_that_would_not_brake() {
             leave_speed: 3.0,
             ..foe
         }];
-        assert_eq!(due(&e, 0.0, (8.0, 9.0)), sumo);
+        assert_eq!(due(&e, 0.0, (8.0, 9.0), false), sumo);
     }
 }
 
@@ -442,4 +475,156 @@ fn a_route_closed_to_its_class_is_refused() {
             "{err}"
         );
     }
+}
+
+/// SUMO's leaders across a lane split (`SimConfig::sumo_split_leaders`), by hand, on the
+/// 4×4 grid: `A1A0` (one lane) splits over 8.4 m paths into `A1A0.150.00`'s right/
+/// straight lane 0 and its left bay, lane 1 (links without foes). A left turner stands
+/// on the bay's path, its front 7 m along; a through vehicle stands 10 m before the
+/// split on `A1A0_0`.
+/// - The left turner's back is at 7 − 5 = 2 m along its path, which it has not left: a
+///   leader 10 + 2 − 2.5 (minGap) = 9.5 m ahead; standing, the through vehicle may go
+///   `max_safe_stop_speed(9.5)` (as `krauss::follow_speed` gives it, finite).
+/// - Past its path (its back 1 m onto the bay), it no longer is.
+/// - At the T junction (links with foes), a vehicle on another path from our lane is a
+///   leader only while its back is still on our lane: EC_1's left turner 2 m onto its
+///   path (back 3 m before the stop line) holds EC_1's through vehicle 10 m back, at
+///   4 m along it does not.
+///
+/// Without the switch the through vehicle sees none of them.
+#[test]
+fn vehicles_on_our_lane_s_other_paths_lead_until_they_diverge() {
+    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/grid4/grid4.net.xml");
+    let s = Scenario::load(&p).unwrap();
+    let (net, imp) = Network::from_net(&s.net).unwrap();
+    let edge = |id: &str| imp.edge[s.net.edge(id).unwrap().ix()].unwrap();
+    let lane = |id: &str| imp.lane[s.net.lane(id).unwrap().ix()].unwrap();
+    let specs = vec![
+        car_spec(
+            vec![edge("A1A0"), edge("A1A0.150.00"), edge("A0B0")],
+            class::PASSENGER,
+        ),
+        car_spec(
+            vec![edge("A1A0"), edge("A1A0.150.00"), edge("A0bottom0")],
+            class::PASSENGER,
+        ),
+    ];
+    let n_edges = net.edge_lanes.len();
+    let cfg = SimConfig {
+        sigma: Some(0.0),
+        speed_dev: Some(0.0),
+        ..SimConfig::scenario()
+    };
+    let mut e = Engine::with(net, n_edges, &specs, 0.0, 1, cfg).unwrap();
+    let from = lane("A1A0_0");
+    let len = e.net.lanes[from as usize].length;
+    place(&mut e, 1, from, len - 10.0, 0.0);
+    let bay = e.route_link(0, from);
+    let through = e.vehs[1].next_link;
+    assert_ne!(bay, through);
+    assert!(e.net.links[bay as usize].foes.is_empty());
+    let path = e.net.links[bay as usize].via;
+    assert!((e.net.lanes[path as usize].length - 8.4).abs() < 0.5);
+    place_inside(&mut e, 0, bay, 7.0);
+    let x = e.vehs[1].clone();
+    let held = e.split_leaders(&x, from, 10.0);
+    let p = x.p;
+    assert!((held - krauss::follow_speed(&p, 0.0, 9.5, 0.0, p.decel)).abs() < 1e-9);
+    assert!(held < 5.0, "{held}");
+    let bay_lane = e.net.links[bay as usize].to_lane;
+    e.lane_q[path as usize].clear();
+    e.vehs[0].pos = 6.0;
+    e.enqueue(bay_lane, 0);
+    assert_eq!(e.split_leaders(&x, from, 10.0), f64::INFINITY);
+    // At the T junction: only while the back is on our lane.
+    let routes: [&[&str]; 2] = [&["EC", "CS"], &["EC", "CW"]];
+    let (mut t, lane, _) = tjunction(&routes, SimConfig::scenario());
+    let ec1 = lane("EC_1");
+    let len = t.net.lanes[ec1 as usize].length;
+    place(&mut t, 1, ec1, len - 10.0, 0.0);
+    let left = t.route_link(0, ec1);
+    assert!(!t.net.links[left as usize].foes.is_empty());
+    assert_ne!(left, t.vehs[1].next_link);
+    place_inside(&mut t, 0, left, 2.0);
+    let x = t.vehs[1].clone();
+    let held = t.split_leaders(&x, ec1, 10.0);
+    assert!((held - krauss::follow_speed(&p, 0.0, 10.0 - 3.0 - 2.5, 0.0, p.decel)).abs() < 1e-9);
+    place_inside(&mut t, 0, left, 6.0);
+    assert_eq!(t.split_leaders(&x, ec1, 10.0), f64::INFINITY);
+    // In planning, at green: 8 m/s, it brakes for the left turner; without the switch
+    // it does not.
+    t.signals.fill(SignalState::Green);
+    t.vehs[1].speed = 8.0;
+    t.cfg.sumo_split_leaders = false;
+    place_inside(&mut t, 0, left, 2.0);
+    t.register_approaches();
+    let (v, _) = t.safe_speed(ec1, 0, 1);
+    t.cfg.sumo_split_leaders = true;
+    let (w, _) = t.safe_speed(ec1, 0, 1);
+    assert!(w < v, "{w} {v}");
+}
+
+/// SUMO's estimate for a vehicle waiting inside (`SimConfig::sumo_inside_estimate`) and
+/// its check at a turned light (`SimConfig::sumo_clearing`), by hand at the T junction.
+/// A permitted left turner (EC → CS) stands 0.1 m before its internal junction, 13.1 m
+/// of its path left (through CS's start); WC's right turner (→ CS too, a merge) is
+/// registered 6 s away, able to stop (SUMO's braking arrival speed 0); no impatience.
+/// - Arriving from its planned speed 2.6 m/s (0 + accel) it reaches the conflict at
+///   0.04 s at 2.7 m/s and leaves at √(2.7² + 2 · 2.6 · 13.1) = 8.7 m/s, 18.1 m later:
+///   at 0.04 + 18.1 / 5.7 = 3.2 s, before the foe (6 s > 3.2 + 1 s gap), which can
+///   stop: it goes.
+/// - A vehicle standing just ahead on its way caps its leave speed at 0: it leaves at
+///   0.04 + 18.1 / 1.35 = 13.5 s, after the foe arrives: it waits.
+/// - Its light turned red: without `sumo_clearing` it clears the junction whatever the
+///   foe does; with it, the moving foe still counts, a standing one does not; at yellow
+///   a standing one still does.
+#[test]
+fn waiting_inside_as_sumo_estimates_it() {
+    let routes: [&[&str]; 2] = [&["EC", "CS"], &["WC", "CS"]];
+    let cfg = SimConfig {
+        sumo_inside_estimate: true,
+        ..SimConfig::scenario()
+    };
+    let (mut e, lane, _) = tjunction(&routes, cfg);
+    e.signals.fill(SignalState::GreenYield);
+    let left = e.route_link(0, lane("EC_1"));
+    let at = e.net.links[left as usize].cont.as_ref().unwrap().at_m;
+    let via = e.net.links[left as usize].via;
+    assert!((e.net.lanes[via as usize].length - at - 13.1).abs() < 0.2);
+    place_inside(&mut e, 0, left, at - 0.1);
+    e.register_approaches();
+    let right = e.route_link(1, lane("WC_0"));
+    let now = e.time;
+    let foe = ApproachRec {
+        arrival: now + 6.0,
+        arrival_braking: now + 36.0,
+        leave: now + 7.0,
+        leave_speed: 13.89,
+        arrival_speed_braking: 0.0,
+        dist: 83.0,
+        decel: 4.5,
+        speed: 13.89,
+    };
+    e.approaches[right as usize] = vec![foe];
+    let x = e.vehs[0].clone();
+    assert!(!e.blocked_inside(&x, left, 0.1, f64::INFINITY));
+    assert!(e.blocked_inside(&x, left, 0.1, 0.0));
+    // Without the estimate, no leader caps its leave speed (and it arrives from 0 m/s:
+    // 0.28 s, leaving 8.3 m/s at 4.1 s, still before the foe).
+    e.cfg.sumo_inside_estimate = false;
+    assert!(!e.blocked_inside(&x, left, 0.1, 0.0));
+    e.cfg.sumo_inside_estimate = true;
+    // Its light turned red.
+    let Control::Signal(k) = e.net.links[left as usize].control else {
+        panic!("a signalised link")
+    };
+    e.signals[k as usize] = SignalState::Red;
+    assert!(!e.blocked_inside(&x, left, 0.1, 0.0));
+    e.cfg.sumo_clearing = true;
+    assert!(e.blocked_inside(&x, left, 0.1, 0.0));
+    e.approaches[right as usize] = vec![ApproachRec { speed: 0.0, ..foe }];
+    assert!(!e.blocked_inside(&x, left, 0.1, 0.0));
+    e.signals[k as usize] = SignalState::Yellow;
+    assert!(e.blocked_inside(&x, left, 0.1, 0.0));
 }
