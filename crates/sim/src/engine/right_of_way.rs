@@ -152,7 +152,8 @@ impl Engine {
 
     /// Whether a vehicle of foe link `foe` is due at the conflict too soon for `x`,
     /// which would be there over `(arrival, leave)` at speeds `(v_arr, v_leave)`;
-    /// `merge`: both end on one lane.
+    /// `merge`: both end on one lane; `moving_only`: standing foes do not count (a
+    /// vehicle inside whose light turned red, `SimConfig::sumo_clearing`).
     pub(super) fn foe_due(
         &self,
         x: &Veh,
