@@ -165,15 +165,15 @@ impl Engine {
     ) -> bool {
         let impatience = (x.wait_consec / self.cfg.time_to_impatience_s).clamp(0.0, 1.0);
         let look = self.cfg.gap_acceptance_s;
+        let foes = self.approaches[foe as usize]
+            .iter()
+            .filter(|a| !moving_only || a.speed > HALTING_SPEED_MPS);
         if self.cfg.sumo_merges {
             // SUMO's `MSLink::blockedByFoe`.
             let unsafe_merge = |v_lead: f64, v_follow: f64, b_lead: f64, b_follow: f64| {
                 v_lead * v_lead / b_lead <= v_follow * v_follow / b_follow
             };
-            return self.approaches[foe as usize].iter().any(|a| {
-                if moving_only && a.speed <= HALTING_SPEED_MPS {
-                    return false;
-                }
+            return foes.into_iter().any(|a| {
                 let (mut foe_arrival, mut foe_braking_speed) = (a.arrival, a.arrival_speed_braking);
                 if impatience > 0.0 && arrival < a.arrival {
                     let (t, v) = self.foe_arrival_braking(arrival, a, impatience);
@@ -191,10 +191,7 @@ impl Engine {
                 }
             });
         }
-        self.approaches[foe as usize].iter().any(|a| {
-            if moving_only && a.speed <= HALTING_SPEED_MPS {
-                return false;
-            }
+        foes.into_iter().any(|a| {
             let foe_arrival = (1.0 - impatience) * a.arrival + impatience * a.arrival_braking;
             if a.leave < arrival {
                 merge && arrival - a.leave < look
@@ -276,11 +273,7 @@ impl Engine {
         // SUMO stamps arrivals from the step's start (t − 1 at its `SIMSTEP` t), so its
         // `dist / (foeArrival − SIMSTEP + 1)` is the foe's own speed, and it rounds the
         // waiting vehicle's arrival up to a step.
-        let arrival = if arrival.fract() > 0.0 {
-            arrival.floor() + 1.0
-        } else {
-            arrival
-        };
+        let arrival = arrival.ceil();
         let m = a.decel * impatience;
         let dt = a.arrival - arrival;
         let d = dt * m;

@@ -53,8 +53,9 @@ fn car_spec(route: Vec<EdgeId>, class: u8) -> VehicleSpec {
     }
 }
 
-/// Puts vehicle `v` on `lane` at `pos` with `speed` (as a test scene).
-fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
+/// Takes vehicle `v` off its lane, or out of the insertion queue, running (for a test
+/// scene to put it elsewhere).
+fn take(e: &mut Engine, v: u32) {
     let old = e.vehs[v as usize].lane;
     if old == NONE {
         // Still waiting for insertion.
@@ -65,6 +66,11 @@ fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
     } else {
         e.lane_q[old as usize].retain(|&u| u != v);
     }
+}
+
+/// Puts vehicle `v` on `lane` at `pos` with `speed` (as a test scene).
+fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
+    take(e, v);
     e.vehs[v as usize].pos = pos;
     e.vehs[v as usize].speed = speed;
     e.enqueue(lane, v);
@@ -73,15 +79,7 @@ fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
 
 /// Puts vehicle `v`, standing, on `link`'s junction path at `pos` (as a test scene).
 fn place_inside(e: &mut Engine, v: u32, link: LinkIdx, pos: f64) {
-    let old = e.vehs[v as usize].lane;
-    if old == NONE {
-        for (_, q) in &mut e.pending {
-            q.retain(|&u| u != v);
-        }
-        e.vehs[v as usize].state = VehState::Running;
-    } else {
-        e.lane_q[old as usize].retain(|&u| u != v);
-    }
+    take(e, v);
     let (via, to) = (
         e.net.links[link as usize].via,
         e.net.links[link as usize].to_lane,
@@ -533,7 +531,7 @@ fn vehicles_on_our_lane_s_other_paths_lead_until_they_diverge() {
     assert!((held - krauss::follow_speed(&p, 0.0, 9.5, 0.0, p.decel)).abs() < 1e-9);
     assert!(held < 5.0, "{held}");
     let bay_lane = e.net.links[bay as usize].to_lane;
-    e.lane_q[path as usize].clear();
+    take(&mut e, 0);
     e.vehs[0].pos = 6.0;
     e.enqueue(bay_lane, 0);
     assert_eq!(e.split_leaders(&x, from, 10.0), f64::INFINITY);
