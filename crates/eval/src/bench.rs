@@ -219,7 +219,7 @@ pub fn scenario_sim(
             &layouts,
             (begin, end, 0.0),
             s.seed,
-            vclight_sim::SimConfig::scenario(),
+            vclight_sim::SimConfig::default(),
         )
         .map_err(Error::Input)
     };

@@ -372,7 +372,7 @@ pub fn simulate_controls_native(
         layouts,
         (window.begin, window.end, window.warmup),
         s.seed,
-        vclight_sim::SimConfig::scenario(),
+        vclight_sim::SimConfig::default(),
     )
     .map_err(|e| Error::Input(format!("{}: {e}", s.path.display())))?;
     let driven = drive(&mut sim, s, layouts, controls, guard, window)

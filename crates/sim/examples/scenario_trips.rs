@@ -18,7 +18,7 @@ fn main() {
     let layouts = JunctionLayout::all(&s.net, &cfg, &Default::default()).unwrap();
     let (begin, end) = s.window(None, None).unwrap();
     // The scenario settings vclight runs; INSIDE=0|1 and GAP=s override them.
-    let mut sc = SimConfig::scenario();
+    let mut sc = SimConfig::default();
     if let Ok(a) = std::env::var("INSIDE") {
         sc.internal_junctions = a == "1";
     }

@@ -276,9 +276,10 @@ pub struct Engine {
 }
 
 impl Engine {
-    /// A fresh simulation of `trips` (sorted by departure) on `tb` with `seed`.
+    /// A fresh simulation of `trips` (sorted by departure) on `tb` with `seed`: the
+    /// testbed's checked-in `.net.xml` through the import ([`crate::testbed`]).
     pub fn new(tb: &Testbed, trips: &[Trip], seed: u64, cfg: SimConfig) -> Result<Self, String> {
-        let net = Network::build(tb);
+        let net = crate::testbed::testbed_network(tb)?;
         let mut specs = Vec::with_capacity(trips.len());
         for (i, t) in trips.iter().enumerate() {
             if t.id as usize != i {

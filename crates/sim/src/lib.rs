@@ -7,8 +7,8 @@
 //! fuel and the 300 s jam teleport. It exists to make training fast; its fidelity is
 //! checked against real SUMO by the `vclight-sumo` tests.
 //!
-//! - [`network`]: the static network built from the core testbed, or ([`import`])
-//!   from any SUMO `.net.xml`;
+//! - [`network`]: the static network, imported ([`import`]) from any SUMO `.net.xml`,
+//!   the paper's testbed from its checked-in one ([`testbed`]);
 //! - [`engine`]: the runtime state and the step function;
 //! - [`scenario`]: any SUMO scenario run natively behind the core's network contract;
 //! - [`krauss`], [`fuel`]: the pure models.
@@ -19,6 +19,7 @@ pub mod import;
 pub mod krauss;
 pub mod network;
 pub mod scenario;
+pub mod testbed;
 
 #[cfg(test)]
 mod tests;

@@ -6,7 +6,7 @@
 //! computed from the same lanes as `vclight_sumo::driven`). At the end the trips
 //! give NETWORKS §4's network metrics, as SUMO's tripinfo does.
 //!
-//! Callers run scenarios with [`SimConfig::scenario`] (SUMO's junction model where the
+//! Callers run scenarios with [`SimConfig::default`] (SUMO's junction model where the
 //! native one has it). Detection lanes inside junctions (SUMO's internal lanes) are
 //! not seen natively: the native model keeps a junction path as one lane of its own.
 
@@ -379,7 +379,7 @@ mod tests {
         seed: u64,
         secs: f64,
     ) -> (Vec<TripRecord>, Vec<NetStep>) {
-        let mut r = NativeRun::start(s, l, (0.0, secs, 0.0), seed, SimConfig::scenario()).unwrap();
+        let mut r = NativeRun::start(s, l, (0.0, secs, 0.0), seed, SimConfig::default()).unwrap();
         let mut steps = Vec::new();
         while r.time_s() < secs {
             let t = r.time_s();
@@ -437,7 +437,7 @@ mod tests {
         let id = s.vehicles[0].vtype.clone();
         let t = s.vtypes.get_mut(&id).unwrap();
         t.attrs.insert("lcSpeedGain".into(), "fast".into());
-        let err = NativeRun::start(&s, &l, (0.0, 60.0, 0.0), 1, SimConfig::scenario())
+        let err = NativeRun::start(&s, &l, (0.0, 60.0, 0.0), 1, SimConfig::default())
             .err()
             .unwrap();
         assert!(

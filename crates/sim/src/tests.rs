@@ -291,11 +291,11 @@ fn u_turn_routes_are_refused_up_front() {
 
 /// The native testbed is the checked-in `.net.xml`'s layout (NETWORKS §2): every row of
 /// the layout derived from that file is the native lane its link index names, on the
-/// same edge, of the same length (the export writes lengths to the centimetre), and the
-/// native link from it is driven by that signal index.
+/// same edge, of the file's length, and the native link from it is driven by that
+/// signal index.
 #[test]
 fn native_testbed_matches_the_layout_of_the_checked_in_net() {
-    use crate::network::{Control, Network};
+    use crate::network::Control;
     use vclight_core::layout::{Detection, JunctionLayout, LayoutConfig};
     let (net, sets) = vclight_core::netinfo::testbed();
     let cfg = LayoutConfig {
@@ -304,7 +304,7 @@ fn native_testbed_matches_the_layout_of_the_checked_in_net() {
     };
     let layout = JunctionLayout::all(&net, &cfg, &sets).unwrap().remove(0);
     let tb = Testbed::paper();
-    let native = Network::build(&tb);
+    let native = crate::testbed::testbed_network(&tb).unwrap();
     for r in &layout.rows {
         let k = r.links[0];
         let lane = &native.lanes[native.node9_incoming[k] as usize];
@@ -312,7 +312,7 @@ fn native_testbed_matches_the_layout_of_the_checked_in_net() {
         assert_eq!(format!("{}_{}", r.edge, lane.index), r.lane, "link {k}");
         let file_len = net.lanes[r.lane_idx.ix()].length;
         assert!(
-            (lane.length - file_len).abs() < 0.006,
+            lane.length == file_len,
             "{}: {} vs {file_len}",
             r.lane,
             lane.length

@@ -30,7 +30,7 @@ fn main() {
         &layouts,
         (begin, end, 0.0),
         s.seed,
-        SimConfig::scenario(),
+        SimConfig::default(),
     )
     .unwrap()
     .without_views();

@@ -551,7 +551,7 @@ impl vclight_core::netbackend::NetworkBackend for ScenarioRun {
 
 /// Starts `s` (an episode of `prep`) over `prep`'s window: in SUMO (its files in
 /// `dir`) when `tools` are given, else on the native simulator with SUMO's junction
-/// model ([`vclight_sim::SimConfig::scenario`]).
+/// model ([`vclight_sim::SimConfig::default`]).
 pub fn start_run(
     tools: Option<&vclight_sumo::locate::SumoTools>,
     s: &Scenario,
@@ -585,7 +585,7 @@ pub fn start_run(
             &prep.layouts,
             (begin, end, 0.0),
             s.seed,
-            vclight_sim::SimConfig::scenario(),
+            vclight_sim::SimConfig::default(),
         )
         // Only the agents' views are read (the other lights replay their programs).
         .map(|r| {

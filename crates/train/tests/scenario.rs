@@ -86,7 +86,7 @@ fn native_trips(
         &prep.layouts,
         (0.0, end, 0.0),
         3,
-        vclight_sim::SimConfig::scenario(),
+        vclight_sim::SimConfig::default(),
     )
     .unwrap();
     vclight_core::netcontrol::run(
@@ -564,7 +564,7 @@ fn native_env(
         &prep.layouts,
         (0.0, end, 0.0),
         3,
-        vclight_sim::SimConfig::scenario(),
+        vclight_sim::SimConfig::default(),
     )
     .unwrap();
     vclight_core::netenv::NetEnv::new(
@@ -720,7 +720,7 @@ fn testbed_reward_terms_are_refused_at_a_scenario() {
         &prep.layouts,
         (0.0, 60.0, 0.0),
         3,
-        vclight_sim::SimConfig::scenario(),
+        vclight_sim::SimConfig::default(),
     )
     .unwrap();
     let mut env_cfg = vclight_train::scenario::net_env_config(&c.env);

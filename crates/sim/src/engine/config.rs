@@ -1,6 +1,6 @@
-//! The native simulator's behaviour parameters: SUMO's defaults, the testbed's
-//! calibration, and the switches that make a SUMO scenario follow SUMO's own rules
-//! where the testbed's calibration differs (each measured in `docs/native.md`).
+//! The native simulator's behaviour parameters: SUMO's defaults and SUMO's own junction
+//! rules, each a switch whose other setting is the native model before that rule was
+//! ported (each measured in `docs/native.md`).
 
 use serde::{Deserialize, Serialize};
 
@@ -16,12 +16,9 @@ pub struct SimConfig {
     /// Distance from which a vehicle at a minor link can see the foes (m); farther
     /// away it approaches as if to stop (netconvert's default visibility).
     pub minor_visibility_m: f64,
-    /// Gap a minor vehicle keeps to foes before and after them (s). SUMO's
-    /// `jmTimegapMinor` is 1 s, but SUMO also lets a minor left turn wait inside the
-    /// junction (its internal junction) so the lane behind it keeps flowing; the native
-    /// model waits at the stop line instead, and 0.5 s gives the same node-9 throughput,
-    /// waiting and travel times as SUMO 1.28 on the testbed (mean of seeds 1–3 at 1000
-    /// and 2000 veh/h, fixed time: see the SUMO parity test).
+    /// Gap a minor vehicle keeps to foes before and after them (s): SUMO's
+    /// `jmTimegapMinor`, 1 s. (The testbed's old geometric builder, which had no
+    /// internal junctions, was calibrated with 0.5 s.)
     pub gap_acceptance_s: f64,
     /// Waiting time after which a minor vehicle is fully impatient (s).
     pub time_to_impatience_s: f64,
@@ -34,42 +31,38 @@ pub struct SimConfig {
     /// yielding at the stop line, its vehicles then waiting inside the junction for the
     /// links that cross them there, as in SUMO; otherwise they wait at the stop line
     /// for the whole path. A vehicle inside whose light turns red or yellow clears the
-    /// junction, and the links crossing it wait for it. On for SUMO scenarios
-    /// ([`SimConfig::scenario`]); off on the testbed, whose calibration was made
-    /// without it.
+    /// junction, and the links crossing it wait for it. On by default.
     pub internal_junctions: bool,
     /// Insertion as SUMO's: a vehicle departs on the lane that leads farthest along its
     /// route (`departLane="best"`), and a lane that refused a vehicle in a step refuses
     /// the later ones only, the others may still enter the edge's other lanes (SUMO's
-    /// per-lane failed-insertion memory). Otherwise (the testbed's calibration) it departs
+    /// per-lane failed-insertion memory). Otherwise (the native model before SUMO's rule) it departs
     /// on any lane with a link to its next edge and a refused vehicle holds up its whole
-    /// source edge. On for SUMO scenarios, off on the testbed.
+    /// source edge. On by default.
     pub sumo_insertion: bool,
     /// SUMO's junction blocking rule: only links with foes keep the junction clear, and
     /// the room behind counts the moving vehicles that will queue on the target lane and
-    /// the lane after it (see `right_of_way`). Otherwise (the testbed's calibration) the
-    /// target lane's room up to a (nearly) standing last vehicle. On for SUMO scenarios,
-    /// off on the testbed.
+    /// the lane after it (see `right_of_way`). Otherwise (the native model before SUMO's rule) the
+    /// target lane's room up to a (nearly) standing last vehicle. On by default.
     pub sumo_keep_clear: bool,
     /// SUMO's estimate of how long a vehicle takes to cross a junction path (its length
     /// plus the vehicle's over the mean of its arrival and leave speeds), in the gaps a
-    /// minor vehicle accepts; otherwise (the testbed's calibration) the time accelerating
-    /// across it. On for SUMO scenarios, off on the testbed.
+    /// minor vehicle accepts; otherwise (the native model before SUMO's rule) the time accelerating
+    /// across it. On by default.
     pub sumo_leave_times: bool,
     /// SUMO's requests: a vehicle that stops at its link for its right of way (a foe, an
     /// occupied junction, no room behind) does not count as approaching for the others,
     /// and a vehicle waiting inside a junction whose light has turned still yields there
-    /// as before. Otherwise (the testbed's calibration and the first scenario model)
+    /// as before. Otherwise (the native model before SUMO's rule)
     /// every vehicle within its look-ahead counts, and one inside whose light turned
-    /// clears the junction with priority, the links crossing it waiting for it. On for
-    /// SUMO scenarios, off on the testbed.
+    /// clears the junction with priority, the links crossing it waiting for it. On by default.
     pub sumo_requests: bool,
     /// SUMO's merge check (`MSLink::blockedByFoe`): a minor vehicle does not merge in
     /// front of a foe whose braking distance at the link would exceed its own
     /// (`unsafeMergeSpeeds`), the foe expected to brake for it only at its decel ×
     /// the waiting vehicle's impatience; every moving vehicle registers at its next link
     /// however far away it is. Otherwise only foes within their look-ahead count and a
-    /// gap in time suffices. On for SUMO scenarios, off on the testbed.
+    /// gap in time suffices. On by default.
     pub sumo_merges: bool,
     /// LC2013's help for a blocked strategic changer (`slowDownForBlocked`, and
     /// `informFollower`'s "let it in"): a vehicle that must change lanes soon (SUMO's
@@ -78,7 +71,7 @@ pub struct SimConfig {
     /// asks the nearest vehicle behind it there to follow it, as its leader, in the
     /// next step, when that takes no more than normal braking. Otherwise a changer on a
     /// queued lane waits at the lane end for a gap that the target queue closes again.
-    /// On for SUMO scenarios, off on the testbed.
+    /// On by default.
     pub sumo_cooperation: bool,
     /// SUMO's estimate for a vehicle waiting at its internal junction
     /// (`MSVehicle::planMoveInternal`, `adaptToLeader`): it arrives from the speed it
@@ -86,14 +79,14 @@ pub struct SimConfig {
     /// a vehicle ahead on its way caps its leave speed at the speed that follows it, so
     /// behind a leader it leaves the conflict late and every foe then counts. Otherwise
     /// it arrives from its current speed and leaves as fast as its path allows. Off by
-    /// default, for scenarios too: with it, the T junction's permitted left turn comes
+    /// default: with it, the T junction's permitted left turn comes
     /// closer to SUMO's, the saturated 4×4 grid and testbed farther (`docs/native.md`).
     pub sumo_inside_estimate: bool,
     /// SUMO's check of a vehicle inside the junction whose light has turned
     /// (`MSLink::blockedAtTime`, `lastWasContRed`): at yellow it still yields to every
     /// foe as before; at red to the moving ones only (a foe at 0.1 m/s or less is
     /// skipped). Otherwise it clears the junction as soon as its light turns. Off by
-    /// default, for scenarios too: with [`SimConfig::sumo_inside_estimate`] it brings the
+    /// default: with [`SimConfig::sumo_inside_estimate`] it brings the
     /// T junction's permitted left turn to SUMO's, but the saturated T junction and
     /// testbed9 jam more than in SUMO (`docs/native.md`).
     pub sumo_clearing: bool,
@@ -104,30 +97,10 @@ pub struct SimConfig {
     /// beginning: paths without foes, which run side by side to their end), until its back
     /// has left that path. So a left turner standing at the start of its full bay holds
     /// the through vehicle behind it, as in SUMO. Otherwise the front vehicle sees only
-    /// its own path and passes through it. Off by default, for scenarios too: it brings
+    /// its own path and passes through it. Off by default: it brings
     /// rand, the spider and the testbed closer to SUMO at saturation, the arterial and
     /// testbed9 farther (`docs/native.md`).
     pub sumo_split_leaders: bool,
-}
-
-impl SimConfig {
-    /// The settings for a SUMO scenario (NETWORKS §7): SUMO's junction model where the
-    /// native one has it — internal junctions, SUMO's `jmTimegapMinor` of 1 s — and
-    /// the defaults otherwise. The testbed keeps [`SimConfig::default`], the
-    /// calibration its tables were measured with.
-    pub fn scenario() -> Self {
-        Self {
-            gap_acceptance_s: 1.0,
-            internal_junctions: true,
-            sumo_insertion: true,
-            sumo_keep_clear: true,
-            sumo_leave_times: true,
-            sumo_requests: true,
-            sumo_merges: true,
-            sumo_cooperation: true,
-            ..Self::default()
-        }
-    }
 }
 
 impl Default for SimConfig {
@@ -136,17 +109,17 @@ impl Default for SimConfig {
             time_to_teleport_s: 300.0,
             stop_line_gap_m: 1.0,
             minor_visibility_m: 4.5,
-            gap_acceptance_s: 0.5,
+            gap_acceptance_s: 1.0,
             time_to_impatience_s: 180.0,
             sigma: None,
             speed_dev: None,
-            internal_junctions: false,
-            sumo_insertion: false,
-            sumo_keep_clear: false,
-            sumo_leave_times: false,
-            sumo_requests: false,
-            sumo_merges: false,
-            sumo_cooperation: false,
+            internal_junctions: true,
+            sumo_insertion: true,
+            sumo_keep_clear: true,
+            sumo_leave_times: true,
+            sumo_requests: true,
+            sumo_merges: true,
+            sumo_cooperation: true,
             sumo_inside_estimate: false,
             sumo_clearing: false,
             sumo_split_leaders: false,

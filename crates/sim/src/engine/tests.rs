@@ -102,7 +102,7 @@ fn place_inside(e: &mut Engine, v: u32, link: LinkIdx, pos: f64) {
 /// With `lcSpeedGain` and `lcKeepRight` 0 it never changes.
 #[test]
 fn speed_gain_changes_right_at_the_third_step() {
-    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CW"]], SimConfig::scenario());
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CW"]], SimConfig::default());
     let (l0, l1) = (lane("EC_0"), lane("EC_1"));
     place(&mut e, 0, l1, 200.0, 0.0);
     place(&mut e, 1, l1, 190.0, 0.0);
@@ -125,7 +125,7 @@ fn speed_gain_changes_right_at_the_third_step() {
     assert_eq!(e.speed_gain(l1, 0, 0), None);
     assert_eq!(e.vehs[0].gain_wish, 0.0);
 
-    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CW"]], SimConfig::scenario());
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CW"]], SimConfig::default());
     let l1 = lane("EC_1");
     for v in 0..2 {
         e.vehs[v].lc_speed_gain = 0.0;
@@ -140,7 +140,7 @@ fn speed_gain_changes_right_at_the_third_step() {
 /// only EC_1 turns left) behind a standing vehicle never moves to the free EC_0.
 #[test]
 fn speed_gain_never_leaves_the_route() {
-    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CS"]], SimConfig::scenario());
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"], &["EC", "CS"]], SimConfig::default());
     let l1 = lane("EC_1");
     place(&mut e, 0, l1, 200.0, 0.0);
     place(&mut e, 1, l1, 190.0, 0.0);
@@ -151,20 +151,20 @@ fn speed_gain_never_leaves_the_route() {
 /// Insertion as SUMO's: three vehicles due at 0 s on EC, a left turner (EC_1 only),
 /// another left turner, then a through vehicle. The first enters EC_1; the second does
 /// not fit behind it and EC_1 refuses it; the through vehicle still enters EC_0 in the
-/// same step. With the testbed's insertion the refused one holds up the edge.
+/// same step. With the first native model's insertion (`sumo_insertion` off) the refused one holds up the edge.
 #[test]
 fn a_refused_lane_does_not_hold_up_the_other_lanes() {
     let routes: [&[&str]; 3] = [&["EC", "CS"], &["EC", "CS"], &["EC", "CW"]];
-    let (e, lane, _) = tjunction(&routes, SimConfig::scenario());
+    let (e, lane, _) = tjunction(&routes, SimConfig::default());
     assert_eq!(e.state_counts().1, 1, "one pending");
     assert_eq!(e.vehs[0].lane, lane("EC_1"));
     assert_eq!(e.vehs[1].state, VehState::Pending);
     assert_eq!(e.vehs[2].lane, lane("EC_0"));
-    let testbed = SimConfig {
+    let first = SimConfig {
         sumo_insertion: false,
-        ..SimConfig::scenario()
+        ..SimConfig::default()
     };
-    let (e, _, _) = tjunction(&routes, testbed);
+    let (e, _, _) = tjunction(&routes, first);
     assert_eq!(e.state_counts().1, 2, "two pending");
     assert_eq!(e.vehs[2].state, VehState::Pending);
 }
@@ -173,11 +173,11 @@ fn a_refused_lane_does_not_hold_up_the_other_lanes() {
 /// a link with foes) needs length + minGap = 7.5 m behind the junction. On CW_0 one
 /// vehicle stands with its back at 15 m; a vehicle moving behind it will queue there
 /// too and takes its 7.5 m: 15 − 7.5 = 7.5 m left, room. A second mover takes the rest:
-/// no room. The testbed's rule sees only the last vehicle, moving: room both times.
+/// no room. The first native model's rule (`sumo_keep_clear` off) sees only the last vehicle, moving: room both times.
 #[test]
 fn junction_blocking_counts_the_movers_that_will_queue() {
     let routes: [&[&str]; 4] = [&["EC", "CW"], &["CW"], &["CW"], &["CW"]];
-    let (mut e, lane, _) = tjunction(&routes, SimConfig::scenario());
+    let (mut e, lane, _) = tjunction(&routes, SimConfig::default());
     let (ec0, cw0) = (lane("EC_0"), lane("CW_0"));
     place(&mut e, 0, ec0, 292.0, 0.0);
     place(&mut e, 1, cw0, 20.0, 0.0);
@@ -195,11 +195,11 @@ fn junction_blocking_counts_the_movers_that_will_queue() {
 /// SUMO's leave time, by hand: standing 0.1 m before a path of 13.14 m (plus its 5 m),
 /// accelerating at 2.6 m/s²: arrival speed √(2·2.6·0.1) = 0.721 m/s, leave speed
 /// √(0.721² + 2·2.6·18.14) = 9.74, capped at the path's 8.67 m/s; the mean 4.696 m/s
-/// takes 18.14 / 4.696 = 3.863 s. The testbed's estimate accelerates from 0: 3.335 s to
+/// takes 18.14 / 4.696 = 3.863 s. The first native model's estimate (`sumo_leave_times` off) accelerates from 0: 3.335 s to
 /// 8.67 m/s over 14.46 m, then 3.68 m at 8.67 m/s, 3.759 s.
 #[test]
 fn leave_times_as_sumo_estimates_them() {
-    let (mut e, _, _) = tjunction(&[&["EC", "CS"]], SimConfig::scenario());
+    let (mut e, _, _) = tjunction(&[&["EC", "CS"]], SimConfig::default());
     e.vehs[0].speed = 0.0;
     let t = e.crossing_time(&e.vehs[0], (0.1, 18.14), (8.67, 8.67), 0.0);
     assert!((t - 3.863).abs() < 1e-3, "{t}");
@@ -212,7 +212,7 @@ fn leave_times_as_sumo_estimates_them() {
 /// (SUMO's request); one free to go does. Signals all show green here.
 #[test]
 fn a_held_vehicle_does_not_count_as_approaching() {
-    let (mut e, lane, _) = tjunction(&[&["EC", "CW"]], SimConfig::scenario());
+    let (mut e, lane, _) = tjunction(&[&["EC", "CW"]], SimConfig::default());
     e.signals.fill(SignalState::Green);
     place(&mut e, 0, lane("EC_0"), 290.0, 0.0);
     let link = e.vehs[0].next_link as usize;
@@ -232,7 +232,7 @@ fn a_held_vehicle_does_not_count_as_approaching() {
 #[test]
 fn a_vehicle_waiting_for_us_inside_is_not_our_leader() {
     let routes: [&[&str]; 2] = [&["EC", "CS"], &["WC", "CS"]];
-    let (mut e, lane, _) = tjunction(&routes, SimConfig::scenario());
+    let (mut e, lane, _) = tjunction(&routes, SimConfig::default());
     let cs = lane("CS_0");
     place(&mut e, 1, lane("WC_0"), 290.0, 5.0);
     let left = e.route_link(0, lane("EC_1"));
@@ -287,7 +287,7 @@ fn merges_wait_for_far_foes_that_would_not_brake() {
     for sumo in [true, false] {
         let cfg = SimConfig {
             sumo_merges: sumo,
-            ..SimConfig::scenario()
+            ..SimConfig::default()
         };
         let (mut e, _, _) = tjunction(&[&["WC", "CS"]], cfg);
         let now = e.time;
@@ -362,7 +362,7 @@ fn a_blocked_urgent_changer_is_let_in() {
     let scene = |coop: bool, at: f64| {
         let cfg = SimConfig {
             sumo_cooperation: coop,
-            ..SimConfig::scenario()
+            ..SimConfig::default()
         };
         let (mut e, lane, _) = tjunction(&[&["EC", "CS"], &["EC", "CS"]], cfg);
         place(&mut e, 0, lane("EC_0"), at, 0.0);
@@ -423,7 +423,7 @@ fn cars_keep_off_a_bus_lane() {
         let cfg = SimConfig {
             sigma: Some(0.0),
             speed_dev: Some(0.0),
-            ..SimConfig::scenario()
+            ..SimConfig::default()
         };
         let n_edges = net.edge_lanes.len();
         let mut e = Engine::with(net, n_edges, &specs, 0.0, 1, cfg).unwrap();
@@ -457,14 +457,7 @@ fn a_route_closed_to_its_class_is_refused() {
         (vec![edge("EC"), edge("CW")], "no lane of edge"),
         (vec![edge("EC")], "no lane of its first edge"),
     ] {
-        let built = Engine::with(
-            net.clone(),
-            n,
-            &[spec(route)],
-            0.0,
-            1,
-            SimConfig::scenario(),
-        );
+        let built = Engine::with(net.clone(), n, &[spec(route)], 0.0, 1, SimConfig::default());
         let Err(err) = built else {
             panic!("accepted a route closed to its class ({want})");
         };
@@ -512,7 +505,7 @@ fn vehicles_on_our_lane_s_other_paths_lead_until_they_diverge() {
     let cfg = SimConfig {
         sigma: Some(0.0),
         speed_dev: Some(0.0),
-        ..SimConfig::scenario()
+        ..SimConfig::default()
     };
     let mut e = Engine::with(net, n_edges, &specs, 0.0, 1, cfg).unwrap();
     let from = lane("A1A0_0");
@@ -537,7 +530,7 @@ fn vehicles_on_our_lane_s_other_paths_lead_until_they_diverge() {
     assert_eq!(e.split_leaders(&x, from, 10.0), f64::INFINITY);
     // At the T junction: only while the back is on our lane.
     let routes: [&[&str]; 2] = [&["EC", "CS"], &["EC", "CW"]];
-    let (mut t, lane, _) = tjunction(&routes, SimConfig::scenario());
+    let (mut t, lane, _) = tjunction(&routes, SimConfig::default());
     let ec1 = lane("EC_1");
     let len = t.net.lanes[ec1 as usize].length;
     place(&mut t, 1, ec1, len - 10.0, 0.0);
@@ -582,7 +575,7 @@ fn waiting_inside_as_sumo_estimates_it() {
     let routes: [&[&str]; 2] = [&["EC", "CS"], &["WC", "CS"]];
     let cfg = SimConfig {
         sumo_inside_estimate: true,
-        ..SimConfig::scenario()
+        ..SimConfig::default()
     };
     let (mut e, lane, _) = tjunction(&routes, cfg);
     e.signals.fill(SignalState::GreenYield);
