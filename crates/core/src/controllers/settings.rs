@@ -82,9 +82,10 @@ impl ClassicalConfig {
     pub fn tuned() -> Self {
         Self {
             // Webster: the cycle never reached 60 s on the testbed, so the maximum did
-            // not matter; 40 s minimum, 5 s lost per stage.
+            // not matter; 35 s minimum, 5 s lost per stage (docs/classical-tuning.md,
+            // re-tuned on the testbed through the import).
             webster: WebsterConfig {
-                min_cycle_s: 40.0,
+                min_cycle_s: 35.0,
                 lost_s_per_stage: 5.0,
                 ..WebsterConfig::default()
             },
