@@ -85,8 +85,9 @@ fn import_testbed(tb: &Testbed) -> Result<Network, String> {
             "the testbed's .net.xml lacks one of node 9's 16 incoming or 8 exit lanes".into(),
         );
     }
-    // Node 9's links read their incoming lane's slot.
-    for link in &mut net.links {
+    // Node 9's links read their incoming lane's slot: on the file that is their link
+    // index, the slot the import gave them (node 9 is its only light).
+    for link in &net.links {
         if let Control::Signal(slot) = link.control {
             let k = net.lanes[link.from_lane as usize]
                 .node9_incoming
@@ -98,7 +99,6 @@ fn import_testbed(tb: &Testbed) -> Result<Network, String> {
                     "node 9's link index {slot} leaves from incoming lane {k}: the testbed signals lane by lane"
                 ));
             }
-            link.control = Control::Signal(k as u32);
         }
     }
     net.node9_incoming = incoming;
