@@ -26,9 +26,10 @@ fn run<B: Backend>(b: &mut B, sc: &Scenario, g: usize, r: usize) -> Vec<[usize; 
         signals(0),
         signals(std::env::var("PH").map_or(2, |p| p.parse().unwrap())),
     );
+    // Yellow for each lane green now and red next, lane by lane.
     let mut yellow = green;
-    for s in yellow.iter_mut() {
-        if matches!(s, SignalState::Green | SignalState::GreenYield) && !red.contains(s) {
+    for (s, next) in yellow.iter_mut().zip(&red) {
+        if s.is_green() && !next.is_green() {
             *s = SignalState::Yellow;
         }
     }
