@@ -36,9 +36,9 @@ pub struct SimConfig {
     /// Insertion as SUMO's: a vehicle departs on the lane that leads farthest along its
     /// route (`departLane="best"`), and a lane that refused a vehicle in a step refuses
     /// the later ones only, the others may still enter the edge's other lanes (SUMO's
-    /// per-lane failed-insertion memory). Otherwise (the native model before SUMO's rule) it departs
-    /// on any lane with a link to its next edge and a refused vehicle holds up its whole
-    /// source edge. On by default.
+    /// per-lane failed-insertion memory). Otherwise (the native model before SUMO's
+    /// rule) it departs on any lane with a link to its next edge and a refused vehicle
+    /// holds up its whole source edge. On by default.
     pub sumo_insertion: bool,
     /// SUMO's junction blocking rule: only links with foes keep the junction clear, and
     /// the room behind counts the moving vehicles that will queue on the target lane and

@@ -106,7 +106,8 @@ impl Engine {
     /// `v_path`. SUMO's estimate (`MSLink::getLeaveTime`, with
     /// `SimConfig::sumo_leave_times`): `len` over the mean of the arrival speed
     /// (accelerating over `seen`) and the speed after accelerating over `len`; otherwise
-    /// the first native model's estimate (`sumo_leave_times` off), accelerating from `v0`.
+    /// the first native model's estimate (`sumo_leave_times` off), accelerating from
+    /// `v0`.
     pub(super) fn crossing_time(
         &self,
         x: &Veh,

@@ -151,7 +151,8 @@ fn speed_gain_never_leaves_the_route() {
 /// Insertion as SUMO's: three vehicles due at 0 s on EC, a left turner (EC_1 only),
 /// another left turner, then a through vehicle. The first enters EC_1; the second does
 /// not fit behind it and EC_1 refuses it; the through vehicle still enters EC_0 in the
-/// same step. With the first native model's insertion (`sumo_insertion` off) the refused one holds up the edge.
+/// same step. With the first native model's insertion (`sumo_insertion` off) the
+/// refused one holds up the edge.
 #[test]
 fn a_refused_lane_does_not_hold_up_the_other_lanes() {
     let routes: [&[&str]; 3] = [&["EC", "CS"], &["EC", "CS"], &["EC", "CW"]];
@@ -173,7 +174,8 @@ fn a_refused_lane_does_not_hold_up_the_other_lanes() {
 /// a link with foes) needs length + minGap = 7.5 m behind the junction. On CW_0 one
 /// vehicle stands with its back at 15 m; a vehicle moving behind it will queue there
 /// too and takes its 7.5 m: 15 − 7.5 = 7.5 m left, room. A second mover takes the rest:
-/// no room. The first native model's rule (`sumo_keep_clear` off) sees only the last vehicle, moving: room both times.
+/// no room. The first native model's rule (`sumo_keep_clear` off) sees only the last
+/// vehicle, moving: room both times.
 #[test]
 fn junction_blocking_counts_the_movers_that_will_queue() {
     let routes: [&[&str]; 4] = [&["EC", "CW"], &["CW"], &["CW"], &["CW"]];
@@ -195,8 +197,9 @@ fn junction_blocking_counts_the_movers_that_will_queue() {
 /// SUMO's leave time, by hand: standing 0.1 m before a path of 13.14 m (plus its 5 m),
 /// accelerating at 2.6 m/s²: arrival speed √(2·2.6·0.1) = 0.721 m/s, leave speed
 /// √(0.721² + 2·2.6·18.14) = 9.74, capped at the path's 8.67 m/s; the mean 4.696 m/s
-/// takes 18.14 / 4.696 = 3.863 s. The first native model's estimate (`sumo_leave_times` off) accelerates from 0: 3.335 s to
-/// 8.67 m/s over 14.46 m, then 3.68 m at 8.67 m/s, 3.759 s.
+/// takes 18.14 / 4.696 = 3.863 s. The first native model's estimate
+/// (`sumo_leave_times` off) accelerates from 0: 3.335 s to 8.67 m/s over 14.46 m, then
+/// 3.68 m at 8.67 m/s, 3.759 s.
 #[test]
 fn leave_times_as_sumo_estimates_them() {
     let (mut e, _, _) = tjunction(&[&["EC", "CS"]], SimConfig::default());
