@@ -4,7 +4,9 @@
 //! north–south throughs: the north's left turns stay red, so its left lane fills).
 //! Prints per cycle the vehicles crossing from each northern lane (right, through 1,
 //! through 0, left) and how many stand on each; with `FRONT=1` also, on stderr, the
-//! front of the through lane next to the left lane and where its left turners wait.
+//! front of the through lane next to the left lane and where its left turners wait;
+//! with `WAITS=1` the native changer waits beside the target lane's queue
+//! (`SimConfig::sumo_changer_waits`).
 //! `cargo run --release -p vclight-sumo --example discharge -- G R` (SUMO needed).
 //! This is how the native changer's wait at its lane's end was found (docs/native.md).
 use std::sync::Arc;
@@ -116,7 +118,11 @@ fn main() {
         trips: Arc::new(trips),
         seed: 1,
     };
-    let n = run(&mut NativeBackend::default(), &sc, g, r);
+    let cfg = vclight_sim::SimConfig {
+        sumo_changer_waits: std::env::var("WAITS").is_ok_and(|w| w == "1"),
+        ..Default::default()
+    };
+    let n = run(&mut NativeBackend::new(cfg), &sc, g, r);
     let tmp = tempfile::tempdir().unwrap();
     let mut sumo = SumoBackend::with_tools(
         SumoConfig {

@@ -73,6 +73,20 @@ pub struct SimConfig {
     /// queued lane waits at the lane end for a gap that the target queue closes again.
     /// On by default.
     pub sumo_cooperation: bool,
+    /// LC2013's `informLeader`, `informFollower` and lane-end reservation for a
+    /// strategic changer whose change is urgent and blocked: it cannot pass a standing
+    /// or slower vehicle ahead of it on the target lane, so it falls in behind it,
+    /// braking smoothly (at least 7 km/h per s), and stands beside a standing queue
+    /// until it moves; the target lane's vehicle beside or behind it is then asked to
+    /// brake for it, or to pass; with more than one lane still to cross it keeps 40 m
+    /// (to the left) or 20 m (to the right) before its lane's end free. So a left
+    /// turner that finds the left-turn lane full waits beside its queue, as in SUMO,
+    /// and the through vehicles ahead of it keep leaving. Otherwise it drives on to its
+    /// lane's end and waits there, stopping its lane, and only a follower wholly behind
+    /// it is asked to let it in ([`SimConfig::sumo_cooperation`]). Off by default: it
+    /// brings the discharge example to SUMO's, but under the testbed's DQN at
+    /// 2500 veh/h 6 of 10 runs gridlock natively, none in SUMO (`docs/native.md`).
+    pub sumo_changer_waits: bool,
     /// SUMO's estimate for a vehicle waiting at its internal junction
     /// (`MSVehicle::planMoveInternal`, `adaptToLeader`): it arrives from the speed it
     /// plans for this step (its speed plus its acceleration), not the speed it has, and
@@ -120,6 +134,7 @@ impl Default for SimConfig {
             sumo_requests: true,
             sumo_merges: true,
             sumo_cooperation: true,
+            sumo_changer_waits: false,
             sumo_inside_estimate: false,
             sumo_clearing: false,
             sumo_split_leaders: false,

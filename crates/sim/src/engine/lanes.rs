@@ -16,8 +16,18 @@
 //!   changer whose change has turned urgent asks the nearest vehicle behind it on the
 //!   target lane to follow it, so the gap opens instead of closing.
 //!
-//! Cooperative changes (a vehicle changing lanes to make room for a blocked changer)
-//! and the changer's own speed advice are not modelled (see `docs/native.md`).
+//! - **a blocked changer falls in behind** (LC2013's `informLeader`, `informFollower`
+//!   and lane-end reservation, with [`super::SimConfig::sumo_changer_waits`], off by
+//!   default): an urgent changer that cannot get ahead of the vehicle beside or ahead
+//!   of it on the target lane brakes to follow it, and waits beside a standing queue
+//!   instead of at its lane's end.
+//!
+//! Every change needs secure gaps on the target lane, and, where nothing is behind the
+//! changer there, to the vehicle about to come onto it from the junction behind.
+//!
+//! Cooperative changes (a vehicle changing lanes to make room for a blocked changer),
+//! a leader asked to speed up for a changer and the changer's speed advice to
+//! overtake are not modelled (see `docs/native.md`).
 
 use super::{Engine, Veh, LC_LANES, NONE, NO_REACH, ROUTE_LOOKAHEAD};
 use crate::krauss::{self, FastMinMax};
@@ -42,6 +52,36 @@ const LOOKAHEAD_LEFT: f64 = 2.0;
 /// LC2013's keep-right acceptance time factor and averaging time (s).
 const KEEP_RIGHT_ACCEPTANCE: f64 = 7.0;
 const KEEP_RIGHT_TIME_S: f64 = 5.0;
+/// LC2013's `URGENCY`: a blocked changer counts on half its remaining time per lane.
+const URGENCY: f64 = 2.0;
+/// LC2013's `MIN_FALLBEHIND` (7 km/h per s): the least a changer brakes to fall in
+/// behind a target-lane leader it cannot overtake.
+const MIN_FALLBEHIND: f64 = 7.0 / 3.6;
+/// LC2013's room kept free at the lane end, with more than one lane to cross, for a
+/// vehicle not seen yet that must change the other way (m): to the right, to the left.
+const RESERVE_RIGHT_M: f64 = 20.0;
+const RESERVE_LEFT_M: f64 = 40.0;
+
+/// SUMO's POSITION_EPS (m).
+const POSITION_EPS: f64 = 0.1;
+
+/// What a blocked changer plans for the next step ([`Engine::fall_in_behind`]), for
+/// the advice to its follower: its speed, and the seconds it counts on to change
+/// (LC2013's `remainingSeconds`).
+#[derive(Debug, Clone, Copy)]
+struct Planned {
+    speed: f64,
+    remaining: f64,
+}
+
+/// The room [`Engine::fall_in_behind`] keeps at the lane end toward `left` (m).
+fn reserve_m(left: bool) -> f64 {
+    if left {
+        RESERVE_LEFT_M
+    } else {
+        RESERVE_RIGHT_M
+    }
+}
 
 impl Engine {
     /// Strategic lane changes after the move: a vehicle on a lane without a link to its
@@ -109,9 +149,20 @@ impl Engine {
                     self.set_next_link(u as usize, link);
                     self.totals.swaps += 1;
                 } else {
-                    if self.cfg.sumo_cooperation {
-                        let offset = (wanted - me).unsigned_abs() as f64;
-                        self.ask_for_help(lane as LaneIdx, target, v, offset, wanted > me);
+                    let offset = (wanted - me).unsigned_abs() as f64;
+                    let (lane, left) = (lane as LaneIdx, wanted > me);
+                    if (self.cfg.sumo_cooperation || self.cfg.sumo_changer_waits)
+                        && self.change_is_urgent(lane, target, v, offset, left)
+                    {
+                        if !self.cfg.sumo_changer_waits {
+                            self.ask_for_help(target, v);
+                        } else if let Some(planned) =
+                            self.fall_in_behind(lane, target, v, offset, left)
+                        {
+                            if self.cfg.sumo_cooperation {
+                                self.inform_follower(target, v, planned);
+                            }
+                        }
                     }
                     qi += 1;
                 }
@@ -119,29 +170,40 @@ impl Engine {
         }
     }
 
-    /// LC2013's help for blocked changer `v` on `lane`, `offset` lanes from one that
-    /// leads on, toward `target` (to the left when `left`). Its change is urgent when
-    /// the free length ahead on its lane, less what stands ahead of it on the target
-    /// lane (vehicles and their minGaps), per lane to cross, is below its look-ahead
-    /// distance (`laDist`: 10 s at its look-ahead speed, twice that to the left, plus
-    /// two of its lengths with minGap). Then the nearest vehicle behind it on the
-    /// target lane, its front more than 0.1 m behind our back (with its minGap), is
-    /// asked to follow it in the next step, if that needs no more than its decel.
-    fn ask_for_help(&mut self, lane: LaneIdx, target: LaneIdx, v: usize, offset: f64, left: bool) {
+    /// Whether strategic changer `v` on `lane`, `offset` lanes from one that leads on,
+    /// toward `target` (to the left when `left`), must change urgently (LC2013's
+    /// `currentDistDisallows(usableDist, …)`): the free length ahead on its lane, less
+    /// what stands ahead of it on the target lane (vehicles and their minGaps), per lane
+    /// to cross, is below its look-ahead distance (`laDist`: 10 s at its look-ahead
+    /// speed, twice that to the left, plus two of its lengths with minGap).
+    fn change_is_urgent(
+        &self,
+        lane: LaneIdx,
+        target: LaneIdx,
+        v: usize,
+        offset: f64,
+        left: bool,
+    ) -> bool {
         let x = &self.vehs[v];
         let la_dist = x.look_ahead_speed * LOOK_FORWARD_S * if left { LOOKAHEAD_LEFT } else { 1.0 }
             + 2.0 * (x.length + x.min_gap);
-        let q = &self.lane_q[target as usize];
-        let occupied: f64 = q
+        let occupied: f64 = self.lane_q[target as usize]
             .iter()
             .map(|&u| &self.vehs[u as usize])
             .filter(|o| o.pos > x.pos)
             .map(|o| o.length + o.min_gap)
             .sum();
         let usable = self.net.lanes[lane as usize].length - x.pos - occupied;
-        if usable / offset >= la_dist {
-            return;
-        }
+        usable / offset < la_dist
+    }
+
+    /// LC2013's help for blocked changer `v` toward `target` whose change is urgent
+    /// ([`Engine::change_is_urgent`]): the nearest vehicle behind it on the target
+    /// lane, its front more than 0.1 m behind our back (with its minGap), is asked to
+    /// follow it in the next step, if that needs no more than its decel.
+    fn ask_for_help(&mut self, target: LaneIdx, v: usize) {
+        let x = &self.vehs[v];
+        let q = &self.lane_q[target as usize];
         let back = x.pos - x.length;
         // The queue runs front first: the first one far enough behind is the nearest.
         let Some(&u) = q.iter().find(|&&u| {
@@ -157,6 +219,162 @@ impl Engine {
             let f = &mut self.vehs[u as usize];
             f.help_cap = f.help_cap.mn(r);
         }
+    }
+
+    /// LC2013's own speed advice for blocked changer `v` on `lane` whose change is
+    /// urgent (arguments as [`Engine::change_is_urgent`]; `informLeader` and
+    /// `_patchSpeed`), as a cap on its speed in the next step:
+    /// - with more than one lane to cross, it stops 40 m (to the left; 20 m to the
+    ///   right) plus 1 m and its minGap before its lane's end, room kept for a vehicle
+    ///   it cannot see yet that must cross its path;
+    /// - its leader on the target lane is the nearest vehicle there whose front is
+    ///   ahead of its own (beside it, the gap is negative). If that leader blocks the
+    ///   change and cannot be overtaken (not slower than its planned speed, or not
+    ///   enough room or time left to get ahead of it), it falls in behind it: it
+    ///   brakes toward the speed that follows that leader in the next step, by at
+    ///   least 7 km/h per s and at most its decel, and a standing one beside it holds
+    ///   it standing. If the leader does not block, it keeps to the speed that
+    ///   follows it.
+    ///
+    /// So a left turner that finds the left-turn lane full waits beside its queue, and
+    /// not at its lane's end, where it would stop the through vehicles ahead that
+    /// could go on (`docs/native.md`, the discharge example).
+    fn fall_in_behind(
+        &mut self,
+        lane: LaneIdx,
+        target: LaneIdx,
+        v: usize,
+        offset: f64,
+        left: bool,
+    ) -> Option<Planned> {
+        let x = &self.vehs[v];
+        let left_space = self.net.lanes[lane as usize].length - x.pos;
+        let remaining =
+            (left_space / x.look_ahead_speed.mx(krauss::NUMERICAL_EPS) / offset / URGENCY).mx(1.0);
+        let mut cap = f64::INFINITY;
+        let mut planned = x.speed;
+        if offset > 1.0 {
+            let space = left_space - reserve_m(left) - 1.0 - x.min_gap;
+            if space > 0.0 {
+                cap = krauss::stop_speed(&x.p, x.speed, space);
+            }
+            planned = planned.mn(krauss::stop_speed(
+                &x.p,
+                x.speed,
+                left_space - reserve_m(left),
+            ));
+        }
+        // The queue runs front first: the last one ahead of our front is the nearest.
+        let nearest = self.lane_q[target as usize]
+            .iter()
+            .rev()
+            .map(|&u| &self.vehs[u as usize])
+            .find(|o| o.pos > x.pos);
+        let mut result = Some(Planned {
+            speed: planned,
+            remaining,
+        });
+        if let Some(o) = nearest {
+            let gap = o.pos - o.length - x.pos - x.min_gap;
+            // SUMO assumes the leader brakes by at least 1 m/s in the next step.
+            let next_speed = o.speed - (-o.accel).mx(1.0);
+            let next_gap = gap + next_speed - planned;
+            let target_speed = krauss::min_next_speed(&x.p, x.speed).mx(krauss::follow_speed(
+                &x.p,
+                x.speed,
+                next_gap,
+                next_speed.mx(0.0),
+                o.p.decel,
+            ));
+            let b = x.p.decel.mx(o.p.decel);
+            let need = krauss::secure_gap(x.speed, x.p.decel, x.p.tau, o.speed, b) + x.min_gap;
+            if o.pos - o.length - x.pos < need {
+                let overtake = gap
+                    + o.length
+                    + o.min_gap
+                    + x.length
+                    + krauss::secure_gap(o.speed, o.p.decel, o.p.tau, x.speed, x.p.decel);
+                let dv = planned - o.speed;
+                let room = left_space - if offset > 1.0 { reserve_m(left) } else { 0.0 };
+                let cannot = dv <= 0.0
+                    || room - krauss::brake_gap(x.speed, x.p.decel, x.p.tau) < overtake
+                    || remaining < overtake / dv;
+                if !cannot {
+                    // It overtakes: no advice, and none for the follower (SUMO's -1).
+                    result = None;
+                } else if target_speed < x.speed {
+                    let decel =
+                        x.p.decel
+                            .mn(MIN_FALLBEHIND.mx((x.speed - target_speed) / remaining));
+                    let next = planned.mn((x.speed - decel).mx(0.0));
+                    cap = cap.mn(next);
+                    result = Some(Planned {
+                        speed: next,
+                        remaining,
+                    });
+                } else {
+                    cap = cap.mn(target_speed);
+                }
+            } else {
+                cap = cap.mn(target_speed);
+                result = Some(Planned {
+                    speed: planned.mn(target_speed),
+                    remaining,
+                });
+            }
+        }
+        // Never harder than normal braking: the vehicles behind count on no more (SUMO
+        // drops such advice, and lets the reservation brake up to the emergency decel).
+        let x = &mut self.vehs[v];
+        x.help_cap = x.help_cap.mn(cap.mx(krauss::min_next_speed(&x.p, x.speed)));
+        result
+    }
+
+    /// LC2013's `informFollower` for blocked changer `v` toward `target` planning
+    /// `planned` (with [`SimConfig::sumo_changer_waits`]; [`Engine::ask_for_help`]
+    /// without it). Its follower there is the nearest vehicle whose front is not ahead
+    /// of its own, so one beside it counts (its gap, our back less its front and minGap,
+    /// negative). When that follower blocks the change:
+    /// - if braking at its decel for a second leaves a secure gap behind our back, it is
+    ///   asked to follow us as its leader (the speed that does, not below that braking);
+    /// - else if we are faster than it would be after that braking, and the gap grows
+    ///   to a secure one in the time left, it is asked to brake at its decel;
+    /// - else it is left to pass us.
+    ///
+    /// So a changer standing beside a queue that starts to move gets in as soon as it
+    /// moves: the vehicle beside it then brakes for it, instead of both following the
+    /// same leader and neither giving way.
+    ///
+    /// [`SimConfig::sumo_changer_waits`]: super::SimConfig::sumo_changer_waits
+    fn inform_follower(&mut self, target: LaneIdx, v: usize, planned: Planned) {
+        let x = &self.vehs[v];
+        let Some(&u) = self.lane_q[target as usize]
+            .iter()
+            .find(|&&u| self.vehs[u as usize].pos <= x.pos)
+        else {
+            return;
+        };
+        let o = &self.vehs[u as usize];
+        let gap = x.pos - x.length - o.pos - o.min_gap;
+        if gap + o.min_gap >= self.follower_need(x, o, false) {
+            return;
+        }
+        let p = planned.speed;
+        let new_speed = krauss::min_next_speed(&o.p, o.speed);
+        let dv = p - new_speed;
+        let decel_gap = gap + dv;
+        let secure = krauss::secure_gap(new_speed, o.p.decel, o.p.tau, p.mx(0.0), x.p.decel);
+        let cap = if decel_gap > 0.0 && decel_gap >= secure {
+            let follow = |g: f64| krauss::follow_speed(&o.p, o.speed, g, p, x.p.decel);
+            let v1 = new_speed.mx(follow(gap + p));
+            new_speed.mx(follow(gap + p - v1))
+        } else if dv > 0.0 && dv * planned.remaining > secure - decel_gap + POSITION_EPS {
+            new_speed
+        } else {
+            return;
+        };
+        let f = &mut self.vehs[u as usize];
+        f.help_cap = f.help_cap.mn(cap);
     }
 
     /// A vehicle beside `v` on `target` that wants to change into `v`'s lane `lane`,
@@ -333,13 +551,21 @@ impl Engine {
 
     /// Whether vehicle `v` fits on lane `target` at its position with secure gaps,
     /// ignoring vehicle `exclude`; `urgent` ([`Engine::urgent`]) relaxes the follower's.
-    fn secure_on(&self, target: LaneIdx, v: usize, exclude: Option<u32>, urgent: bool) -> bool {
+    pub(super) fn secure_on(
+        &self,
+        target: LaneIdx,
+        v: usize,
+        exclude: Option<u32>,
+        urgent: bool,
+    ) -> bool {
         let x = &self.vehs[v];
+        let mut follower_on_lane = false;
         for &u in &self.lane_q[target as usize] {
             if Some(u) == exclude {
                 continue;
             }
             let o = &self.vehs[u as usize];
+            follower_on_lane |= o.pos < x.pos;
             if o.pos >= x.pos {
                 // A leader: its back must be a secure gap ahead of our front.
                 let gap = o.pos - o.length - x.pos;
@@ -353,17 +579,63 @@ impl Engine {
                 // waiting at the lane end for this change (urgent, as SUMO's strategic
                 // changes) only needs the follower to be able to stop in time.
                 let gap = x.pos - x.length - o.pos;
-                let need = if urgent {
-                    krauss::brake_gap(o.speed, o.p.emergency_decel, 0.0) + o.min_gap
-                } else {
-                    let b = o.p.decel.mx(x.p.decel);
-                    krauss::secure_gap(o.speed, o.p.decel, o.p.tau, x.speed, b) + o.min_gap
-                };
-                if gap < need {
+                if gap < self.follower_need(x, o, urgent) {
                     return false;
                 }
             }
         }
-        true
+        follower_on_lane || self.secure_from_junction(target, x, exclude, urgent)
+    }
+
+    /// The gap follower `o` needs behind changer `x`'s back: a secure gap with its
+    /// minGap, or, for a changer waiting at its lane's end (`urgent`), only what lets
+    /// it stop in time.
+    fn follower_need(&self, x: &Veh, o: &Veh, urgent: bool) -> f64 {
+        if urgent {
+            krauss::brake_gap(o.speed, o.p.emergency_decel, 0.0) + o.min_gap
+        } else {
+            let b = o.p.decel.mx(x.p.decel);
+            krauss::secure_gap(o.speed, o.p.decel, o.p.tau, x.speed, b) + o.min_gap
+        }
+    }
+
+    /// Whether changer `x` (ignoring vehicle `exclude`) is a secure gap ahead of the
+    /// vehicles about to come onto `target` from the junction behind it (SUMO's
+    /// followers on the lanes before: `getFollowersOnConsecutive`): per link into
+    /// `target`, the front vehicle on its internal lane, or else the front vehicle of
+    /// its lane bound for it. Without this a vehicle changing at the start of a lane
+    /// lands in front of one leaving the junction at speed.
+    fn secure_from_junction(
+        &self,
+        target: LaneIdx,
+        x: &Veh,
+        exclude: Option<u32>,
+        urgent: bool,
+    ) -> bool {
+        let edge = self.net.lanes[target as usize].edge;
+        self.net.edge_incoming_links[edge.index()]
+            .iter()
+            .all(|&lk| {
+                let l = &self.net.links[lk as usize];
+                if l.to_lane != target {
+                    return true;
+                }
+                let via_len = self.net.lanes[l.via as usize].length;
+                let on_via = self.lane_q[l.via as usize].first().map(|&u| (u, via_len));
+                let before = || {
+                    let &u = self.lane_q[l.from_lane as usize].first()?;
+                    let from_len = self.net.lanes[l.from_lane as usize].length;
+                    (self.vehs[u as usize].next_link == lk).then_some((u, via_len + from_len))
+                };
+                let Some((u, ahead_of_it)) = on_via.or_else(before) else {
+                    return true;
+                };
+                if Some(u) == exclude {
+                    return true;
+                }
+                let o = &self.vehs[u as usize];
+                let gap = x.pos - x.length + ahead_of_it - o.pos;
+                gap >= self.follower_need(x, o, urgent)
+            })
     }
 }

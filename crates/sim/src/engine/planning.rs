@@ -20,7 +20,7 @@ impl Engine {
                 let r: f64 = self.rng.random();
                 let x = &mut self.vehs[v];
                 x.holds = holds;
-                if self.cfg.sumo_cooperation {
+                if self.cfg.sumo_cooperation || self.cfg.sumo_changer_waits {
                     // LC2013's look-ahead speed: its speed, or a memory of higher ones.
                     let la = x.look_ahead_speed;
                     x.look_ahead_speed = if x.speed > la {
@@ -29,8 +29,8 @@ impl Engine {
                         0.9 * la + 0.1 * x.speed
                     };
                 }
-                // A blocked changer's request applies after dawdling (LC2013's
-                // `patchSpeed`, `lcCooperativeSpeed` 1).
+                // A blocked changer's request, or its own fall-in-behind, applies
+                // after dawdling (LC2013's `patchSpeed`, `lcCooperativeSpeed` 1).
                 self.next_speed[v] = krauss::finalize(&x.p, x.speed, v_pos, r).mn(x.help_cap);
                 x.help_cap = f64::INFINITY;
             }

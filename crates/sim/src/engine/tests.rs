@@ -622,3 +622,112 @@ fn waiting_inside_as_sumo_estimates_it() {
     e.signals[k as usize] = SignalState::Yellow;
     assert!(e.blocked_inside(&x, left, 0.1, 0.0));
 }
+
+/// A change at the start of a lane looks back across the junction, by hand (SUMO's
+/// followers on the lanes before). Vehicle 0 stands on CE_0 with its front at 8 m, so
+/// its back is at 3 m; vehicle 1 comes from WC_1 toward CE_1 at 13 m/s, its front
+/// `d` m before CE_1's start. Its gap to our back is 3 + d; it needs its secure gap
+/// behind a standing leader, `brake_gap(13, 4.5, τ 1)` with k = ⌊13 / 4.5⌋ = 2 steps:
+/// 2·13 − 4.5·2·3/2 + 13 = 25.5 m, plus its minGap 2.5: 28 m, so d ≥ 25 m.
+/// - On the junction path, 2 m before its end (d = 2): refused. Before the rule the
+///   change was secure: nothing stood on CE_1.
+/// - On WC_1 with d = 24 and d = 26 (its path's length included): refused, then secure.
+#[test]
+fn a_change_at_a_lane_start_looks_back_across_the_junction() {
+    let (mut e, lane, _) = tjunction(&[&["CE"], &["WC", "CE"]], SimConfig::default());
+    let (ce1, wc1) = (lane("CE_1"), lane("WC_1"));
+    let link = e.net.lane_links[wc1 as usize][0];
+    assert_eq!(e.net.links[link as usize].to_lane, ce1);
+    let via_len = e.net.lanes[e.net.links[link as usize].via as usize].length;
+    assert!(via_len < 24.0, "the scene's positions fit: {via_len}");
+    let wc_len = e.net.lanes[wc1 as usize].length;
+    place(&mut e, 0, lane("CE_0"), 8.0, 0.0);
+    assert!(e.secure_on(ce1, 0, None, false), "nothing comes");
+    place_inside(&mut e, 1, link, via_len - 2.0);
+    e.vehs[1].speed = 13.0;
+    assert!(!e.secure_on(ce1, 0, None, false), "inside the junction");
+    for (d, secure) in [(24.0, false), (26.0, true)] {
+        place(&mut e, 1, wc1, wc_len - (d - via_len), 13.0);
+        assert_eq!(e.vehs[1].next_link, link);
+        assert_eq!(e.secure_on(ce1, 0, None, false), secure, "d = {d}");
+    }
+}
+
+/// LC2013's fall-in-behind (`SimConfig::sumo_changer_waits`), by hand. Vehicle 0, a
+/// left turner (only EC_1 turns left to CS), stands on EC_0 at 150 m of 292.8 beside
+/// a standing queue of left turners on EC_1 (fronts at 291.8, 284.3, … 119.3 m: the
+/// first 1 m before the stop line of the red light, the others packed behind).
+/// - Its change is urgent: its look-ahead speed is 0, so `laDist` is 15 m, and the
+///   queue ahead of it on EC_1 (19 vehicles with minGap, 142.5 m) leaves 0.3 m of the
+///   142.8 m ahead.
+/// - Its leader there is expected to brake by 1 m/s, to −1: the gap in the next step,
+///   −0.7 − 1 − 0, is negative, and so the speed that follows it is 0.
+/// - It is blocked by the vehicle beside it (front at 156.8 m, back at 151.8 m: the
+///   gap less its minGap is −0.7 m), which it cannot overtake: it stands, so its
+///   planned speed is no higher than that leader's.
+/// - That is its current speed: it stays at 0.
+///
+/// So with the rule it waits where it is, beside the queue; without it, it drives on to
+/// the end of EC_0, where it would stop the through vehicles behind it.
+#[test]
+fn a_blocked_changer_waits_beside_the_queue() {
+    for waits in [true, false] {
+        let cfg = SimConfig {
+            sumo_changer_waits: waits,
+            ..SimConfig::default()
+        };
+        let routes: Vec<&[&str]> = vec![&["EC", "CS"]; 25];
+        let (mut e, lane, _) = tjunction(&routes, cfg);
+        place(&mut e, 0, lane("EC_0"), 150.0, 0.0);
+        for i in 1..25u32 {
+            place(&mut e, i, lane("EC_1"), 291.8 - 7.5 * (i - 1) as f64, 0.0);
+        }
+        e.change_lanes();
+        for _ in 0..20 {
+            e.step();
+        }
+        let x = &e.vehs[0];
+        assert_eq!(x.lane, lane("EC_0"));
+        if waits {
+            assert_eq!((x.pos, x.speed), (150.0, 0.0), "waits beside the queue");
+        } else {
+            assert!(x.pos > 280.0, "drives to the lane end: {}", x.pos);
+        }
+    }
+}
+
+/// LC2013's `informFollower` for a follower beside the changer
+/// (`SimConfig::sumo_changer_waits`), by hand. Vehicle 0, a left turner, drives on
+/// EC_0 at 3 m/s with its front at 280 m; vehicle 1, a left turner too, is beside it
+/// on EC_1 at 1 m/s, its front at 279 m.
+/// - The change is urgent (12.8 m left, `laDist` 15 m) and blocked: our back is 4 m
+///   behind vehicle 1's front. Nothing leads on EC_1, so we plan our speed, 3 m/s.
+/// - Vehicle 1 braking at its decel would stand (max(0, 1 − 4.5) = 0): we would be
+///   3 m/s faster, the gap −6.5 m (our back less its front and minGap) growing by 3 m a
+///   second to the secure gap behind us standing, 0, within the time left (12.8 m at
+///   a look-ahead speed of 0). So it is asked to brake to 0.
+///
+/// Without the rule only a follower wholly behind us is asked: vehicle 1 drives on
+/// beside us to the stop line and we stay on EC_0. With it, it stops, we pass it and
+/// change in front of it.
+#[test]
+fn a_follower_beside_a_changer_brakes_for_it() {
+    for waits in [true, false] {
+        let cfg = SimConfig {
+            sumo_changer_waits: waits,
+            ..SimConfig::default()
+        };
+        let (mut e, lane, _) = tjunction(&[&["EC", "CS"], &["EC", "CS"]], cfg);
+        let l1 = lane("EC_1");
+        place(&mut e, 0, lane("EC_0"), 280.0, 3.0);
+        place(&mut e, 1, l1, 279.0, 1.0);
+        e.change_lanes();
+        let asked = if waits { 0.0 } else { f64::INFINITY };
+        assert_eq!(e.vehs[1].help_cap, asked, "waits {waits}");
+        for _ in 0..10 {
+            e.step();
+        }
+        let order = if waits { vec![0, 1] } else { vec![1] };
+        assert_eq!(e.lane_q[l1 as usize], order, "waits {waits}");
+    }
+}
