@@ -1,11 +1,14 @@
 //! Edge-by-edge comparison of the native simulator with SUMO on the same trips
 //! (fixed time): `cargo run --release -p vclight-sumo --example compare_edges -- FLOW SEED`.
+//! With `LANES=1` it prints lane by lane instead (vehicle-seconds, halting seconds and
+//! lane changes off and onto each lane, as SUMO's `laneData` counts them): how the saturated testbed's queues were found in
+//! the right lanes natively and the left ones in SUMO (`docs/native.md`).
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::testbed::Testbed;
 use vclight_sim::{Engine, SimConfig};
 use vclight_sumo::export::{export_scenario, run_sumo, RunOptions};
 use vclight_sumo::locate::SumoTools;
-use vclight_sumo::output::read_edgedata;
+use vclight_sumo::output::{read_edgedata, read_lanedata};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -22,7 +25,30 @@ fn main() {
     )
     .unwrap();
     let mut e = Engine::new(&tb, &d.trips, seed, SimConfig::default()).unwrap();
-    vclight_sim::run_fixed_time(&mut e, 3600.0, |_| {});
+    // Per lane: vehicle-seconds, seconds below 0.1 m/s, lane changes off and onto it
+    // (a vehicle on another lane of the same edge than a step before).
+    let mut lanes = vec![[0.0; 4]; e.network().lanes.len()];
+    let mut was_on = vec![u32::MAX; d.trips.len()];
+    vclight_sim::run_fixed_time(&mut e, 3600.0, |e| {
+        let net = e.network();
+        for l in 0..lanes.len() {
+            for (id, _, _) in e.lane_contents(l as u32) {
+                lanes[l][0] += 1.0;
+                if e.vehicle(id).unwrap().speed < 0.1 {
+                    lanes[l][1] += 1.0;
+                }
+                let before = std::mem::replace(&mut was_on[id as usize], l as u32);
+                let lane = &net.lanes[l];
+                if before != u32::MAX && before != l as u32 && lane.internal.is_none() {
+                    let b = &net.lanes[before as usize];
+                    if b.internal.is_none() && b.edge == lane.edge {
+                        lanes[before as usize][2] += 1.0;
+                        lanes[l][3] += 1.0;
+                    }
+                }
+            }
+        }
+    });
     let tools = SumoTools::find().unwrap();
     let dir = std::env::temp_dir().join(format!("vclight-cmp-{flow}-{seed}"));
     let opts = RunOptions {
@@ -33,6 +59,25 @@ fn main() {
     };
     let ex = export_scenario(&tools, &tb, &d.trips, &opts, &dir).unwrap();
     run_sumo(&tools, &ex).unwrap();
+    if std::env::var("LANES").is_ok_and(|v| v == "1") {
+        let sumo = read_lanedata(&dir.join("lanedata.xml")).unwrap();
+        println!(
+            "lane,sampled_native,sampled_sumo,waiting_native,waiting_sumo,\
+             changed_from_native,changed_from_sumo,changed_to_native,changed_to_sumo"
+        );
+        for (l, lane) in e.network().lanes.iter().enumerate() {
+            if lane.internal.is_none() {
+                let id = format!("{}_{}", tb.edge(lane.edge).name, lane.index);
+                let s = sumo.get(&id).cloned().unwrap_or_default();
+                let [n_s, n_w, n_f, n_t] = lanes[l];
+                println!(
+                    "{id},{n_s},{},{n_w},{},{n_f},{},{n_t},{}",
+                    s.sampled_seconds, s.waiting_time, s.lane_changed_from, s.lane_changed_to
+                );
+            }
+        }
+        return;
+    }
     let sumo = read_edgedata(&dir.join("edgedata.xml")).unwrap();
     println!(
         "{:>6} | {:>7} {:>7} | {:>7} {:>7} | {:>9} {:>9} | {:>9} {:>9}",

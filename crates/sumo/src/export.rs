@@ -253,7 +253,8 @@ pub struct RunOptions {
     pub seed: u64,
     /// Write `tripinfo.xml`.
     pub tripinfo: bool,
-    /// Write `edgedata.xml` (per-edge totals over the run).
+    /// Write `edgedata.xml` and `lanedata.xml` (per-edge and per-lane totals over the
+    /// run).
     pub edgedata: bool,
 }
 
@@ -276,7 +277,7 @@ pub fn export_scenario(
         write(
             &add,
             &format!(
-                "<additional>\n    <edgeData id=\"all\" file=\"edgedata.xml\" begin=\"0\" end=\"{:.0}\" excludeEmpty=\"true\"/>\n</additional>\n",
+                "<additional>\n    <edgeData id=\"all\" file=\"edgedata.xml\" begin=\"0\" end=\"{0:.0}\" excludeEmpty=\"true\"/>\n    <laneData id=\"lanes\" file=\"lanedata.xml\" begin=\"0\" end=\"{0:.0}\" excludeEmpty=\"true\"/>\n</additional>\n",
                 opts.end_s
             ),
         )?;

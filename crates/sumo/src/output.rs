@@ -32,6 +32,10 @@ pub struct EdgeData {
     pub waiting_time: f64,
     /// Vehicle-seconds spent on it.
     pub sampled_seconds: f64,
+    /// Lane changes off it (`laneChangedFrom`; lanes, not edges, count them).
+    pub lane_changed_from: f64,
+    /// Lane changes onto it (`laneChangedTo`).
+    pub lane_changed_to: f64,
 }
 
 fn attrs(e: &quick_xml::events::BytesStart<'_>) -> BTreeMap<String, String> {
@@ -96,18 +100,75 @@ pub fn read_tripinfo(path: &Path) -> Result<Vec<TripInfo>, SumoError> {
 
 /// Reads `<edge>` totals of an edge-data file, summed over its intervals.
 pub fn read_edgedata(path: &Path) -> Result<BTreeMap<String, EdgeData>, SumoError> {
+    read_totals(path, "edge")
+}
+
+/// Reads a `laneData` output (`lanedata.xml`): totals per lane id, summed over its
+/// intervals, as [`read_edgedata`] reads edges.
+pub fn read_lanedata(path: &Path) -> Result<BTreeMap<String, EdgeData>, SumoError> {
+    read_totals(path, "lane")
+}
+
+/// The totals of every `element` (`edge` or `lane`) of a meandata output, by id.
+fn read_totals(path: &Path, element: &str) -> Result<BTreeMap<String, EdgeData>, SumoError> {
     let mut out: BTreeMap<String, EdgeData> = BTreeMap::new();
     for_each_element(path, |name, a| {
-        if name == "edge" {
-            let id = a.get("id").cloned().ok_or("edge without id")?;
+        if name == element {
+            let id = a.get("id").cloned().ok_or("element without id")?;
             let get = |k: &str| a.get(k).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
             let e = out.entry(id).or_default();
             e.entered += get("entered");
             e.left += get("left");
             e.waiting_time += get("waitingTime");
             e.sampled_seconds += get("sampledSeconds");
+            e.lane_changed_from += get("laneChangedFrom");
+            e.lane_changed_to += get("laneChangedTo");
         }
         Ok(())
     })?;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A laneData output nests lanes in edges: the lanes are read, by lane id, and the
+    /// intervals summed; the edge reader of the same file finds its bare edges only.
+    #[test]
+    fn lane_totals_sum_over_intervals() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("lanedata.xml");
+        std::fs::write(
+            &p,
+            r#"<meandata>
+    <interval begin="0.00" end="1800.00" id="lanes">
+        <edge id="5to6">
+            <lane id="5to6_0" sampledSeconds="100.5" waitingTime="40" entered="3" left="2" laneChangedTo="2"/>
+            <lane id="5to6_1" sampledSeconds="10" waitingTime="0" entered="1" left="1"/>
+        </edge>
+    </interval>
+    <interval begin="1800.00" end="3600.00" id="lanes">
+        <edge id="5to6">
+            <lane id="5to6_0" sampledSeconds="50" waitingTime="20.5" entered="1" left="2"/>
+        </edge>
+    </interval>
+</meandata>
+"#,
+        )
+        .unwrap();
+        let lanes = read_lanedata(&p).unwrap();
+        assert_eq!(lanes.len(), 2);
+        let l0 = &lanes["5to6_0"];
+        assert_eq!((l0.sampled_seconds, l0.waiting_time), (150.5, 60.5));
+        assert_eq!((l0.entered, l0.left), (4.0, 4.0));
+        assert_eq!((l0.lane_changed_from, l0.lane_changed_to), (0.0, 2.0));
+        assert_eq!(lanes["5to6_1"].sampled_seconds, 10.0);
+        let edges = read_edgedata(&p).unwrap();
+        assert_eq!(
+            edges["5to6"],
+            EdgeData::default(),
+            "no totals on the wrapping edge"
+        );
+    }
 }
