@@ -85,7 +85,7 @@ pub struct SimConfig {
     /// lane's end and waits there, stopping its lane, and only a follower wholly behind
     /// it is asked to let it in ([`SimConfig::sumo_cooperation`]). Off by default: it
     /// brings the discharge example to SUMO's, but under the testbed's DQN at
-    /// 2500 veh/h 6 of 10 runs gridlock natively, none in SUMO (`docs/native.md`).
+    /// 2500 veh/h 7 of 10 runs gridlock natively, none in SUMO (`docs/native.md`).
     pub sumo_changer_waits: bool,
     /// SUMO's estimate for a vehicle waiting at its internal junction
     /// (`MSVehicle::planMoveInternal`, `adaptToLeader`): it arrives from the speed it

@@ -114,6 +114,12 @@ impl Engine {
                     qi += 1;
                     continue;
                 }
+                if x.changed_at == self.time {
+                    // It changed onto this lane in this pass already: one lane a step,
+                    // as in SUMO (the lanes are visited rightmost first).
+                    qi += 1;
+                    continue;
+                }
                 let after = self.route_edge(x, x.route_idx + 1).expect("next edge");
                 let edge = self.net.lanes[lane].edge;
                 let me = self.net.lanes[lane].index as i32;
@@ -132,6 +138,7 @@ impl Engine {
                 }
                 if self.secure_on(target, v, None, self.urgent(v)) {
                     self.change_to(lane, qi, v, target);
+                    self.vehs[v].changed_at = self.time;
                 } else if let Some(u) = self.swap_partner(lane as LaneIdx, target, v) {
                     // Both want each other's lane and block each other: swap them, as
                     // SUMO's lane changer does, instead of a deadlock at the lane end.
@@ -147,6 +154,8 @@ impl Engine {
                     self.set_next_link(v, link);
                     let link = self.route_link(u as usize, lane as LaneIdx);
                     self.set_next_link(u as usize, link);
+                    self.vehs[v].changed_at = self.time;
+                    self.vehs[u as usize].changed_at = self.time;
                     self.totals.swaps += 1;
                 } else {
                     let offset = (wanted - me).unsigned_abs() as f64;

@@ -731,3 +731,33 @@ fn a_follower_beside_a_changer_brakes_for_it() {
         assert_eq!(e.lane_q[l1 as usize], order, "waits {waits}");
     }
 }
+
+/// A vehicle changes one lane a step, as in SUMO, also to the left, where the lanes it
+/// changes onto are visited later in the same pass. A left turner at node 9 (12 → 9 →
+/// 8) stands on the testbed's four-lane approach 12to9 in its rightmost lane, and only
+/// lane 3 turns left; nothing else is on the network, so every change is secure. It
+/// reaches lane 1 in the first pass, lane 2 in the second and lane 3 in the third.
+/// Before, it crossed all three lanes in the first pass.
+#[test]
+fn a_vehicle_changes_one_lane_a_step() {
+    use vclight_core::demand::{Trip, VehicleClass};
+    use vclight_core::testbed::NodeId;
+    let tb = Testbed::paper();
+    let trip = Trip {
+        id: 0,
+        depart_s: 0.0,
+        class: VehicleClass::Car,
+        route: [4u8, 12, 9, 8, 2].iter().map(|&n| NodeId(n)).collect(),
+    };
+    let mut e = Engine::new(&tb, &[trip], 1, SimConfig::default()).unwrap();
+    let approach = tb.edge_between(NodeId(12), NodeId(9)).unwrap();
+    let lanes = e.net.edge_lanes[approach.index()].clone();
+    assert_eq!(lanes.len(), 4);
+    e.vehs[0].route_idx = 1;
+    place(&mut e, 0, lanes[0], 100.0, 0.0);
+    for (k, &lane) in lanes.iter().enumerate().skip(1) {
+        e.change_lanes();
+        assert_eq!(e.vehs[0].lane, lane, "pass {k}");
+        e.time += 1.0;
+    }
+}
