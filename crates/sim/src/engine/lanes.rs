@@ -84,10 +84,11 @@ fn reserve_m(left: bool) -> f64 {
 }
 
 impl Engine {
-    /// Strategic lane changes after the move: a vehicle on a lane without a link to its
-    /// next edge moves one lane toward one that has it, when the gaps to the new leader
-    /// and follower are secure (SUMO's `getSecureGap`). Speed-gain and keep-right
-    /// changes are off (SPEC §9).
+    /// Lane changes after the move: a vehicle on a lane without a link to its next edge
+    /// moves one lane toward one that has it, when the gaps to the new leader and
+    /// follower are secure (SUMO's `getSecureGap`); speed-gain and keep-right changes
+    /// where its vType asks for them (the testbed's do not, SPEC §9). Every vehicle
+    /// changes at most one lane a step.
     pub(super) fn change_lanes(&mut self) {
         let mut at = 0;
         while let Some(lane) = self.next_lane(at) {
