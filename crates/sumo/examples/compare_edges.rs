@@ -1,8 +1,9 @@
 //! Edge-by-edge comparison of the native simulator with SUMO on the same trips
 //! (fixed time): `cargo run --release -p vclight-sumo --example compare_edges -- FLOW SEED`.
 //! With `LANES=1` it prints lane by lane instead (vehicle-seconds, halting seconds and
-//! lane changes off and onto each lane, as SUMO's `laneData` counts them): how the saturated testbed's queues were found in
-//! the right lanes natively and the left ones in SUMO (`docs/native.md`).
+//! lane changes off and onto each lane, as SUMO's `laneData` counts them): how the
+//! saturated testbed's queues were found in the right lanes natively and the left ones
+//! in SUMO (`docs/native.md`).
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::testbed::Testbed;
 use vclight_sim::{Engine, SimConfig};
@@ -24,12 +25,16 @@ fn main() {
         seed,
     )
     .unwrap();
+    let by_lane = std::env::var("LANES").is_ok_and(|v| v == "1");
     let mut e = Engine::new(&tb, &d.trips, seed, SimConfig::default()).unwrap();
     // Per lane: vehicle-seconds, seconds below 0.1 m/s, lane changes off and onto it
     // (a vehicle on another lane of the same edge than a step before).
     let mut lanes = vec![[0.0; 4]; e.network().lanes.len()];
     let mut was_on = vec![u32::MAX; d.trips.len()];
     vclight_sim::run_fixed_time(&mut e, 3600.0, |e| {
+        if !by_lane {
+            return;
+        }
         let net = e.network();
         for l in 0..lanes.len() {
             for (id, _, _) in e.lane_contents(l as u32) {
@@ -59,7 +64,7 @@ fn main() {
     };
     let ex = export_scenario(&tools, &tb, &d.trips, &opts, &dir).unwrap();
     run_sumo(&tools, &ex).unwrap();
-    if std::env::var("LANES").is_ok_and(|v| v == "1") {
+    if by_lane {
         let sumo = read_lanedata(&dir.join("lanedata.xml")).unwrap();
         println!(
             "lane,sampled_native,sampled_sumo,waiting_native,waiting_sumo,\

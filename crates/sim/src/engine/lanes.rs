@@ -100,9 +100,14 @@ impl Engine {
             while qi < self.lane_q[lane].len() {
                 let v = self.lane_q[lane][qi] as usize;
                 let x = &self.vehs[v];
+                if x.changed_at == self.time {
+                    // It changed onto this lane in this pass already: one lane a step,
+                    // as in SUMO (the lanes are visited rightmost first).
+                    qi += 1;
+                    continue;
+                }
                 if x.next_link != NONE || x.route_idx + 1 >= x.route_len {
-                    if x.changed_at != self.time && (x.lc_speed_gain > 0.0 || x.lc_keep_right > 0.0)
-                    {
+                    if x.lc_speed_gain > 0.0 || x.lc_keep_right > 0.0 {
                         if let Some(target) = self.speed_gain(lane as LaneIdx, qi, v) {
                             self.change_to(lane, qi, v, target);
                             let x = &mut self.vehs[v];
@@ -112,12 +117,6 @@ impl Engine {
                             continue;
                         }
                     }
-                    qi += 1;
-                    continue;
-                }
-                if x.changed_at == self.time {
-                    // It changed onto this lane in this pass already: one lane a step,
-                    // as in SUMO (the lanes are visited rightmost first).
                     qi += 1;
                     continue;
                 }
@@ -365,10 +364,11 @@ impl Engine {
             return;
         };
         let o = &self.vehs[u as usize];
-        let gap = x.pos - x.length - o.pos - o.min_gap;
-        if gap + o.min_gap >= self.follower_need(x, o, false) {
+        let back_gap = x.pos - x.length - o.pos;
+        if back_gap >= self.follower_need(x, o, false) {
             return;
         }
+        let gap = back_gap - o.min_gap;
         let p = planned.speed;
         let new_speed = krauss::min_next_speed(&o.p, o.speed);
         let dv = p - new_speed;
