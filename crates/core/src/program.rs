@@ -21,7 +21,17 @@ pub struct ProgramPoint<'a> {
 /// are replayed with their `duration`s.
 pub fn program_at(prog: &TlLogic, t: f64) -> ProgramPoint<'_> {
     let cycle: f64 = prog.phases.iter().map(|p| p.duration).sum();
-    let mut pos = (t - prog.offset).rem_euclid(cycle);
+    let x = t - prog.offset;
+    // Whole seconds (the simulators' steps, the files' durations) in integers: the
+    // same value as `rem_euclid`, whose `fmod` is a library call, once per light and
+    // step.
+    // (`fract` would be a library call too: the baseline target has no `roundsd`.)
+    let whole = |v: f64| v.abs() < 9.0e15 && (v as i64) as f64 == v;
+    let mut pos = if whole(x) && whole(cycle) && cycle > 0.0 {
+        (x as i64).rem_euclid(cycle as i64) as f64
+    } else {
+        x.rem_euclid(cycle)
+    };
     for (i, p) in prog.phases.iter().enumerate() {
         // A hair of tolerance: positions land on whole seconds up to rounding.
         if pos < p.duration - 1e-9 {
@@ -75,5 +85,31 @@ mod tests {
         assert!((at0.remaining_s - 13.0).abs() < 1e-12);
         assert_eq!(program_at(&p, 17.0).phase, 0);
         assert_eq!(program_at(&prog(0.0), 57.0 * 3.0 + 53.0).phase, 3);
+    }
+
+    /// The whole-second shortcut gives what `rem_euclid` gives: before the offset
+    /// (negative positions), on cycle boundaries, and with a fractional offset (which
+    /// takes the `rem_euclid` path).
+    #[test]
+    fn whole_seconds_agree_with_rem_euclid() {
+        for offset in [0.0, 17.0, 2.5, 200.0] {
+            let p = prog(offset);
+            for k in 0..400 {
+                let t = f64::from(k);
+                let pos = (t - offset).rem_euclid(57.0);
+                let at = program_at(&p, t);
+                let (mut i, mut rest) = (0, pos);
+                while rest >= p.phases[i].duration - 1e-9 {
+                    rest -= p.phases[i].duration;
+                    i += 1;
+                }
+                assert_eq!(at.phase, i, "offset {offset}, t {t}");
+                assert_eq!(
+                    at.remaining_s,
+                    p.phases[i].duration - rest,
+                    "offset {offset}, t {t}"
+                );
+            }
+        }
     }
 }

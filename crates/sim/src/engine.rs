@@ -59,62 +59,79 @@ enum VehState {
     Done,
 }
 
+/// One vehicle's runtime state. Laid out hot first (`repr(C)`, cache-line aligned):
+/// each phase walks every vehicle, so the fields every phase reads share the first
+/// cache lines and the ones read on departure, arrival or a lane change come last.
 #[derive(Debug, Clone)]
+#[repr(C, align(64))]
 struct Veh {
-    state: VehState,
-    lane: LaneIdx,
+    // Line 0: where it is and where it goes (every phase).
     pos: f64,
     speed: f64,
-    accel: f64,
-    p: Params,
-    length: f64,
-    min_gap: f64,
-    factor: f64,
-    speed_mean: f64,
-    speed_dev: f64,
-    route_start: u32,
-    route_len: u16,
-    route_idx: u16,
+    lane: LaneIdx,
     next_link: LinkIdx,
     next_lane: LaneIdx,
-    wait_consec: f64,
-    wait_edge: f64,
-    /// SUMO's tripinfo `waitingTime` so far (s at ≤ 0.1 m/s).
-    wait_total: f64,
-    /// SUMO's tripinfo `timeLoss` so far (s).
-    time_loss: f64,
-    depart: f64,
-    inserted: f64,
-    arrived: Option<f64>,
-    junction_entry: f64,
-    /// This step's lane limit (never below comfortable braking), set in phase 1.
-    lmax: f64,
-    /// This step's look-ahead distance, set in phase 1.
-    look: f64,
+    route_idx: u16,
+    route_len: u16,
+    state: VehState,
+    /// Whether, in the last step's plan, it stopped at the link ahead for its right of
+    /// way (not for a light): then it does not register as approaching (SUMO's request).
+    holds: bool,
     /// Its vehicle class bit: the lanes it may use.
     class: u8,
-    /// `lcSpeedGain` and `lcKeepRight` of its type.
-    lc_speed_gain: f64,
-    lc_keep_right: f64,
+    length: f64,
+    min_gap: f64,
+    /// This step's lane limit (never below comfortable braking), set in phase 1.
+    lmax: f64,
+    // Line 1: car following (approach, plan).
+    p: Params,
+    /// This step's look-ahead distance, set in phase 1.
+    look: f64,
+    factor: f64,
+    // Line 2: motion's counters and the lane-change model's per-step values.
+    accel: f64,
+    wait_consec: f64,
+    /// SUMO's tripinfo `waitingTime` so far (s at ≤ 0.1 m/s).
+    wait_total: f64,
+    wait_edge: f64,
+    /// SUMO's tripinfo `timeLoss` so far (s).
+    time_loss: f64,
+    /// The speed a blocked changer asked of it in the last lane-change pass, for this
+    /// step (∞: none; [`SimConfig::sumo_cooperation`]).
+    help_cap: f64,
+    /// LC2013's look-ahead speed (m/s): its speed when rising, else 0.9 of the last
+    /// value and 0.1 of its speed; sets how early a strategic change turns urgent.
+    look_ahead_speed: f64,
+    /// Simulation time of its last lane change (no vehicle changes twice in a step).
+    changed_at: f64,
+    // Line 3.
+    junction_entry: f64,
     /// LC2013's speed-gain wish: positive toward the left, negative toward the right.
     gain_wish: f64,
     /// LC2013's keep-right wish (negative: toward the right).
     keep_right_wish: f64,
-    /// Whether, in the last step's plan, it stopped at the link ahead for its right of
-    /// way (not for a light): then it does not register as approaching (SUMO's request).
-    holds: bool,
-    /// Simulation time of its last lane change (no vehicle changes twice in a step).
-    changed_at: f64,
+    // Cold: read when it departs, arrives, or changes lanes.
+    speed_mean: f64,
+    speed_dev: f64,
+    route_start: u32,
+    depart: f64,
+    inserted: f64,
+    arrived: Option<f64>,
+    /// `lcSpeedGain` and `lcKeepRight` of its type.
+    lc_speed_gain: f64,
+    lc_keep_right: f64,
     /// Per lane of its current edge (by index, up to [`LC_LANES`]), how far that lane
     /// leads along its route: set when it enters the edge, for the lane-change model.
     edge_reach: [Reach; LC_LANES],
-    /// LC2013's look-ahead speed (m/s): its speed when rising, else 0.9 of the last
-    /// value and 0.1 of its speed; sets how early a strategic change turns urgent.
-    look_ahead_speed: f64,
-    /// The speed a blocked changer asked of it in the last lane-change pass, for this
-    /// step (∞: none; [`SimConfig::sumo_cooperation`]).
-    help_cap: f64,
 }
+
+// The hot lines stay where the layout above puts them (a field added in the middle
+// would silently push the others into the next cache line).
+const _: () = {
+    assert!(std::mem::offset_of!(Veh, p) == 64);
+    assert!(std::mem::offset_of!(Veh, accel) == 128);
+    assert!(std::mem::offset_of!(Veh, junction_entry) == 192);
+};
 
 /// Lanes of an edge the lane-change model compares (wider edges: the first ones).
 const LC_LANES: usize = 8;
@@ -268,6 +285,10 @@ pub struct Engine {
     /// Vehicles whose jam teleport started this step.
     teleported: Vec<u32>,
     approaches: Vec<Vec<ApproachRec>>,
+    /// Per link, whether another link's right of way reads its approaches (it is among
+    /// some link's foes, or its internal junction's): phase 1 registers vehicles only
+    /// on those, since no one asks about the others.
+    watched: Vec<bool>,
     next_speed: Vec<f64>,
     transfers: Vec<(LaneIdx, f64, u32)>,
     obs: Observation,
@@ -429,6 +450,7 @@ impl Engine {
         let n_lanes = net.lanes.len();
         let n_links = net.links.len();
         let n_signals = net.signals;
+        let watched = watched_links(&net);
         let mut e = Engine {
             net,
             cfg,
@@ -445,6 +467,7 @@ impl Engine {
             teleporting: Vec::new(),
             teleported: Vec::new(),
             approaches: vec![Vec::new(); n_links],
+            watched,
             transfers: Vec::new(),
             obs: Observation::empty(),
             totals: Totals::default(),
@@ -660,7 +683,9 @@ impl Engine {
         }
     }
 
-    /// Advances one second.
+    /// Advances one second. Each phase is a function of its own that is never inlined
+    /// (`#[inline(never)]`), so that a profile (`perf record`) shows what each phase
+    /// costs; one call per phase and step costs nothing measurable.
     pub fn step(&mut self) {
         let t_new = self.time + 1.0;
         self.obs.clear();
@@ -677,6 +702,23 @@ impl Engine {
 }
 
 use vclight_core::random::standard_normal as normal;
+
+/// Per link, whether it is a foe of some link or of some internal junction: the links
+/// whose approach registrations [`Engine::foe_due`] can read.
+fn watched_links(net: &Network) -> Vec<bool> {
+    let mut w = vec![false; net.links.len()];
+    for lk in &net.links {
+        for f in &lk.foes {
+            w[f.link as usize] = true;
+        }
+        if let Some(c) = &lk.cont {
+            for &f in &c.foes {
+                w[f as usize] = true;
+            }
+        }
+    }
+    w
+}
 
 /// A set of lanes, one bit each, visited in order.
 #[derive(Debug, Clone)]

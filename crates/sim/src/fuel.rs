@@ -20,10 +20,17 @@ pub fn fuel_mg_per_s(v: f64, a: f64) -> f64 {
     val.max(0.0)
 }
 
-/// Fuel (mL) used in a 1 s step ending at speed `v` with acceleration `a`.
+/// Fuel (mL) used in a 1 s step ending at speed `v` with acceleration `a`: the
+/// simulator's per-vehicle, per-step rate, so the two divisions are folded into one
+/// multiplication by a constant (the result differs from `fuel_mg_per_s / 742` only in
+/// the last bits).
 #[inline]
 pub fn fuel_ml_per_step(v: f64, a: f64) -> f64 {
-    fuel_mg_per_s(v, a) / PETROL_MG_PER_ML
+    const ML_PER_UNIT: f64 = 1.0 / (3.6 * PETROL_MG_PER_ML);
+    let val = C[0] + C[1] * a * v + C[2] * a * a * v + C[3] * v + C[4] * v * v + C[5] * v * v * v;
+    // 0 while decelerating, as a factor: whether a vehicle brakes is data the branch
+    // predictor cannot guess.
+    val.max(0.0) * ML_PER_UNIT * f64::from(u8::from(a >= 0.0))
 }
 
 #[cfg(test)]

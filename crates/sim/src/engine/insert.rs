@@ -6,6 +6,7 @@ use crate::krauss::{self, FastMinMax};
 impl Engine {
     /// Jam teleport: a lane's front vehicle stuck longer than the threshold is taken off
     /// and re-inserted at the start of its next route edge when there is room.
+    #[inline(never)]
     pub(super) fn teleport_stuck(&mut self, t_new: f64) {
         let mut at = 0;
         while let Some(lane) = self.next_lane(at) {
@@ -46,6 +47,7 @@ impl Engine {
 
     /// Phase 4: trips whose departure time has come enter their source edge, in order,
     /// each source edge stopping at its first trip that does not fit.
+    #[inline(never)]
     pub(super) fn insert_pending(&mut self) {
         while self.next_trip < self.vehs.len() && self.vehs[self.next_trip].depart <= self.time {
             let v = self.next_trip;

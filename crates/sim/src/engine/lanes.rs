@@ -89,6 +89,7 @@ impl Engine {
     /// follower are secure (SUMO's `getSecureGap`); speed-gain and keep-right changes
     /// where its vType asks for them (the testbed's do not, SPEC §9). Every vehicle
     /// changes at most one lane a step.
+    #[inline(never)]
     pub(super) fn change_lanes(&mut self) {
         let mut at = 0;
         while let Some(lane) = self.next_lane(at) {

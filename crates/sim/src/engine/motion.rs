@@ -5,6 +5,7 @@ use super::*;
 
 impl Engine {
     /// Phase 3: move everybody.
+    #[inline(never)]
     pub(super) fn move_all(&mut self, t_new: f64) {
         self.transfers.clear();
         let mut fuel = 0.0;
@@ -23,23 +24,19 @@ impl Engine {
                 x.accel = nv - x.speed;
                 x.speed = nv;
                 x.pos += nv;
-                if x.pos >= len {
-                    leaving += 1;
-                }
+                // Counted without branches: whether a vehicle halts or leaves is data
+                // the branch predictor cannot guess (adding 0.0 leaves a count as is).
+                leaving += (x.pos >= len) as usize;
                 let vmax = (limit * x.factor).mn(x.p.max_speed);
                 if vmax > 0.0 {
                     x.time_loss += (vmax - nv).mx(0.0) / vmax;
                 }
-                if nv <= HALTING_SPEED_MPS {
-                    x.wait_consec += 1.0;
-                    x.wait_total += 1.0;
-                } else {
-                    x.wait_consec = 0.0;
-                }
-                if nv < HALTING_SPEED_MPS {
-                    x.wait_edge += 1.0;
-                    halting += 1;
-                }
+                let halts = nv <= HALTING_SPEED_MPS;
+                x.wait_consec = if halts { x.wait_consec + 1.0 } else { 0.0 };
+                x.wait_total += f64::from(u8::from(halts));
+                let halting_here = nv < HALTING_SPEED_MPS;
+                x.wait_edge += f64::from(u8::from(halting_here));
+                halting += u32::from(halting_here);
                 fuel += fuel_ml_per_step(nv, x.accel);
             }
             self.totals.vehicle_steps += n as u64;

@@ -3,6 +3,7 @@
 use super::*;
 
 impl Engine {
+    #[inline(never)]
     pub(super) fn build_observation(&mut self) {
         self.obs.time_s = self.time;
         if !self.net.testbed {

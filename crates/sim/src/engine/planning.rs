@@ -9,6 +9,7 @@ impl Engine {
     }
 
     /// Phase 2: every vehicle's next speed.
+    #[inline(never)]
     pub(super) fn plan(&mut self) {
         let mut at = 0;
         while let Some(lane) = self.next_lane(at) {

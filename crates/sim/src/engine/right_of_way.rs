@@ -5,6 +5,7 @@ use super::*;
 
 impl Engine {
     /// Phase 1: target lanes after the junction and approach registrations.
+    #[inline(never)]
     pub(super) fn register_approaches(&mut self) {
         for a in &mut self.approaches {
             a.clear();
@@ -24,6 +25,9 @@ impl Engine {
                 x.look = max_v + krauss::brake_gap(max_v, x.p.decel, x.p.tau);
                 let x = &self.vehs[v];
                 if let Some(link) = info.internal {
+                    if !self.watched[link as usize] {
+                        continue;
+                    }
                     // On the junction: committed, leaves when its back clears the path.
                     let rest = info.length - x.pos + x.length;
                     let leave = self.time + rest / x.speed.mx(0.5);
@@ -50,6 +54,9 @@ impl Engine {
                     continue;
                 }
                 let link = x.next_link;
+                if !self.watched[link as usize] {
+                    continue;
+                }
                 let lk = &self.net.links[link as usize];
                 let can_brake =
                     seen > krauss::brake_gap(x.speed, x.p.decel, 0.0) || x.speed < x.p.decel;
@@ -68,14 +75,15 @@ impl Engine {
                 let via = &self.net.lanes[lk.via as usize];
                 let v_link = lane_max.mn(via.speed * x.factor);
                 let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
-                let cross = self.crossing_time(
-                    x,
-                    (seen, via.length + x.length),
-                    (v_link, via.speed * x.factor),
-                    v_link.mn(x.speed.mx(v_link)),
-                );
                 let (arrival_speed, leave_speed) =
                     link_speeds(x, seen, via.length, (v_link, via.speed * x.factor));
+                let cross = self.crossing_time_from(
+                    x,
+                    arrival_speed,
+                    via.length + x.length,
+                    via.speed * x.factor,
+                    v_link.mn(x.speed.mx(v_link)),
+                );
                 // SUMO's minimal arrival speed of a vehicle that can no longer stop.
                 let arrival_speed_braking = if can_brake {
                     0.0
@@ -115,10 +123,29 @@ impl Engine {
         (v_link, v_path): (f64, f64),
         v0: f64,
     ) -> f64 {
+        let v_arr = if self.cfg.sumo_leave_times {
+            arrival_speed(x.speed, x.p.accel, seen, v_link)
+        } else {
+            0.0
+        };
+        self.crossing_time_from(x, v_arr, len, v_path, v0)
+    }
+
+    /// [`Self::crossing_time`] for a caller that has the arrival speed `v_arr` at hand
+    /// (as [`link_speeds`] gives it): one square root fewer per registration.
+    #[inline]
+    pub(super) fn crossing_time_from(
+        &self,
+        x: &Veh,
+        v_arr: f64,
+        len: f64,
+        v_path: f64,
+        v0: f64,
+    ) -> f64 {
         if !self.cfg.sumo_leave_times {
             return arrival_time(len, v0, x.p.accel, v_path);
         }
-        let (v_arr, v_leave) = link_speeds(x, seen, len, (v_link, v_path));
+        let v_leave = leave_speed(v_arr, x.p.accel, len, v_path);
         len / (0.5 * (v_arr + v_leave)).mx(1e-3)
     }
 
@@ -128,14 +155,15 @@ impl Engine {
         let via = &self.net.lanes[lk.via as usize];
         let v_link = lane_max.mn(via.speed * x.factor);
         let arrival = self.time + arrival_time(seen, x.speed, x.p.accel, v_link);
+        let speeds = link_speeds(x, seen, via.length, (v_link, via.speed * x.factor));
         let leave = arrival
-            + self.crossing_time(
+            + self.crossing_time_from(
                 x,
-                (seen, via.length + x.length),
-                (v_link, via.speed * x.factor),
+                speeds.0,
+                via.length + x.length,
+                via.speed * x.factor,
                 x.speed.mn(v_link),
             );
-        let speeds = link_speeds(x, seen, via.length, (v_link, via.speed * x.factor));
         for f in &lk.foes {
             let yields = match (lk.control, self.net.links[f.link as usize].control) {
                 (Control::Signal(_), Control::Signal(k)) => {
@@ -448,8 +476,21 @@ fn link_speeds(x: &Veh, seen: f64, len: f64, limits: (f64, f64)) -> (f64, f64) {
 
 /// [`link_speeds`] from speed `v0`, accelerating at `a`.
 fn speeds_from(v0: f64, a: f64, seen: f64, len: f64, (v_link, v_path): (f64, f64)) -> (f64, f64) {
-    let v_arr = (v0 * v0 + 2.0 * a * seen.mx(0.0)).sqrt().mn(v_link);
-    (v_arr, (v_arr * v_arr + 2.0 * a * len).sqrt().mn(v_path))
+    let v_arr = arrival_speed(v0, a, seen, v_link);
+    (v_arr, leave_speed(v_arr, a, len, v_path))
+}
+
+/// The speed at a link `seen` m ahead from `v0`, accelerating at `a`, at most `v_link`.
+#[inline]
+fn arrival_speed(v0: f64, a: f64, seen: f64, v_link: f64) -> f64 {
+    (v0 * v0 + 2.0 * a * seen.mx(0.0)).sqrt().mn(v_link)
+}
+
+/// The speed after `len` m of a path entered at `v_arr`, accelerating at `a`, at most
+/// `v_path`.
+#[inline]
+fn leave_speed(v_arr: f64, a: f64, len: f64, v_path: f64) -> f64 {
+    (v_arr * v_arr + 2.0 * a * len).sqrt().mn(v_path)
 }
 
 /// Time to cover `d` metres from speed `v0`, accelerating at `a` up to `vmax`.
