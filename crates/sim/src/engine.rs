@@ -104,22 +104,23 @@ struct Veh {
     look_ahead_speed: f64,
     /// Simulation time of its last lane change (no vehicle changes twice in a step).
     changed_at: f64,
-    // Line 3.
+    // Line 3: the lane-change model's wishes and parameters.
     junction_entry: f64,
     /// LC2013's speed-gain wish: positive toward the left, negative toward the right.
     gain_wish: f64,
     /// LC2013's keep-right wish (negative: toward the right).
     keep_right_wish: f64,
-    // Cold: read when it departs, arrives, or changes lanes.
+    /// `lcSpeedGain` and `lcKeepRight` of its type (read by every step's lane-change
+    /// pass).
+    lc_speed_gain: f64,
+    lc_keep_right: f64,
+    // Cold: read when it departs, arrives, enters an edge or changes lanes.
     speed_mean: f64,
     speed_dev: f64,
     route_start: u32,
     depart: f64,
     inserted: f64,
     arrived: Option<f64>,
-    /// `lcSpeedGain` and `lcKeepRight` of its type.
-    lc_speed_gain: f64,
-    lc_keep_right: f64,
     /// Per lane of its current edge (by index, up to [`LC_LANES`]), how far that lane
     /// leads along its route: set when it enters the edge, for the lane-change model.
     edge_reach: [Reach; LC_LANES],
@@ -131,6 +132,7 @@ const _: () = {
     assert!(std::mem::offset_of!(Veh, p) == 64);
     assert!(std::mem::offset_of!(Veh, accel) == 128);
     assert!(std::mem::offset_of!(Veh, junction_entry) == 192);
+    assert!(std::mem::offset_of!(Veh, lc_keep_right) == 224);
 };
 
 /// Lanes of an edge the lane-change model compares (wider edges: the first ones).
