@@ -761,3 +761,48 @@ fn a_vehicle_changes_one_lane_a_step() {
         e.time += 1.0;
     }
 }
+
+/// Phase 1 registers approaches only on watched links (some right of way reads them).
+/// Registering on every link instead changes nothing: the same testbed run with every
+/// link watched gives every vehicle the same position and speed, bit for bit, at every
+/// step (signals cycling through the eight phases, 1 500 veh/h for 15 min).
+#[test]
+fn registering_only_on_watched_links_changes_nothing() {
+    use vclight_core::demand::{generate, DemandConfig};
+    use vclight_core::junction::{lane_signals, Phase};
+    let tb = Testbed::paper();
+    let d = generate(
+        &tb,
+        &DemandConfig {
+            flow_veh_h: 1500.0,
+            duration_s: 900.0,
+            ..Default::default()
+        },
+        7,
+    )
+    .unwrap();
+    let mut a = Engine::new(&tb, &d.trips, 7, SimConfig::default()).unwrap();
+    assert!(
+        a.watched.iter().any(|&w| !w),
+        "the testbed has links no right of way reads"
+    );
+    let mut b = a.clone();
+    b.watched.fill(true);
+    let mut moving = 0;
+    for k in 0..900 {
+        let s = lane_signals(&Phase::new((k / 30) % 8).unwrap().signals());
+        a.set_signals(&s);
+        b.set_signals(&s);
+        a.step();
+        b.step();
+        for (x, y) in a.vehs.iter().zip(&b.vehs) {
+            assert_eq!(
+                (x.lane, x.pos.to_bits(), x.speed.to_bits()),
+                (y.lane, y.pos.to_bits(), y.speed.to_bits()),
+                "step {k}"
+            );
+            moving += usize::from(x.state == VehState::Running && x.speed > 1.0);
+        }
+    }
+    assert!(moving > 10_000, "the run must have traffic: {moving}");
+}
