@@ -15,9 +15,13 @@ pub fn fuel_mg_per_s(v: f64, a: f64) -> f64 {
     if a < 0.0 {
         return 0.0;
     }
-    let val =
-        (C[0] + C[1] * a * v + C[2] * a * a * v + C[3] * v + C[4] * v * v + C[5] * v * v * v) / 3.6;
-    val.max(0.0)
+    (polynomial(v, a) / 3.6).max(0.0)
+}
+
+/// HBEFA3's polynomial before the division by 3.6: both rates below evaluate it.
+#[inline]
+fn polynomial(v: f64, a: f64) -> f64 {
+    C[0] + C[1] * a * v + C[2] * a * a * v + C[3] * v + C[4] * v * v + C[5] * v * v * v
 }
 
 /// Fuel (mL) used in a 1 s step ending at speed `v` with acceleration `a`: the
@@ -27,7 +31,7 @@ pub fn fuel_mg_per_s(v: f64, a: f64) -> f64 {
 #[inline]
 pub fn fuel_ml_per_step(v: f64, a: f64) -> f64 {
     const ML_PER_UNIT: f64 = 1.0 / (3.6 * PETROL_MG_PER_ML);
-    let val = C[0] + C[1] * a * v + C[2] * a * a * v + C[3] * v + C[4] * v * v + C[5] * v * v * v;
+    let val = polynomial(v, a);
     // 0 while decelerating, as a factor: whether a vehicle brakes is data the branch
     // predictor cannot guess.
     val.max(0.0) * ML_PER_UNIT * f64::from(u8::from(a >= 0.0))

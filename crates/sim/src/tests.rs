@@ -27,6 +27,25 @@ fn signals(phase: usize) -> [SignalState; N_INCOMING_LANES] {
     lane_signals(&Phase::new(phase).unwrap().signals())
 }
 
+/// The paper's testbed with its generated demand (`flow_veh_h` over `duration_s`, the
+/// other demand settings at their defaults) and the default configuration, demand and
+/// engine both seeded with `seed`; and the number of trips.
+pub(crate) fn testbed_engine(flow_veh_h: f64, duration_s: f64, seed: u64) -> (Engine, usize) {
+    let tb = Testbed::paper();
+    let d = generate(
+        &tb,
+        &DemandConfig {
+            flow_veh_h,
+            duration_s,
+            ..Default::default()
+        },
+        seed,
+    )
+    .unwrap();
+    let e = Engine::new(&tb, &d.trips, seed, SimConfig::default()).unwrap();
+    (e, d.trips.len())
+}
+
 /// One car 1 → 6 → 9 → 12 → 4 (through at node 9 from the north) with σ = 0 and
 /// speed factor 1. Node 9 stays red: it must stop before the stop line and wait there,
 /// idling (waiting +1 s and 837.22 / 742 = 1.1283 mL per step). Then N–S through goes
@@ -149,21 +168,10 @@ fn check_invariants(e: &Engine, step: usize) -> (usize, usize) {
 /// flowing (no gridlock of the outer priority junctions).
 #[test]
 fn conservation_and_no_overlap_at_2000() {
-    let tb = Testbed::paper();
-    let d = generate(
-        &tb,
-        &DemandConfig {
-            flow_veh_h: 2000.0,
-            ..Default::default()
-        },
-        11,
-    )
-    .unwrap();
-    let mut e = Engine::new(&tb, &d.trips, 11, SimConfig::default()).unwrap();
+    let (mut e, n_trips) = testbed_engine(2000.0, DemandConfig::default().duration_s, 11);
     let mut arrived_last_10min = 0;
     let mut step = 0;
     let (mut pairs, mut close) = (0usize, 0usize);
-    let n_trips = d.trips.len();
     crate::run_fixed_time(&mut e, 3600.0, |e| {
         step += 1;
         let (p, c) = check_invariants(e, step);
@@ -200,36 +208,14 @@ fn conservation_and_no_overlap_at_2000() {
 /// 30 minutes has arrived an hour later.
 #[test]
 fn light_demand_never_jams() {
-    let tb = Testbed::paper();
-    let d = generate(
-        &tb,
-        &DemandConfig {
-            flow_veh_h: 500.0,
-            duration_s: 1800.0,
-            ..Default::default()
-        },
-        5,
-    )
-    .unwrap();
-    let mut e = Engine::new(&tb, &d.trips, 5, SimConfig::default()).unwrap();
+    let (mut e, _) = testbed_engine(500.0, 1800.0, 5);
     crate::run_fixed_time(&mut e, 3600.0, |_| {});
     assert_eq!(e.totals().teleports, 0);
     assert!(e.finished(), "{:?}", e.state_counts());
 }
 
 fn fingerprint(seed: u64) -> (crate::engine::Totals, Vec<u64>) {
-    let tb = Testbed::paper();
-    let d = generate(
-        &tb,
-        &DemandConfig {
-            flow_veh_h: 1500.0,
-            duration_s: 900.0,
-            ..Default::default()
-        },
-        seed,
-    )
-    .unwrap();
-    let mut e = Engine::new(&tb, &d.trips, seed, SimConfig::default()).unwrap();
+    let (mut e, _) = testbed_engine(1500.0, 900.0, seed);
     e.set_signals(&signals(0));
     let mut trace = Vec::new();
     for k in 0..900 {

@@ -768,20 +768,8 @@ fn a_vehicle_changes_one_lane_a_step() {
 /// step (signals cycling through the eight phases, 1 500 veh/h for 15 min).
 #[test]
 fn registering_only_on_watched_links_changes_nothing() {
-    use vclight_core::demand::{generate, DemandConfig};
     use vclight_core::junction::{lane_signals, Phase};
-    let tb = Testbed::paper();
-    let d = generate(
-        &tb,
-        &DemandConfig {
-            flow_veh_h: 1500.0,
-            duration_s: 900.0,
-            ..Default::default()
-        },
-        7,
-    )
-    .unwrap();
-    let mut a = Engine::new(&tb, &d.trips, 7, SimConfig::default()).unwrap();
+    let (mut a, _) = crate::tests::testbed_engine(1500.0, 900.0, 7);
     assert!(
         a.watched.iter().any(|&w| !w),
         "the testbed has links no right of way reads"
