@@ -34,6 +34,8 @@ use vclight_core::demand::Trip;
 use vclight_core::junction::{SignalState, N_INCOMING_LANES};
 use vclight_core::testbed::{EdgeId, Testbed};
 
+#[cfg(test)]
+mod best_lanes_tests;
 mod config;
 mod insert;
 mod lanes;
@@ -262,6 +264,10 @@ pub struct Totals {
     pub vehicle_steps: u64,
     /// Pairs of vehicles that swapped lanes to resolve a mutual block.
     pub swaps: u64,
+    /// Lane changes, every kind (a swap counts as two), as SUMO's
+    /// `--lanechange-output` counts them.
+    #[serde(default)]
+    pub lane_changes: u64,
 }
 
 /// The simulation state.
@@ -296,6 +302,8 @@ pub struct Engine {
     obs: Observation,
     totals: Totals,
     edge_stats: Vec<EdgeStats>,
+    /// Per lane, lane changes off it and onto it ([`Engine::lane_changes`]).
+    lane_changes: Vec<[u32; 2]>,
 }
 
 impl Engine {
@@ -474,6 +482,7 @@ impl Engine {
             obs: Observation::empty(),
             totals: Totals::default(),
             edge_stats: vec![EdgeStats::default(); n_edges],
+            lane_changes: vec![[0; 2]; n_lanes],
         };
         e.insert_pending();
         e.build_observation();

@@ -3,7 +3,9 @@
 //! With `LANES=1` it prints lane by lane instead (vehicle-seconds, halting seconds and
 //! lane changes off and onto each lane, as SUMO's `laneData` counts them): how the
 //! saturated testbed's queues were found in the right lanes natively and the left ones
-//! in SUMO (`docs/native.md`).
+//! in SUMO (`docs/native.md`). `DURATION=S` runs S seconds instead of an hour;
+//! `SWITCHES=a,b` turns on `SimConfig`'s switches of those names (`sumo_changer_waits`,
+//! `sumo_split_leaders`, `sumo_inside_estimate`, `sumo_clearing`, `sumo_best_lanes`).
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::testbed::Testbed;
 use vclight_sim::{Engine, SimConfig};
@@ -15,49 +17,52 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let flow: f64 = args.get(1).map_or(2000.0, |a| a.parse().unwrap());
     let seed: u64 = args.get(2).map_or(1, |a| a.parse().unwrap());
+    let duration: f64 = std::env::var("DURATION").map_or(3600.0, |d| d.parse().unwrap());
+    let mut cfg = SimConfig::default();
+    for sw in std::env::var("SWITCHES").unwrap_or_default().split(',') {
+        match sw {
+            "" => {}
+            "sumo_changer_waits" => cfg.sumo_changer_waits = true,
+            "sumo_split_leaders" => cfg.sumo_split_leaders = true,
+            "sumo_inside_estimate" => cfg.sumo_inside_estimate = true,
+            "sumo_clearing" => cfg.sumo_clearing = true,
+            "sumo_best_lanes" => cfg.sumo_best_lanes = true,
+            other => panic!("unknown switch {other}"),
+        }
+    }
     let tb = Testbed::paper();
     let d = generate(
         &tb,
         &DemandConfig {
             flow_veh_h: flow,
+            duration_s: duration,
             ..Default::default()
         },
         seed,
     )
     .unwrap();
     let by_lane = std::env::var("LANES").is_ok_and(|v| v == "1");
-    let mut e = Engine::new(&tb, &d.trips, seed, SimConfig::default()).unwrap();
-    // Per lane: vehicle-seconds, seconds below 0.1 m/s, lane changes off and onto it
-    // (a vehicle on another lane of the same edge than a step before).
-    let mut lanes = vec![[0.0; 4]; e.network().lanes.len()];
-    let mut was_on = vec![u32::MAX; d.trips.len()];
-    vclight_sim::run_fixed_time(&mut e, 3600.0, |e| {
+    let mut e = Engine::new(&tb, &d.trips, seed, cfg).unwrap();
+    // Per lane: vehicle-seconds and seconds below 0.1 m/s; the lane changes off and
+    // onto it are the engine's own counts (`Engine::lane_changes`).
+    let mut lanes = vec![[0.0; 2]; e.network().lanes.len()];
+    vclight_sim::run_fixed_time(&mut e, duration, |e| {
         if !by_lane {
             return;
         }
-        let net = e.network();
-        for l in 0..lanes.len() {
+        for (l, acc) in lanes.iter_mut().enumerate() {
             for (id, _, _) in e.lane_contents(l as u32) {
-                lanes[l][0] += 1.0;
+                acc[0] += 1.0;
                 if e.vehicle(id).unwrap().speed < 0.1 {
-                    lanes[l][1] += 1.0;
-                }
-                let before = std::mem::replace(&mut was_on[id as usize], l as u32);
-                let lane = &net.lanes[l];
-                if before != u32::MAX && before != l as u32 && lane.internal.is_none() {
-                    let b = &net.lanes[before as usize];
-                    if b.internal.is_none() && b.edge == lane.edge {
-                        lanes[before as usize][2] += 1.0;
-                        lanes[l][3] += 1.0;
-                    }
+                    acc[1] += 1.0;
                 }
             }
         }
     });
     let tools = SumoTools::find().unwrap();
-    let dir = std::env::temp_dir().join(format!("vclight-cmp-{flow}-{seed}"));
+    let dir = std::env::temp_dir().join(format!("vclight-cmp-{flow}-{seed}-{duration}"));
     let opts = RunOptions {
-        end_s: 3600.0,
+        end_s: duration,
         seed,
         tripinfo: true,
         edgedata: true,
@@ -74,7 +79,8 @@ fn main() {
             if lane.internal.is_none() {
                 let id = format!("{}_{}", tb.edge(lane.edge).name, lane.index);
                 let s = sumo.get(&id).cloned().unwrap_or_default();
-                let [n_s, n_w, n_f, n_t] = lanes[l];
+                let [n_s, n_w] = lanes[l];
+                let [n_f, n_t] = e.lane_changes()[l];
                 println!(
                     "{id},{n_s},{},{n_w},{},{n_f},{},{n_t},{}",
                     s.sampled_seconds, s.waiting_time, s.lane_changed_from, s.lane_changed_to

@@ -115,6 +115,17 @@ pub struct SimConfig {
     /// rand, the spider and the testbed closer to SUMO at saturation, the arterial and
     /// testbed9 farther (`docs/native.md`).
     pub sumo_split_leaders: bool,
+    /// SUMO's best lanes for the strategic choice (`MSVehicle::updateBestLanes`, LC2013's
+    /// `_wantsChange`): a vehicle whose lane leads on to its next edge, but not as far
+    /// along its route as another lane of the edge, changes toward that lane when the
+    /// change turns urgent (the length its lane leads, less its position and what
+    /// stands on the best lane and the lane that continues it, per lane to cross, below
+    /// its look-ahead distance) or when the target lane is faster ("change towards the
+    /// correct lane, speedwise it does not hurt"). So a vehicle for a turn two junctions
+    /// ahead leaves the lane early, on the edge before, as in SUMO. Otherwise it looks at
+    /// the next junction only. Off by default (`docs/native.md`).
+    #[serde(default)]
+    pub sumo_best_lanes: bool,
 }
 
 impl Default for SimConfig {
@@ -138,6 +149,7 @@ impl Default for SimConfig {
             sumo_inside_estimate: false,
             sumo_clearing: false,
             sumo_split_leaders: false,
+            sumo_best_lanes: false,
         }
     }
 }

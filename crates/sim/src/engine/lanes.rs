@@ -108,6 +108,14 @@ impl Engine {
                     continue;
                 }
                 if x.next_link != NONE || x.route_idx + 1 >= x.route_len {
+                    if self.cfg.sumo_best_lanes && x.route_idx + 1 < x.route_len {
+                        if let Some(target) = self.toward_best_lane(lane as LaneIdx, qi, v) {
+                            self.change_to(lane, qi, v, target);
+                            self.vehs[v].changed_at = self.time;
+                            continue;
+                        }
+                    }
+                    let x = &self.vehs[v];
                     if x.lc_speed_gain > 0.0 || x.lc_keep_right > 0.0 {
                         if let Some(target) = self.speed_gain(lane as LaneIdx, qi, v) {
                             self.change_to(lane, qi, v, target);
@@ -158,6 +166,8 @@ impl Engine {
                     self.vehs[v].changed_at = self.time;
                     self.vehs[u as usize].changed_at = self.time;
                     self.totals.swaps += 1;
+                    self.count_change(lane, target);
+                    self.count_change(target as usize, lane as LaneIdx);
                 } else {
                     let offset = (wanted - me).unsigned_abs() as f64;
                     let (lane, left) = (lane as LaneIdx, wanted > me);
@@ -422,10 +432,26 @@ impl Engine {
     /// Moves vehicle `v`, `qi`-th on `lane`, onto `target` beside it, with the link it
     /// takes from there.
     fn change_to(&mut self, lane: usize, qi: usize, v: usize, target: LaneIdx) {
+        self.count_change(lane, target);
         self.lane_q[lane].remove(qi);
         self.enqueue(target, v as u32);
         let link = self.route_link(v, target);
         self.set_next_link(v, link);
+    }
+
+    /// Counts one lane change from `lane` to `target` ([`Engine::lane_changes`]).
+    fn count_change(&mut self, lane: usize, target: LaneIdx) {
+        self.totals.lane_changes += 1;
+        self.lane_changes[lane][0] += 1;
+        self.lane_changes[target as usize][1] += 1;
+    }
+
+    /// Per lane (by index), the lane changes off it and onto it so far, as SUMO's
+    /// `laneData` counts them (`laneChangedFrom`, `laneChangedTo`): every change the
+    /// lane changer made, a swap as two, whatever the step the vehicle came onto the
+    /// lane in.
+    pub fn lane_changes(&self) -> &[[u32; 2]] {
+        &self.lane_changes
     }
 
     /// Whether vehicle `v` waits at its lane's end for a strategic change (SUMO's urgent
@@ -443,7 +469,7 @@ impl Engine {
         let link = self.route_link(vi, lane);
         self.set_next_link(vi, link);
         let x = &self.vehs[vi];
-        if x.lc_speed_gain <= 0.0 && x.lc_keep_right <= 0.0 {
+        if x.lc_speed_gain <= 0.0 && x.lc_keep_right <= 0.0 && !self.cfg.sumo_best_lanes {
             return;
         }
         let lanes = &self.net.edge_lanes[self.net.lanes[lane as usize].edge.index()];
@@ -455,6 +481,85 @@ impl Engine {
             }
         }
         self.vehs[vi].edge_reach = reach;
+    }
+
+    /// SUMO's best lanes for vehicle `v`, `qi`-th on `lane`, which leads on to its next
+    /// edge ([`super::SimConfig::sumo_best_lanes`]): where another lane of the edge leads
+    /// farther along its route (`edge_reach`), the neighbouring lane toward the nearest
+    /// such lane, if the change is urgent (LC2013's `currentDistDisallows(usableDist,
+    /// bestLaneOffset, laDist)`, `usableDist` the length its lane leads less its position
+    /// and the best lane's occupation with that of the lane continuing it) or the target
+    /// lane is faster (`relativeGain` > 0), and its gaps are secure. An urgent change
+    /// that is blocked gets the help of [`Engine::change_lanes`]' strategic changes.
+    pub(super) fn toward_best_lane(
+        &mut self,
+        lane: LaneIdx,
+        qi: usize,
+        v: usize,
+    ) -> Option<LaneIdx> {
+        let info = &self.net.lanes[lane as usize];
+        let lanes = &self.net.edge_lanes[info.edge.index()];
+        let me = info.index as usize;
+        if lanes.len() < 2 || me >= LC_LANES {
+            return None;
+        }
+        let x = &self.vehs[v];
+        let mine = x.edge_reach[me];
+        let usable = |k: usize| k < lanes.len().min(LC_LANES) && self.net.allows(lanes[k], x.class);
+        let best = (0..lanes.len().min(LC_LANES))
+            .filter(|&k| usable(k))
+            .map(|k| x.edge_reach[k])
+            .fold(mine, |b, r| if r.better_than(b) { r } else { b });
+        if !best.better_than(mine) {
+            return None;
+        }
+        let wanted = (0..lanes.len().min(LC_LANES))
+            .filter(|&k| usable(k) && !best.better_than(x.edge_reach[k]))
+            .min_by_key(|&k| k.abs_diff(me))?;
+        let left = wanted > me;
+        let step = if left { me + 1 } else { me - 1 };
+        if !usable(step) {
+            return None;
+        }
+        let target = lanes[step];
+        let offset = wanted.abs_diff(me) as f64;
+        // What stands on the best lane and on the lane it continues into.
+        let best_lane = lanes[wanted];
+        let mut occupation = self.brutto(best_lane);
+        if let Some(k) = self.net.route_link(best_lane, self.route_rest(x), x.class) {
+            occupation += self.brutto(self.net.links[k as usize].to_lane);
+        }
+        let la_dist = x.look_ahead_speed * LOOK_FORWARD_S * if left { LOOKAHEAD_LEFT } else { 1.0 }
+            + 2.0 * (x.length + x.min_gap);
+        let urgent = (mine.metres - x.pos - occupation) / offset < la_dist;
+        let vmax = self.lane_max(x, lane);
+        let v_this = match qi {
+            0 => vmax,
+            _ => {
+                let l = &self.vehs[self.lane_q[lane as usize][qi - 1] as usize];
+                let gap = l.pos - l.length - x.pos - x.min_gap;
+                krauss::anticipated_follow_speed(&x.p, gap.mx(0.0), l.speed, l.p.decel).mn(vmax)
+            }
+        };
+        let faster = self.expected_speed(x, target).0 > v_this;
+        if !(urgent || faster) {
+            return None;
+        }
+        if self.secure_on(target, v, None, self.urgent(v)) {
+            return Some(target);
+        }
+        if urgent {
+            if self.cfg.sumo_changer_waits {
+                if let Some(planned) = self.fall_in_behind(lane, target, v, offset, left) {
+                    if self.cfg.sumo_cooperation {
+                        self.inform_follower(target, v, planned);
+                    }
+                }
+            } else if self.cfg.sumo_cooperation {
+                self.ask_for_help(target, v);
+            }
+        }
+        None
     }
 
     /// The speed LC2013 expects vehicle `x` to reach on `lane` behind its leader there

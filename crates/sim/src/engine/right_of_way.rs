@@ -441,7 +441,7 @@ impl Engine {
     }
 
     /// Σ length + minGap of the vehicles on a lane.
-    fn brutto(&self, lane: LaneIdx) -> f64 {
+    pub(super) fn brutto(&self, lane: LaneIdx) -> f64 {
         self.lane_q[lane as usize]
             .iter()
             .map(|&u| {

@@ -55,7 +55,7 @@ fn car_spec(route: Vec<EdgeId>, class: u8) -> VehicleSpec {
 
 /// Takes vehicle `v` off its lane, or out of the insertion queue, running (for a test
 /// scene to put it elsewhere).
-fn take(e: &mut Engine, v: u32) {
+pub(super) fn take(e: &mut Engine, v: u32) {
     let old = e.vehs[v as usize].lane;
     if old == NONE {
         // Still waiting for insertion.
@@ -69,7 +69,7 @@ fn take(e: &mut Engine, v: u32) {
 }
 
 /// Puts vehicle `v` on `lane` at `pos` with `speed` (as a test scene).
-fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
+pub(super) fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64) {
     take(e, v);
     e.vehs[v as usize].pos = pos;
     e.vehs[v as usize].speed = speed;
