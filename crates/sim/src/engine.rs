@@ -651,6 +651,9 @@ impl Engine {
     /// most free space at its start; ties go to the rightmost.
     fn choose_lane(&self, edge: EdgeId, rest: &[EdgeId], class: u8) -> LaneIdx {
         let lanes = &self.net.edge_lanes[edge.index()];
+        if self.cfg.sumo_best_lanes && lanes.len() > 1 {
+            return self.best_free_lane(edge, rest, class);
+        }
         let far = |l: LaneIdx| self.net.reach(l, rest, ROUTE_LOOKAHEAD, class);
         let mut farthest = NO_REACH;
         if self.cfg.sumo_insertion && lanes.len() > 1 {
@@ -684,7 +687,7 @@ impl Engine {
     }
 
     /// Back position of the last vehicle on a lane, or the lane length when empty.
-    fn free_space(&self, l: LaneIdx) -> f64 {
+    pub(super) fn free_space(&self, l: LaneIdx) -> f64 {
         match self.lane_q[l as usize].last() {
             Some(&v) => {
                 let x = &self.vehs[v as usize];

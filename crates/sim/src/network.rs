@@ -244,6 +244,104 @@ impl Network {
         Some(best.0)
     }
 
+    /// SUMO's best-lanes lengths (`MSVehicle::updateBestLanes`) of the lanes of `edge`
+    /// for a vehicle of class bits `class` whose route goes on with `rest`: per lane (by
+    /// index), how far it leads along the route, looking up to 3 000 m or 8 edges ahead.
+    /// Worked backwards from the last edge looked at (each lane its own length): a lane
+    /// adds what the best lane it reaches on the next edge adds (the longest, then the
+    /// one fewest lanes from that edge's best), and where that lane is one of the
+    /// longest this edge reaches and at most one lane change from the next edge's best
+    /// lane, the next edge's best length, as if on it. So of two lanes that both lead on
+    /// to the same edge, the one a lane change nearer to the lane needed further on leads
+    /// farther; [`Network::reach`] counts them level. A lane the class may not use is 0.
+    pub fn best_lengths(&self, edge: EdgeId, rest: &[EdgeId], class: u8) -> Vec<f64> {
+        const LOOKAHEAD_M: f64 = 3000.0;
+        const MAX_EDGES: usize = 8;
+        let mut window = vec![edge];
+        let mut seen = self.lanes[self.edge_lanes[edge.index()][0] as usize].length;
+        for &e in rest {
+            if seen >= LOOKAHEAD_M || window.len() >= MAX_EDGES {
+                break;
+            }
+            seen += self.lanes[self.edge_lanes[e.index()][0] as usize].length;
+            window.push(e);
+        }
+        let own = |e: EdgeId| -> Vec<f64> {
+            self.edge_lanes[e.index()]
+                .iter()
+                .map(|&l| {
+                    if self.allows(l, class) {
+                        self.lanes[l as usize].length
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        };
+        // Per lane of an edge: (length, offset to the nearest of its longest lanes).
+        let with_offsets = |lengths: Vec<f64>| -> Vec<(f64, i32)> {
+            let best = lengths.iter().copied().fold(0.0, f64::max);
+            let longest: Vec<i32> = (0..lengths.len() as i32)
+                .filter(|&k| lengths[k as usize] >= best - 1e-9)
+                .collect();
+            lengths
+                .iter()
+                .enumerate()
+                .map(|(i, &len)| {
+                    let i = i as i32;
+                    let to = longest
+                        .iter()
+                        .copied()
+                        .min_by_key(|&k| (k - i).abs())
+                        .unwrap_or(i);
+                    (len, to - i)
+                })
+                .collect()
+        };
+        let mut next = with_offsets(own(*window.last().expect("the edge itself")));
+        for w in window.windows(2).rev() {
+            let (e, to) = (w[0], w[1]);
+            let index = |l: LaneIdx| self.lanes[l as usize].index as usize;
+            let best_len = next.iter().map(|q| q.0).fold(0.0, f64::max);
+            let reached = |l: LaneIdx| {
+                self.lane_links[l as usize]
+                    .iter()
+                    .map(|&k| &self.links[k as usize])
+                    .filter(|lk| lk.to_edge == to && self.allows(lk.to_lane, class))
+                    .map(|lk| next[index(lk.to_lane)])
+            };
+            let lanes = &self.edge_lanes[e.index()];
+            let connected = lanes
+                .iter()
+                .flat_map(|&l| reached(l))
+                .map(|q| q.0)
+                .fold(0.0, f64::max);
+            let lengths = lanes
+                .iter()
+                .map(|&l| {
+                    if !self.allows(l, class) {
+                        return 0.0;
+                    }
+                    let here = self.lanes[l as usize].length;
+                    let bcn = reached(l).reduce(|a, b| {
+                        if b.0 > a.0 + 1e-9 || (b.0 >= a.0 - 1e-9 && b.1.abs() < a.1.abs()) {
+                            b
+                        } else {
+                            a
+                        }
+                    });
+                    match bcn {
+                        Some(q) if q.0 >= connected - 1e-9 && q.1.abs() < 2 => here + best_len,
+                        Some(q) => here + q.0,
+                        None => here,
+                    }
+                })
+                .collect();
+            next = with_offsets(lengths);
+        }
+        next.into_iter().map(|q| q.0).collect()
+    }
+
     /// How far a vehicle on `lane` can follow `rest` (the route edges after the lane's)
     /// without changing lanes, looking `depth` steps ahead: SUMO's best-lanes length,
     /// over lanes that class bits `class` may use.

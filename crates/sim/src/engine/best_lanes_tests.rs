@@ -60,13 +60,13 @@ fn scene(queue: usize, blocker: bool, best_lanes: bool) -> (Engine, [LaneIdx; 3]
     (e, [l0, l1, t1])
 }
 
-/// 6to7's lanes both lead to 7to10, but only 7to10_1 leads on to 10to3. Lane 0 leads
-/// 482.5 + 2.82 (the corner's junction path) + 482.5 = 967.82 m along the route (the
-/// checked-in network's lengths); lane 1 a route step farther. LC2013's look-ahead distance to the
-/// left at 10 m/s: 10 × 10 s × 2 + 2 × (5 + 2.5) = 215 m.
-/// - 60 standing cars on 7to10_1 (450 m): usable 967.82 − 400 − 450 = 117.82 m < 215 m,
-///   urgent; 6to7_1 is empty, so it changes left, one route step early.
-/// - 40 (300 m): usable 267.82 m > 215 m, not urgent, and both lanes of 6to7 are as fast
+/// 6to7's lanes both lead to 7to10, but only 7to10_1 leads on to 10to3. SUMO's best
+/// lanes count lane 0 as leading 482.5 + 482.5 = 965 m along the route (the two edges'
+/// lengths; 7to10_0 has no link to 10to3), lane 1 farther. LC2013's look-ahead distance
+/// to the left at 10 m/s: 10 × 10 s × 2 + 2 × (5 + 2.5) = 215 m.
+/// - 60 standing cars on 7to10_1 (450 m): usable 965 − 400 − 450 = 115 m < 215 m,
+///   urgent; 6to7_1 is empty, so it changes left, one edge early.
+/// - 40 (300 m): usable 265 m > 215 m, not urgent, and both lanes of 6to7 are as fast
 ///   (free): it stays.
 /// - No queue but a car standing 20 m ahead on 6to7_0: 6to7_1 is faster, so it changes
 ///   ("change towards the correct lane, speedwise it does not hurt").
@@ -74,9 +74,8 @@ fn scene(queue: usize, blocker: bool, best_lanes: bool) -> (Engine, [LaneIdx; 3]
 #[test]
 fn best_lanes_change_early_when_urgent_or_faster() {
     let (e, [l0, _, t1]) = scene(0, false, true);
-    let via = e.net.lanes[e.net.links[e.vehs[0].next_link as usize].via as usize].length;
-    let reach = e.net.lanes[l0 as usize].length + via + e.net.lanes[t1 as usize].length;
-    assert!((reach - 967.82).abs() < 1e-9, "lane 0 leads {reach} m");
+    let reach = e.net.lanes[l0 as usize].length + e.net.lanes[t1 as usize].length;
+    assert_eq!(reach, 965.0);
     assert_eq!(e.vehs[0].edge_reach[0].metres, reach);
     for (queue, blocker, changes) in [(60, false, true), (40, false, false), (0, true, true)] {
         for best_lanes in [true, false] {
@@ -105,5 +104,64 @@ fn best_lanes_change_early_when_urgent_or_faster() {
             assert_eq!(e.lane_changes()[l0 as usize], [n as u32, 0]);
             assert_eq!(e.lane_changes()[l1 as usize], [0, n as u32]);
         }
+    }
+}
+
+/// SUMO's best-lanes lengths (`Network::best_lengths`) for route 1to6, 6to9, 9to10,
+/// 10to3 (left at node 9), by hand from the edges' lengths (source edges 489.5 m, the
+/// others 482.5 m), backwards:
+/// - 10to3, the last edge: each lane 489.5.
+/// - 9to10: both lanes reach 10to3 at its best: 482.5 + 489.5 = 972.
+/// - 6to9: only lane 3 (left) reaches 9to10: 482.5 + 972 = 1 454.5; lanes 0–2 482.5,
+///   three, two and one lane changes from it.
+/// - 1to6: lane 0 reaches 6to9_1, two changes from the best: 489.5 + 482.5 = 972;
+///   lane 1 reaches 6to9_2, one change from it, so it counts as on it: 489.5 + 1 454.5
+///   = 1 944.
+///
+/// So SUMO inserts this vehicle on 1to6_1 (`departLane="best"`) with both lanes empty,
+/// and so does the switch; the default engine's step-and-metre reach counts the two
+/// lanes level and takes the rightmost.
+#[test]
+fn best_lengths_count_a_lane_one_change_from_the_best_in_full() {
+    let tb = Testbed::paper();
+    let trip = Trip {
+        id: 0,
+        depart_s: 0.0,
+        class: VehicleClass::Car,
+        route: [1, 6, 9, 10, 3].map(NodeId).to_vec(),
+    };
+    let edge = |from: u8, to: u8| {
+        tb.edges
+            .iter()
+            .find(|x| x.from.0 == from && x.to.0 == to)
+            .unwrap()
+            .id
+    };
+    for best_lanes in [true, false] {
+        let cfg = SimConfig {
+            sumo_best_lanes: best_lanes,
+            ..SimConfig::default()
+        };
+        let e = Engine::new(&tb, std::slice::from_ref(&trip), 1, cfg).unwrap();
+        let len = |from: u8, to: u8| {
+            e.net.lanes[e.net.edge_lanes[edge(from, to).index()][0] as usize].length
+        };
+        assert_eq!((len(1, 6), len(6, 9)), (489.5, 482.5));
+        let rest = [edge(6, 9), edge(9, 10), edge(10, 3)];
+        let got = e
+            .net
+            .best_lengths(edge(1, 6), &rest, crate::network::class::PASSENGER);
+        assert_eq!(got, vec![972.0, 1944.0]);
+        let on_6to9 = e
+            .net
+            .best_lengths(edge(6, 9), &rest[1..], crate::network::class::PASSENGER);
+        assert_eq!(on_6to9, vec![482.5, 482.5, 482.5, 1454.5]);
+        // Inserted at once (the network is empty): on the lane the lengths choose.
+        let lanes = &e.net.edge_lanes[edge(1, 6).index()];
+        assert_eq!(
+            e.vehs[0].lane,
+            lanes[usize::from(best_lanes)],
+            "{best_lanes}"
+        );
     }
 }

@@ -115,15 +115,19 @@ pub struct SimConfig {
     /// rand, the spider and the testbed closer to SUMO at saturation, the arterial and
     /// testbed9 farther (`docs/native.md`).
     pub sumo_split_leaders: bool,
-    /// SUMO's best lanes for the strategic choice (`MSVehicle::updateBestLanes`, LC2013's
-    /// `_wantsChange`): a vehicle whose lane leads on to its next edge, but not as far
-    /// along its route as another lane of the edge, changes toward that lane when the
-    /// change turns urgent (the length its lane leads, less its position and what
-    /// stands on the best lane and the lane that continues it, per lane to cross, below
-    /// its look-ahead distance) or when the target lane is faster ("change towards the
-    /// correct lane, speedwise it does not hurt"). So a vehicle for a turn two junctions
-    /// ahead leaves the lane early, on the edge before, as in SUMO. Otherwise it looks at
-    /// the next junction only. Off by default (`docs/native.md`).
+    /// SUMO's best lanes (`MSVehicle::updateBestLanes`, [`crate::network::Network::best_lengths`])
+    /// for the departure lane and the strategic choice: a lane one lane change from the
+    /// lane needed further on counts as leading as far as it, so a vehicle turning left
+    /// two junctions ahead departs on the left lane (`departLane="best"`); and a vehicle
+    /// whose lane leads on, but not as far as another lane of its edge, changes toward
+    /// that lane when the change turns urgent (LC2013's `_wantsChange`: the length its
+    /// lane leads, less its position and what stands on the best lane and the lane that
+    /// continues it, per lane to cross, below its look-ahead distance) or when the target
+    /// lane is faster ("change towards the correct lane, speedwise it does not hurt"). So
+    /// it leaves its lane on the edge before, as in SUMO. Otherwise lanes are ranked by
+    /// the route steps and metres they lead without a change, and a vehicle looks at the
+    /// next junction only. Off by default: it puts the lane changes where SUMO makes
+    /// them, but takes the built-in testbed farther from SUMO (`docs/native.md`).
     #[serde(default)]
     pub sumo_best_lanes: bool,
 }

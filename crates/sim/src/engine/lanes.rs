@@ -29,10 +29,11 @@
 //! a leader asked to speed up for a changer and the changer's speed advice to
 //! overtake are not modelled (see `docs/native.md`).
 
-use super::{Engine, Veh, LC_LANES, NONE, NO_REACH, ROUTE_LOOKAHEAD};
+use super::{Engine, Reach, Veh, LC_LANES, NONE, NO_REACH, ROUTE_LOOKAHEAD};
 use crate::krauss::{self, FastMinMax};
 use crate::network::LaneIdx;
 use vclight_core::backend::HALTING_SPEED_MPS;
+use vclight_core::testbed::EdgeId;
 
 /// LC2013's normalisation of the relative speed gain (m/s).
 const RELGAIN_MIN_SPEED: f64 = 10.0;
@@ -476,8 +477,17 @@ impl Engine {
         let mut reach = [NO_REACH; LC_LANES];
         if lanes.len() > 1 {
             let rest = self.route_rest(x);
-            for (r, &l) in reach.iter_mut().zip(lanes) {
-                *r = self.net.reach(l, rest, ROUTE_LOOKAHEAD, x.class);
+            if self.cfg.sumo_best_lanes {
+                // SUMO's own lengths: a lane one change from the best counts in full.
+                let edge = self.net.lanes[lane as usize].edge;
+                let lengths = self.net.best_lengths(edge, rest, x.class);
+                for (r, metres) in reach.iter_mut().zip(lengths) {
+                    *r = Reach { steps: 0, metres };
+                }
+            } else {
+                for (r, &l) in reach.iter_mut().zip(lanes) {
+                    *r = self.net.reach(l, rest, ROUTE_LOOKAHEAD, x.class);
+                }
             }
         }
         self.vehs[vi].edge_reach = reach;
@@ -560,6 +570,28 @@ impl Engine {
             }
         }
         None
+    }
+
+    /// SUMO's `departLane="best"` with [`super::SimConfig::sumo_best_lanes`]
+    /// (`MSEdge::getDepartLane`, `getFreeLane`): of the lanes of `edge` whose best-lanes
+    /// length ([`crate::network::Network::best_lengths`]) is the longest, the one with
+    /// the most free space at its start; ties go to the rightmost.
+    pub(super) fn best_free_lane(&self, edge: EdgeId, rest: &[EdgeId], class: u8) -> LaneIdx {
+        let lanes = &self.net.edge_lanes[edge.index()];
+        let lengths = self.net.best_lengths(edge, rest, class);
+        let best = lengths.iter().copied().fold(0.0, f64::max);
+        let mut pick = (NONE, f64::NEG_INFINITY);
+        for (&l, &len) in lanes.iter().zip(&lengths) {
+            let space = self.free_space(l);
+            if len > 0.0 && len >= best - 1e-9 && space > pick.1 + 1e-9 {
+                pick = (l, space);
+            }
+        }
+        assert!(
+            pick.0 != NONE,
+            "edge {edge:?} has no lane for class {class}"
+        );
+        pick.0
     }
 
     /// The speed LC2013 expects vehicle `x` to reach on `lane` behind its leader there
