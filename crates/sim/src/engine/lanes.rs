@@ -175,15 +175,7 @@ impl Engine {
                     if (self.cfg.sumo_cooperation || self.cfg.sumo_changer_waits)
                         && self.change_is_urgent(lane, target, v, offset, left)
                     {
-                        if !self.cfg.sumo_changer_waits {
-                            self.ask_for_help(target, v);
-                        } else if let Some(planned) =
-                            self.fall_in_behind(lane, target, v, offset, left)
-                        {
-                            if self.cfg.sumo_cooperation {
-                                self.inform_follower(target, v, planned);
-                            }
-                        }
+                        self.help_blocked_changer(lane, target, v, offset, left);
                     }
                     qi += 1;
                 }
@@ -542,15 +534,7 @@ impl Engine {
         let la_dist = x.look_ahead_speed * LOOK_FORWARD_S * if left { LOOKAHEAD_LEFT } else { 1.0 }
             + 2.0 * (x.length + x.min_gap);
         let urgent = (mine.metres - x.pos - occupation) / offset < la_dist;
-        let vmax = self.lane_max(x, lane);
-        let v_this = match qi {
-            0 => vmax,
-            _ => {
-                let l = &self.vehs[self.lane_q[lane as usize][qi - 1] as usize];
-                let gap = l.pos - l.length - x.pos - x.min_gap;
-                krauss::anticipated_follow_speed(&x.p, gap.mx(0.0), l.speed, l.p.decel).mn(vmax)
-            }
-        };
+        let v_this = self.expected_own_speed(x, lane, qi);
         let faster = self.expected_speed(x, target).0 > v_this;
         if !(urgent || faster) {
             return None;
@@ -559,17 +543,33 @@ impl Engine {
             return Some(target);
         }
         if urgent {
-            if self.cfg.sumo_changer_waits {
-                if let Some(planned) = self.fall_in_behind(lane, target, v, offset, left) {
-                    if self.cfg.sumo_cooperation {
-                        self.inform_follower(target, v, planned);
-                    }
-                }
-            } else if self.cfg.sumo_cooperation {
-                self.ask_for_help(target, v);
-            }
+            self.help_blocked_changer(lane, target, v, offset, left);
         }
         None
+    }
+
+    /// What a strategic changer `v` on `lane` whose change toward `target` is urgent and
+    /// blocked gets (arguments as [`Engine::change_is_urgent`]): with
+    /// [`super::SimConfig::sumo_changer_waits`] its own fall-in-behind and the advice to
+    /// its follower there; otherwise, with [`super::SimConfig::sumo_cooperation`], the
+    /// follower's help.
+    fn help_blocked_changer(
+        &mut self,
+        lane: LaneIdx,
+        target: LaneIdx,
+        v: usize,
+        offset: f64,
+        left: bool,
+    ) {
+        if self.cfg.sumo_changer_waits {
+            if let Some(planned) = self.fall_in_behind(lane, target, v, offset, left) {
+                if self.cfg.sumo_cooperation {
+                    self.inform_follower(target, v, planned);
+                }
+            }
+        } else if self.cfg.sumo_cooperation {
+            self.ask_for_help(target, v);
+        }
     }
 
     /// SUMO's `departLane="best"` with [`super::SimConfig::sumo_best_lanes`]
@@ -592,6 +592,20 @@ impl Engine {
             "edge {edge:?} has no lane for class {class}"
         );
         pick.0
+    }
+
+    /// The speed LC2013 expects vehicle `x`, `qi`-th on its own `lane`, to reach there
+    /// behind its leader (the lane's limit for the front vehicle).
+    fn expected_own_speed(&self, x: &Veh, lane: LaneIdx, qi: usize) -> f64 {
+        let vmax = self.lane_max(x, lane);
+        match qi {
+            0 => vmax,
+            _ => {
+                let l = &self.vehs[self.lane_q[lane as usize][qi - 1] as usize];
+                let gap = l.pos - l.length - x.pos - x.min_gap;
+                krauss::anticipated_follow_speed(&x.p, gap.mx(0.0), l.speed, l.p.decel).mn(vmax)
+            }
+        }
     }
 
     /// The speed LC2013 expects vehicle `x` to reach on `lane` behind its leader there
@@ -627,14 +641,7 @@ impl Engine {
         let x = &self.vehs[v];
         let mine = x.edge_reach[me];
         let vmax = self.lane_max(x, lane);
-        let v_this = match qi {
-            0 => vmax,
-            _ => {
-                let l = &self.vehs[self.lane_q[lane as usize][qi - 1] as usize];
-                let gap = l.pos - l.length - x.pos - x.min_gap;
-                krauss::anticipated_follow_speed(&x.p, gap.mx(0.0), l.speed, l.p.decel).mn(vmax)
-            }
-        };
+        let v_this = self.expected_own_speed(x, lane, qi);
         let side = |k: usize| {
             let r = *x.edge_reach.get(k)?;
             (k < lanes.len() && self.net.allows(lanes[k], x.class) && !mine.better_than(r))
