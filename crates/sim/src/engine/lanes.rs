@@ -499,12 +499,7 @@ impl Engine {
         qi: usize,
         v: usize,
     ) -> Option<LaneIdx> {
-        let info = &self.net.lanes[lane as usize];
-        let lanes = &self.net.edge_lanes[info.edge.index()];
-        let me = info.index as usize;
-        if lanes.len() < 2 || me >= LC_LANES {
-            return None;
-        }
+        let (lanes, me) = self.neighbour_lanes(lane)?;
         let x = &self.vehs[v];
         let mine = x.edge_reach[me];
         let usable = |k: usize| k < lanes.len().min(LC_LANES) && self.net.allows(lanes[k], x.class);
@@ -627,17 +622,21 @@ impl Engine {
         (v, Some((gap, l.speed)))
     }
 
+    /// The lanes of `lane`'s edge and `lane`'s index among them, where it has a
+    /// neighbour to change to and its index is one the best-lanes lengths cover.
+    fn neighbour_lanes(&self, lane: LaneIdx) -> Option<(&[LaneIdx], usize)> {
+        let info = &self.net.lanes[lane as usize];
+        let lanes = &self.net.edge_lanes[info.edge.index()];
+        let me = info.index as usize;
+        (lanes.len() >= 2 && me < LC_LANES).then_some((lanes.as_slice(), me))
+    }
+
     /// LC2013's speed-gain and keep-right decision for vehicle `v`, `qi`-th on `lane`
     /// (which leads on): updates its wishes and returns the neighbouring lane it
     /// changes to, if the wish is strong enough and the gaps are secure. Only lanes
     /// that lead at least as far along its route count.
     pub(super) fn speed_gain(&mut self, lane: LaneIdx, qi: usize, v: usize) -> Option<LaneIdx> {
-        let info = &self.net.lanes[lane as usize];
-        let lanes = &self.net.edge_lanes[info.edge.index()];
-        let me = info.index as usize;
-        if lanes.len() < 2 || me >= LC_LANES {
-            return None;
-        }
+        let (lanes, me) = self.neighbour_lanes(lane)?;
         let x = &self.vehs[v];
         let mine = x.edge_reach[me];
         let vmax = self.lane_max(x, lane);
@@ -664,7 +663,9 @@ impl Engine {
                     wish -= gain;
                 }
                 // Keep right: how long it could drive on there at full speed.
-                let accept = KEEP_RIGHT_ACCEPTANCE * (vmax / info.speed.mx(0.1)) * x.speed.mx(1.0);
+                let accept = KEEP_RIGHT_ACCEPTANCE
+                    * (vmax / self.net.lanes[lane as usize].speed.mx(0.1))
+                    * x.speed.mx(1.0);
                 let full = (metres - krauss::brake_gap(vmax, x.p.decel, x.p.tau)).mx(0.0);
                 let mut secs = accept.mn(full / vmax.mx(0.1));
                 if let Some((gap, v_lead)) = lead.filter(|l| l.1 < vmax) {
