@@ -646,17 +646,21 @@ impl Engine {
     }
 
     /// The lane of `edge` a vehicle with the route `rest` after it departs on (SUMO's
-    /// `departLane="best"`): among the lanes that lead farthest along the route without
-    /// a lane change ([`Network::reach`]; all lanes on the last edge), the one with the
-    /// most free space at its start; ties go to the rightmost.
+    /// `departLane="best"`, `MSEdge::getDepartLane` and `getFreeLane`): among the lanes
+    /// that lead farthest along the route without a lane change ([`Network::reach`]; all
+    /// lanes on the last edge; with [`SimConfig::sumo_best_lanes`] the longest by
+    /// [`Network::best_lengths`]), the one with the most free space at its start; ties go
+    /// to the rightmost.
     fn choose_lane(&self, edge: EdgeId, rest: &[EdgeId], class: u8) -> LaneIdx {
         let lanes = &self.net.edge_lanes[edge.index()];
-        if self.cfg.sumo_best_lanes && lanes.len() > 1 {
-            return self.best_free_lane(edge, rest, class);
-        }
+        let lengths = (self.cfg.sumo_best_lanes && lanes.len() > 1)
+            .then(|| self.net.best_lengths(edge, rest, class));
+        let longest = lengths
+            .as_ref()
+            .map_or(0.0, |ls| ls.iter().copied().fold(0.0, f64::max));
         let far = |l: LaneIdx| self.net.reach(l, rest, ROUTE_LOOKAHEAD, class);
         let mut farthest = NO_REACH;
-        if self.cfg.sumo_insertion && lanes.len() > 1 {
+        if self.cfg.sumo_insertion && lanes.len() > 1 && lengths.is_none() {
             for &l in lanes.iter().filter(|&&l| self.net.allows(l, class)) {
                 let r = far(l);
                 if r.better_than(farthest) {
@@ -666,8 +670,14 @@ impl Engine {
         }
         let mut best = NONE;
         let mut best_space = f64::NEG_INFINITY;
-        for &l in lanes.iter().filter(|&&l| self.net.allows(l, class)) {
-            let leads_on = if self.cfg.sumo_insertion {
+        for (i, &l) in lanes
+            .iter()
+            .enumerate()
+            .filter(|&(_, &l)| self.net.allows(l, class))
+        {
+            let leads_on = if let Some(ls) = &lengths {
+                ls[i] > 0.0 && ls[i] >= longest - 1e-9
+            } else if self.cfg.sumo_insertion {
                 lanes.len() == 1 || !farthest.better_than(far(l))
             } else {
                 rest.first()
@@ -687,7 +697,7 @@ impl Engine {
     }
 
     /// Back position of the last vehicle on a lane, or the lane length when empty.
-    pub(super) fn free_space(&self, l: LaneIdx) -> f64 {
+    fn free_space(&self, l: LaneIdx) -> f64 {
         match self.lane_q[l as usize].last() {
             Some(&v) => {
                 let x = &self.vehs[v as usize];

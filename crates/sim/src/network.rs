@@ -318,11 +318,11 @@ impl Network {
                 .fold(0.0, f64::max);
             let lengths = lanes
                 .iter()
-                .map(|&l| {
+                .zip(own(e))
+                .map(|(&l, here)| {
                     if !self.allows(l, class) {
                         return 0.0;
                     }
-                    let here = self.lanes[l as usize].length;
                     let bcn = reached(l).reduce(|a, b| {
                         if b.0 > a.0 + 1e-9 || (b.0 >= a.0 - 1e-9 && b.1.abs() < a.1.abs()) {
                             b

@@ -33,7 +33,6 @@ use super::{Engine, Reach, Veh, LC_LANES, NONE, NO_REACH, ROUTE_LOOKAHEAD};
 use crate::krauss::{self, FastMinMax};
 use crate::network::LaneIdx;
 use vclight_core::backend::HALTING_SPEED_MPS;
-use vclight_core::testbed::EdgeId;
 
 /// LC2013's normalisation of the relative speed gain (m/s).
 const RELGAIN_MIN_SPEED: f64 = 10.0;
@@ -565,28 +564,6 @@ impl Engine {
         } else if self.cfg.sumo_cooperation {
             self.ask_for_help(target, v);
         }
-    }
-
-    /// SUMO's `departLane="best"` with [`super::SimConfig::sumo_best_lanes`]
-    /// (`MSEdge::getDepartLane`, `getFreeLane`): of the lanes of `edge` whose best-lanes
-    /// length ([`crate::network::Network::best_lengths`]) is the longest, the one with
-    /// the most free space at its start; ties go to the rightmost.
-    pub(super) fn best_free_lane(&self, edge: EdgeId, rest: &[EdgeId], class: u8) -> LaneIdx {
-        let lanes = &self.net.edge_lanes[edge.index()];
-        let lengths = self.net.best_lengths(edge, rest, class);
-        let best = lengths.iter().copied().fold(0.0, f64::max);
-        let mut pick = (NONE, f64::NEG_INFINITY);
-        for (&l, &len) in lanes.iter().zip(&lengths) {
-            let space = self.free_space(l);
-            if len > 0.0 && len >= best - 1e-9 && space > pick.1 + 1e-9 {
-                pick = (l, space);
-            }
-        }
-        assert!(
-            pick.0 != NONE,
-            "edge {edge:?} has no lane for class {class}"
-        );
-        pick.0
     }
 
     /// The speed LC2013 expects vehicle `x`, `qi`-th on its own `lane`, to reach there
