@@ -38,6 +38,8 @@ use vclight_core::testbed::{EdgeId, Testbed};
 mod best_lanes_tests;
 mod config;
 mod insert;
+#[cfg(test)]
+mod inside_tests;
 mod lanes;
 mod motion;
 mod observe;
@@ -155,6 +157,8 @@ struct ApproachRec {
     decel: f64,
     /// Its speed when registered (m/s).
     speed: f64,
+    /// Where its back is along the link's path (m; `NEG_INFINITY` while it approaches).
+    back: f64,
 }
 
 /// One vehicle for [`Engine::with`]: when it departs, its edges, its type.

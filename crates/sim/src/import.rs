@@ -343,9 +343,15 @@ impl Network {
                     .collect();
                 foes.sort_unstable();
                 foes.dedup();
+                let after = polyline(net, &ch[1..]);
+                let crossings = foes
+                    .iter()
+                    .map(|&f| first_crossing(&after, &polyline(net, &chains[f as usize])))
+                    .collect();
                 links[li as usize].cont = Some(Cont {
                     at_m: net.lanes[ch[0].ix()].length,
                     foes,
+                    crossings,
                 });
             }
         }
@@ -363,6 +369,58 @@ impl Network {
         imp.junction_links = local;
         Ok((net, imp))
     }
+}
+
+/// The centre line of a chain of lanes as points with their distance along the chain,
+/// each lane's shape stretched to its own length (positions on a lane are in its
+/// `length`, which may differ from its shape's).
+fn polyline(net: &vclight_net::Network, chain: &[vclight_net::LaneIdx]) -> Vec<([f64; 2], f64)> {
+    let mut out: Vec<([f64; 2], f64)> = Vec::new();
+    let mut start = 0.0;
+    for &l in chain {
+        let lane = &net.lanes[l.ix()];
+        let seg = |a: [f64; 2], b: [f64; 2]| ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+        let shape_len: f64 = lane.shape.windows(2).map(|w| seg(w[0], w[1])).sum();
+        let scale = if shape_len > 0.0 {
+            lane.length / shape_len
+        } else {
+            0.0
+        };
+        let mut at = 0.0;
+        for (k, &p) in lane.shape.iter().enumerate() {
+            if k > 0 {
+                at += seg(lane.shape[k - 1], p) * scale;
+            }
+            out.push((p, start + at));
+        }
+        start += lane.length;
+    }
+    out
+}
+
+/// Where polyline `b` first crosses polyline `a` (in `a`'s order), as the distance
+/// along `b`; `None` where they do not cross.
+fn first_crossing(a: &[([f64; 2], f64)], b: &[([f64; 2], f64)]) -> Option<f64> {
+    let mut best: Option<(f64, f64)> = None;
+    for sa in a.windows(2) {
+        for sb in b.windows(2) {
+            let ((p, pd), (q, qd)) = (sa[0], sa[1]);
+            let ((r, rd), (s, sd)) = (sb[0], sb[1]);
+            let d = (q[0] - p[0]) * (s[1] - r[1]) - (q[1] - p[1]) * (s[0] - r[0]);
+            if d.abs() < 1e-12 {
+                continue;
+            }
+            let t = ((r[0] - p[0]) * (s[1] - r[1]) - (r[1] - p[1]) * (s[0] - r[0])) / d;
+            let u = ((r[0] - p[0]) * (q[1] - p[1]) - (r[1] - p[1]) * (q[0] - p[0])) / d;
+            if (0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u) {
+                let along_a = pd + t * (qd - pd);
+                if best.is_none_or(|(x, _)| along_a < x) {
+                    best = Some((along_a, rd + u * (sd - rd)));
+                }
+            }
+        }
+    }
+    best.map(|(_, along_b)| along_b)
 }
 
 #[cfg(test)]
@@ -595,6 +653,41 @@ pub(crate) mod tests {
         for k in [0, 1, 3, 4, 5, 6, 7] {
             assert!(sim.links[at(k) as usize].cont.is_none(), "link {k}");
         }
+        // Where each foe's path crosses the left turn's beyond the internal junction
+        // (`:C_8_0`), along the foe's path, from the centre lines. By hand for WC's
+        // straight paths, which run east along y = 295.20 (`:C_6_0`) and y = 298.40
+        // (`:C_6_1`) from x = 292.80: `:C_8_0`'s segment (300.60, 298.60) → (298.95,
+        // 294.85) meets y = 295.20 at x = 300.60 − 1.65 · 3.40 / 3.75 = 299.104, 6.304 m
+        // along `:C_6_0`, and y = 298.40 at x = 300.60 − 1.65 · 0.20 / 3.75 = 300.512,
+        // 7.712 m along `:C_6_1`. SC's left turn (`:C_4_0`) crosses it 7.885 m in, and
+        // WC's right turn, which merges with it into CS_0, at their common end (9.03 m).
+        let want = [7.885, 9.03, 6.304, 7.712];
+        assert_eq!(c.crossings.len(), 4);
+        for (k, (got, want)) in c.crossings.iter().zip(want).enumerate() {
+            let got = got.unwrap_or_else(|| panic!("foe {k} crosses"));
+            assert!((got - want).abs() < 2e-3, "foe {k}: {got} against {want}");
+        }
+    }
+
+    /// A right turn that runs beside a left turn into the same edge does not cross it:
+    /// testbed9's node 6, the left turn from `1to6_1` waits at the internal junction
+    /// `:6_16_0` for `9to6`'s paths; its second internal lane crosses the straight
+    /// paths `:6_9_0` and `:6_9_1` (10.152 and 12.254 m along them), not the right turn
+    /// `:6_8_0` into `6to7_0`, which ends beside it on `6to7`.
+    #[test]
+    fn paths_side_by_side_do_not_cross() {
+        let s = scenario("testbed9");
+        let (sim, imp) = Network::from_net(&s.net).unwrap();
+        let j = s.net.junction("6").unwrap().ix();
+        let at = |k: usize| imp.junction_links[j][k].unwrap();
+        let c = sim.links[at(3) as usize]
+            .cont
+            .as_ref()
+            .expect("an internal junction");
+        let crossing = |k: usize| c.crossings[c.foes.iter().position(|&f| f == at(k)).unwrap()];
+        assert_eq!(crossing(8), None);
+        assert!((crossing(9).unwrap() - 10.152).abs() < 2e-3);
+        assert!((crossing(10).unwrap() - 12.254).abs() < 2e-3);
     }
 
     /// At priority and right-before-left junctions a link yields exactly where the

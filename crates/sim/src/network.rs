@@ -148,6 +148,12 @@ pub struct Cont {
     /// The links it yields to there (those from the internal junction's other incoming
     /// lanes through its internal lanes), and whose paths it then crosses.
     pub foes: Vec<LinkIdx>,
+    /// Per foe, where the foe's path crosses this one beyond the internal junction, as a
+    /// distance along the foe's path (m), from the lanes' centre lines; `None` where
+    /// they do not cross (paths side by side into one edge). A vehicle already on the
+    /// foe's path holds the waiting one only until its back has passed that point
+    /// ([`crate::SimConfig::sumo_inside_crossings`]).
+    pub crossings: Vec<Option<f64>>,
 }
 
 /// The static network.

@@ -130,6 +130,17 @@ pub struct SimConfig {
     /// them, but takes the built-in testbed farther from SUMO (`docs/native.md`).
     #[serde(default)]
     pub sumo_best_lanes: bool,
+    /// SUMO's view of a vehicle already inside the junction, for one waiting at an
+    /// internal junction (`MSLink::getLeaderInfo`'s foe lanes, where SUMO checks those
+    /// by the point where the paths cross, not by time): such a foe holds it only while
+    /// its back is short of that point (half a lane, 1.6 m, beyond it), and not at all
+    /// where the paths do not cross ([`crate::network::Cont::crossings`]). Otherwise
+    /// (the native model before this rule) a foe inside holds it until its back has
+    /// left the foe's whole path, its leave time estimated from its speed then. Off by
+    /// default: it halves testbed9's excess delay near saturation, but takes the
+    /// built-in testbed farther from SUMO (`docs/native.md`).
+    #[serde(default)]
+    pub sumo_inside_crossings: bool,
 }
 
 impl Default for SimConfig {
@@ -154,6 +165,7 @@ impl Default for SimConfig {
             sumo_clearing: false,
             sumo_split_leaders: false,
             sumo_best_lanes: false,
+            sumo_inside_crossings: false,
         }
     }
 }

@@ -3,6 +3,10 @@
 
 use super::*;
 
+/// Half of SUMO's default lane width (3.2 m): how far beyond the point where two paths
+/// cross a foe's back must be before it is clear of the crossing.
+const HALF_LANE_M: f64 = 1.6;
+
 impl Engine {
     /// Phase 1: target lanes after the junction and approach registrations.
     #[inline(never)]
@@ -40,6 +44,7 @@ impl Engine {
                         dist: 0.0,
                         decel: x.p.decel,
                         speed: x.speed,
+                        back: x.pos - x.length,
                     });
                     continue;
                 }
@@ -104,6 +109,7 @@ impl Engine {
                     dist: seen,
                     decel: x.p.decel,
                     speed: x.speed,
+                    back: f64::NEG_INFINITY,
                 });
             }
         }
@@ -172,7 +178,17 @@ impl Engine {
                 _ => f.yields,
             };
             let merge = f.kind == ConflictKind::Merge;
-            if yields && self.foe_due(x, f.link, merge, (arrival, leave), speeds, false) {
+            if yields
+                && self.foe_due(
+                    x,
+                    f.link,
+                    merge,
+                    (arrival, leave),
+                    speeds,
+                    false,
+                    f64::INFINITY,
+                )
+            {
                 return true;
             }
         }
@@ -182,7 +198,10 @@ impl Engine {
     /// Whether a vehicle of foe link `foe` is due at the conflict too soon for `x`,
     /// which would be there over `(arrival, leave)` at speeds `(v_arr, v_leave)`;
     /// `merge`: both end on one lane; `moving_only`: standing foes do not count (a
-    /// vehicle inside whose light turned red, `SimConfig::sumo_clearing`).
+    /// vehicle inside whose light turned red, `SimConfig::sumo_clearing`);
+    /// `inside_until`: a foe already on its path counts while its back is short of this
+    /// point of it (m; `INFINITY`: while it is on the path).
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn foe_due(
         &self,
         x: &Veh,
@@ -191,12 +210,14 @@ impl Engine {
         (arrival, leave): (f64, f64),
         (v_arr, v_leave): (f64, f64),
         moving_only: bool,
+        inside_until: f64,
     ) -> bool {
         let impatience = (x.wait_consec / self.cfg.time_to_impatience_s).clamp(0.0, 1.0);
         let look = self.cfg.gap_acceptance_s;
         let foes = self.approaches[foe as usize]
             .iter()
-            .filter(|a| !moving_only || a.speed > HALTING_SPEED_MPS);
+            .filter(|a| !moving_only || a.speed > HALTING_SPEED_MPS)
+            .filter(|a| a.back == f64::NEG_INFINITY || a.back < inside_until);
         if self.cfg.sumo_merges {
             // SUMO's `MSLink::blockedByFoe`.
             let unsafe_merge = |v_lead: f64, v_follow: f64, b_lead: f64, b_follow: f64| {
@@ -280,9 +301,14 @@ impl Engine {
                 link_speeds(x, to_wait, len, (v_link, v_path)),
             )
         };
-        c.foes.iter().any(|&f| {
+        c.foes.iter().zip(&c.crossings).any(|(&f, &crossing)| {
             let merge = self.net.links[f as usize].to_lane == lk.to_lane;
-            self.foe_due(x, f, merge, (arrival, leave), speeds, red)
+            let inside_until = match crossing {
+                _ if merge || !self.cfg.sumo_inside_crossings => f64::INFINITY,
+                Some(at) => at + HALF_LANE_M,
+                None => f64::NEG_INFINITY,
+            };
+            self.foe_due(x, f, merge, (arrival, leave), speeds, red, inside_until)
         })
     }
 

@@ -9,7 +9,7 @@ use vclight_net::Scenario;
 /// The T junction's network, an engine with `routes` (edge ids) all departing at 0 s
 /// with SUMO's default vType and no dawdling or speed spread, and the lane and edge
 /// lookups.
-fn tjunction(
+pub(super) fn tjunction(
     routes: &[&[&str]],
     cfg: SimConfig,
 ) -> (Engine, impl Fn(&str) -> LaneIdx, impl Fn(&str) -> EdgeId) {
@@ -78,7 +78,7 @@ pub(super) fn place(e: &mut Engine, v: u32, lane: LaneIdx, pos: f64, speed: f64)
 }
 
 /// Puts vehicle `v`, standing, on `link`'s junction path at `pos` (as a test scene).
-fn place_inside(e: &mut Engine, v: u32, link: LinkIdx, pos: f64) {
+pub(super) fn place_inside(e: &mut Engine, v: u32, link: LinkIdx, pos: f64) {
     take(e, v);
     let (via, to) = (
         e.net.links[link as usize].via,
@@ -303,12 +303,21 @@ fn merges_wait_for_far_foes_that_would_not_brake() {
             dist: 150.0,
             decel: 4.5,
             speed: 13.89,
+            back: f64::NEG_INFINITY,
         };
         e.approaches[0] = vec![foe];
         let due = |e: &Engine, wait: f64, speeds: (f64, f64), moving_only: bool| {
             let mut x = e.vehs[0].clone();
             x.wait_consec = wait;
-            e.foe_due(&x, 0, true, (now + 0.3, now + 3.0), speeds, moving_only)
+            e.foe_due(
+                &x,
+                0,
+                true,
+                (now + 0.3, now + 3.0),
+                speeds,
+                moving_only,
+                f64::INFINITY,
+            )
         };
         assert!(!due(&e, 0.0, (1.0, 5.0), false));
         assert_eq!(due(&e, 18.0, (1.0, 5.0), false), sumo);
@@ -599,6 +608,7 @@ fn waiting_inside_as_sumo_estimates_it() {
         dist: 83.0,
         decel: 4.5,
         speed: 13.89,
+        back: f64::NEG_INFINITY,
     };
     e.approaches[right as usize] = vec![foe];
     let x = e.vehs[0].clone();
