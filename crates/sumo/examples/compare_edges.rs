@@ -5,7 +5,8 @@
 //! saturated testbed's queues were found in the right lanes natively and the left ones
 //! in SUMO (`docs/native.md`). `DURATION=S` runs S seconds instead of an hour;
 //! `SWITCHES=a,b` turns on `SimConfig`'s switches of those names (`sumo_changer_waits`,
-//! `sumo_split_leaders`, `sumo_inside_estimate`, `sumo_clearing`, `sumo_best_lanes`).
+//! `sumo_split_leaders`, `sumo_inside_estimate`, `sumo_clearing`, `sumo_best_lanes`,
+//! `sumo_inside_crossings`).
 use vclight_core::demand::{generate, DemandConfig};
 use vclight_core::testbed::Testbed;
 use vclight_sim::{Engine, SimConfig};
@@ -27,6 +28,7 @@ fn main() {
             "sumo_inside_estimate" => cfg.sumo_inside_estimate = true,
             "sumo_clearing" => cfg.sumo_clearing = true,
             "sumo_best_lanes" => cfg.sumo_best_lanes = true,
+            "sumo_inside_crossings" => cfg.sumo_inside_crossings = true,
             other => panic!("unknown switch {other}"),
         }
     }
