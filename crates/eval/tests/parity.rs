@@ -7,12 +7,14 @@
 //!
 //! The levels here are the light (× 0.25) and medium ones (the file's demand; the T
 //! junction's and the testbed's × 0.5; grid4 × 2), and the saturated levels where the
-//! model holds: the T junction × 2 and × 3, grid4 × 3 and the paper's testbed (its
-//! `.net.xml`, node 9 the only light) × 2, where SUMO's vehicles wait for insertion and
-//! some teleport. Not asserted, measured in `docs/native.md`: the T junction's file
-//! demand (delay −53 %: the native permitted left turners still wait less), the
-//! testbed × 1 (delay −22 %), and the other saturated levels, among them the
-//! arterial × 2, which jams more natively since SUMO's merge check is in.
+//! model holds: the T junction × 2 and × 3, grid4 × 2.5 and × 3, the arterial × 1.5
+//! and the paper's testbed (its `.net.xml`, node 9 the only light) × 2, where SUMO's
+//! vehicles wait for insertion and some teleport (grid4 × 2.5 and the arterial × 1.5
+//! are where that starts: `docs/native.md`, "Where saturation starts"). Not asserted,
+//! measured there: the T junction's file demand (delay −47 %: the native permitted
+//! left turners still wait less), the testbed × 1 (delay −19 %), and the other
+//! saturated levels, among them the arterial × 2, which jams more natively since
+//! SUMO's merge check is in.
 
 use std::path::PathBuf;
 use vclight_eval::simulate::{simulate_scenario, ScenarioRun};
@@ -91,8 +93,8 @@ fn native_matches_sumo_at_light_medium_and_saturated_demand() {
     let cases: [(&'static str, &[f64]); 7] = [
         ("tjunction", &[0.25, 0.5, 2.0, 3.0]),
         ("spider", &[0.25, 1.0]),
-        ("grid4", &[0.25, 1.0, 2.0, 3.0]),
-        ("arterial", &[0.25, 1.0]),
+        ("grid4", &[0.25, 1.0, 2.0, 2.5, 3.0]),
+        ("arterial", &[0.25, 1.0, 1.5]),
         ("rand", &[0.25, 1.0]),
         ("testbed9", &[0.25, 1.0]),
         ("testbed", &[0.25, 0.5, 2.0]),
