@@ -40,11 +40,13 @@ mod config;
 mod insert;
 #[cfg(test)]
 mod inside_tests;
+mod lane_set;
 mod lanes;
 mod motion;
 mod observe;
 mod planning;
 mod right_of_way;
+use lane_set::LaneSet;
 #[cfg(test)]
 mod tests;
 
@@ -746,50 +748,6 @@ fn watched_links(net: &Network) -> Vec<bool> {
         }
     }
     w
-}
-
-/// A set of lanes, one bit each, visited in order.
-#[derive(Debug, Clone)]
-struct LaneSet {
-    words: Vec<u64>,
-}
-
-impl LaneSet {
-    fn new(n: usize) -> Self {
-        Self {
-            words: vec![0; n.div_ceil(64)],
-        }
-    }
-
-    #[inline]
-    fn insert(&mut self, l: usize) {
-        self.words[l / 64] |= 1 << (l % 64);
-    }
-
-    #[inline]
-    fn remove(&mut self, l: usize) {
-        self.words[l / 64] &= !(1 << (l % 64));
-    }
-
-    /// The smallest member ≥ `from`.
-    #[inline]
-    fn next_from(&self, from: usize) -> Option<usize> {
-        let mut w = from / 64;
-        if w >= self.words.len() {
-            return None;
-        }
-        let mut bits = self.words[w] & (!0u64 << (from % 64));
-        loop {
-            if bits != 0 {
-                return Some(w * 64 + bits.trailing_zeros() as usize);
-            }
-            w += 1;
-            if w >= self.words.len() {
-                return None;
-            }
-            bits = self.words[w];
-        }
-    }
 }
 
 /// The engine shows plans like any backend, through the core's one plan loop.
