@@ -96,6 +96,8 @@ struct Agent {
     next_s: f64,
     memory: RewardMemory,
     encoder: LayoutEncoder,
+    /// Vehicles that left its scoring lanes into the junction since its last reward.
+    crossed: usize,
 }
 
 /// A junction's VCL state from what its sensors see: the one encoder of a layout's
@@ -150,6 +152,10 @@ pub struct NetEnv<B: NetworkBackend> {
     last: NetStep,
     shown: Vec<String>,
     end_s: f64,
+    /// Scheduled departures of the run's vehicles, ascending.
+    departs: Vec<f64>,
+    /// Vehicles arrived since the start.
+    arrived: usize,
 }
 
 impl<B: NetworkBackend> NetEnv<B> {
@@ -163,13 +169,16 @@ impl<B: NetworkBackend> NetEnv<B> {
         end_s: f64,
     ) -> Result<Self, NetEnvError<B::Error>> {
         let guard = PhaseGuard::new(cfg.guard)?;
-        if let Some(k) = cfg.reward.testbed_term() {
-            return Err(NetEnvError::Reward(format!(
-                "the {:?} reward term is measured on the testbed only (a scenario's lights have no stop-line counts or network total yet); use paper, diff-waiting, queue, pressure or delay",
-                k.name()
-            )));
-        }
         let now = backend.time_s();
+        // The vehicles the run inserts, by scheduled departure: the network reward's
+        // count of vehicles still to arrive includes those waiting to enter.
+        let mut departs: Vec<f64> = scenario
+            .vehicles
+            .iter()
+            .map(|v| v.depart)
+            .filter(|&d| d >= now - 1e-9 && d < end_s)
+            .collect();
+        departs.sort_by(f64::total_cmp);
         let mut agents = Vec::new();
         for (i, l) in layouts.iter().enumerate() {
             if !l.controllable {
@@ -181,6 +190,7 @@ impl<B: NetworkBackend> NetEnv<B> {
                 schedule: LinkSchedule::default(),
                 next_s: now,
                 memory: RewardMemory::default(),
+                crossed: 0,
                 encoder: LayoutEncoder::new(l, cfg.partition.build(l.range_m)?),
             });
         }
@@ -201,6 +211,8 @@ impl<B: NetworkBackend> NetEnv<B> {
             },
             shown: vec![String::new(); layouts.len()],
             end_s,
+            departs,
+            arrived: 0,
         })
     }
 
@@ -343,6 +355,7 @@ impl<B: NetworkBackend> NetEnv<B> {
                 } else {
                     due
                 };
+                let network = self.in_network();
                 return Ok(who
                     .into_iter()
                     .map(|k| {
@@ -352,8 +365,8 @@ impl<B: NetworkBackend> NetEnv<B> {
                             incoming: &view.scored,
                             outgoing: view.outgoing,
                             paper: None,
-                            crossed: 0,
-                            network: 0,
+                            crossed: std::mem::take(&mut a.crossed),
+                            network,
                         };
                         AgentStep {
                             agent: k,
@@ -392,7 +405,20 @@ impl<B: NetworkBackend> NetEnv<B> {
             }
         }
         self.last = self.backend.step().map_err(NetEnvError::Backend)?;
+        self.arrived += self.last.arrived;
+        for a in &mut self.agents {
+            a.crossed += self.last.tls[a.layout].crossed_waiting.len();
+        }
         Ok(())
+    }
+
+    /// The vehicles on the network or waiting to enter it now: those scheduled to
+    /// depart before now that have not arrived (the `network` reward's count, as the
+    /// testbed's environment counts it).
+    fn in_network(&self) -> usize {
+        let t = self.backend.time_s();
+        let scheduled = self.departs.partition_point(|&d| d < t - 1e-9);
+        scheduled.saturating_sub(self.arrived)
     }
 }
 
@@ -402,11 +428,37 @@ mod tests {
     use crate::layout::LayoutConfig;
     use std::path::Path;
 
-    /// A backend that shows nothing and records what it was told.
+    /// A backend that shows nothing and records what it was told; `counting`: its light
+    /// 0 sends 2 vehicles into the junction every second, and one vehicle arrives every
+    /// 4 s.
     struct Fake {
         t: f64,
         lights: usize,
         told: Vec<(f64, usize, String)>,
+        counting: bool,
+    }
+
+    impl Fake {
+        fn new(lights: usize, counting: bool) -> Self {
+            Self {
+                t: 0.0,
+                lights,
+                told: Vec::new(),
+                counting,
+            }
+        }
+    }
+
+    /// The T junction's scenario and layouts.
+    fn tjunction() -> (Scenario, Vec<JunctionLayout>) {
+        let s = Scenario::load(
+            &Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../scenarios/tjunction/tjunction.sumocfg"),
+        )
+        .unwrap();
+        let layouts =
+            JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default()).unwrap();
+        (s, layouts)
     }
 
     impl NetworkBackend for Fake {
@@ -419,9 +471,14 @@ mod tests {
         }
         fn step(&mut self) -> Result<NetStep, std::io::Error> {
             self.t += 1.0;
+            let mut tls = vec![TlsView::default(); self.lights];
+            if self.counting {
+                tls[0].crossed_waiting = vec![0.0, 3.0];
+            }
             Ok(NetStep {
                 time_s: self.t,
-                tls: vec![TlsView::default(); self.lights],
+                tls,
+                arrived: usize::from(self.counting && (self.t as u64).is_multiple_of(4)),
                 ..Default::default()
             })
         }
@@ -432,18 +489,8 @@ mod tests {
     /// due at 48). States by hand: GGgrrGGG from 0, yyyrrGyy at 30, rrrGGGrr at 33.
     #[test]
     fn decision_times_and_states_by_hand() {
-        let s = Scenario::load(
-            &Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../../scenarios/tjunction/tjunction.sumocfg"),
-        )
-        .unwrap();
-        let layouts =
-            JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default()).unwrap();
-        let fake = Fake {
-            t: 0.0,
-            lights: 1,
-            told: Vec::new(),
-        };
+        let (s, layouts) = tjunction();
+        let fake = Fake::new(1, false);
         let mut env = NetEnv::new(fake, &s, &layouts, NetEnvConfig::default(), 100.0).unwrap();
         assert_eq!(env.agents(), ["C"]);
         assert_eq!(env.due(), [0]);
@@ -473,13 +520,31 @@ mod tests {
     /// light with 200 m sensors has a VCL partition ending at 200 m, the same cell
     /// count as at the default 500 m, and a range too short for the partition (10 VCL
     /// cells need 7 + 2·7·… > 50 m) is refused naming the partition.
+    /// The throughput and network rewards at a scenario's light, by hand. The T
+    /// junction's trips depart every 3 s from 0; decisions every 15 s. Over [0, 15):
+    /// 2 × 15 = 30 vehicles crossed; 5 departures before 15 s (0, 3, 6, 9, 12), 3
+    /// arrivals (at 4, 8, 12 s): 2 vehicles in the network, reward −2 / 100. Over
+    /// [15, 30): 30 crossed again (the count restarts); 10 departures, 7 arrivals: −0.03.
+    #[test]
+    fn throughput_and_network_rewards_by_hand() {
+        let (s, layouts) = tjunction();
+        for (name, first, second) in [("throughput", 30.0, 30.0), ("network", -0.02, -0.03)] {
+            let cfg = NetEnvConfig {
+                reward: RewardSpec::parse(name).unwrap(),
+                ..Default::default()
+            };
+            let mut env = NetEnv::new(Fake::new(1, true), &s, &layouts, cfg, 100.0).unwrap();
+            let r1 = env.step(&[(0, 0)]).unwrap()[0].reward;
+            let r2 = env.step(&[(0, 0)]).unwrap()[0].reward;
+            assert_eq!(env.time_s(), 30.0);
+            assert!((r1 - first).abs() < 1e-12, "{name}: {r1}");
+            assert!((r2 - second).abs() < 1e-12, "{name}: {r2}");
+        }
+    }
+
     #[test]
     fn each_agent_partitions_its_own_range() {
-        let s = Scenario::load(
-            &Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../../scenarios/tjunction/tjunction.sumocfg"),
-        )
-        .unwrap();
+        let (s, far) = tjunction();
         let ranged = |r: f64| {
             let ranges = [("C".to_string(), r)].into_iter().collect();
             JunctionLayout::all_ranged(
@@ -491,12 +556,13 @@ mod tests {
             .unwrap()
         };
         let env_of = |layouts: &[JunctionLayout]| {
-            let fake = Fake {
-                t: 0.0,
-                lights: 1,
-                told: Vec::new(),
-            };
-            NetEnv::new(fake, &s, layouts, NetEnvConfig::default(), 100.0)
+            NetEnv::new(
+                Fake::new(1, false),
+                &s,
+                layouts,
+                NetEnvConfig::default(),
+                100.0,
+            )
         };
         let near = ranged(200.0);
         assert_eq!(near[0].range_m, 200.0);
@@ -504,8 +570,6 @@ mod tests {
         let p = env.agents[0].encoder.partition();
         assert_eq!((p.range_m(), p.n_cells()), (200.0, 10));
         assert_eq!(p.cell_bounds(9).1, 200.0);
-        let far =
-            JunctionLayout::all(&s.net, &LayoutConfig::default(), &Default::default()).unwrap();
         assert_eq!(
             env_of(&far).unwrap().agents[0]
                 .encoder

@@ -41,9 +41,12 @@ pub enum RewardKind {
     Pressure,
     /// Minus the summed relative speed deficit.
     Delay,
-    /// Vehicles that crossed the stop lines during the interval.
+    /// Vehicles that crossed the stop lines during the interval (at a scenario's
+    /// light: that left its scoring lanes into the junction).
     Throughput,
-    /// Minus the vehicles on (and waiting to enter) the network, / 100.
+    /// Minus the vehicles on (and waiting to enter) the network, / 100: every vehicle
+    /// scheduled to depart before now that has not arrived. The same for every agent
+    /// of a network; what its mean delay sums over time.
     Network,
 }
 
@@ -58,12 +61,6 @@ impl RewardKind {
         ("throughput", RewardKind::Throughput),
         ("network", RewardKind::Network),
     ];
-
-    /// Whether the term needs what only the testbed's environment measures (stop-line
-    /// crossings, the whole network's vehicles).
-    pub fn testbed_only(self) -> bool {
-        matches!(self, RewardKind::Throughput | RewardKind::Network)
-    }
 
     /// Its position in [`RewardKind::ALL`].
     pub fn index(self) -> usize {
@@ -125,12 +122,6 @@ impl RewardSpec {
     /// Whether this is the paper's reward alone (left out of saved files).
     pub fn is_paper(&self) -> bool {
         *self == Self::paper()
-    }
-
-    /// The first term only the testbed's environment measures
-    /// ([`RewardKind::testbed_only`]), if any: a scenario's environment refuses it.
-    pub fn testbed_term(&self) -> Option<RewardKind> {
-        self.terms().map(|(_, k)| k).find(|k| k.testbed_only())
     }
 
     /// The terms used, as (weight, kind), in [`RewardKind::ALL`]'s order.

@@ -188,13 +188,6 @@ impl TrainConfig {
                 );
             }
         }
-        if let (Some(st), Some(k)) = (&self.scenario, self.env.reward_spec.testbed_term()) {
-            return bad(&format!(
-                "the {:?} reward term is measured on the testbed only, not at {}'s lights (use paper, diff-waiting, queue, pressure or delay)",
-                k.name(),
-                st.path.display()
-            ));
-        }
         if self.exit_obs && self.ppo.design != vclight_rl::ppo::Design::PhaseScoring {
             return bad(
                 "the exit features (--exit-obs) are read by the phase-scoring design only (--design phase-scoring)",

@@ -700,34 +700,52 @@ fn exit_features_are_the_same_in_training_and_evaluation() {
     assert!(e.contains("exit features"), "{e}");
 }
 
-/// The testbed's reward terms (stop-line crossings, the whole network's vehicles) are
-/// refused at a scenario's lights, naming the term: by the training configuration
-/// before anything runs, and by the scenario environment itself.
+/// The stop-line and network reward terms at a scenario's lights: the training
+/// configuration takes them, and over a native T-junction run (300 s, always action 0)
+/// the environment's counts agree with the run's own trip records. Every route
+/// crosses the junction once, so the throughput rewards sum to at least the arrived
+/// trips and at most the scheduled ones; the last network reward is minus the trips scheduled
+/// in the window that did not arrive (100 trips depart every 3 s from 0), / 100.
 #[test]
-fn testbed_reward_terms_are_refused_at_a_scenario() {
+fn throughput_and_network_rewards_at_a_scenario() {
     let mut c = cfg(Algo::Ppo, 2);
     c.backend = "native".into();
     c.env.reward_spec = vclight_core::rewards::RewardSpec::parse("paper+0.1*network").unwrap();
-    let e = c.validate().unwrap_err().to_string();
-    assert!(
-        e.contains("\"network\"") && e.contains("testbed only"),
-        "{e}"
-    );
+    c.validate().unwrap();
     let path = c.scenario.as_ref().unwrap().path.clone();
-    let prep = prepared(path, 60.0);
-    let run = vclight_sim::NativeRun::start(
-        &prep.scenario,
-        &prep.layouts,
-        (0.0, 60.0, 0.0),
-        3,
-        vclight_sim::SimConfig::default(),
-    )
-    .unwrap();
-    let mut env_cfg = vclight_train::scenario::net_env_config(&c.env);
-    env_cfg.reward = vclight_core::rewards::RewardSpec::parse("throughput").unwrap();
-    let e = vclight_core::netenv::NetEnv::new(run, &prep.scenario, &prep.layouts, env_cfg, 60.0)
-        .err()
-        .expect("refused")
-        .to_string();
-    assert!(e.contains("\"throughput\""), "{e}");
+    let prep = prepared(path, 300.0);
+    for name in ["throughput", "network"] {
+        let run = vclight_sim::NativeRun::start(
+            &prep.scenario,
+            &prep.layouts,
+            (0.0, 300.0, 0.0),
+            3,
+            vclight_sim::SimConfig::default(),
+        )
+        .unwrap();
+        let mut env_cfg = vclight_train::scenario::net_env_config(&c.env);
+        env_cfg.reward = vclight_core::rewards::RewardSpec::parse(name).unwrap();
+        let mut env =
+            vclight_core::netenv::NetEnv::new(run, &prep.scenario, &prep.layouts, env_cfg, 300.0)
+                .unwrap();
+        let (mut sum, mut last) = (0.0, 0.0);
+        while !env.done() {
+            let due: Vec<_> = env.due().into_iter().map(|k| (k, 0)).collect();
+            for st in env.step(&due).unwrap() {
+                sum += st.reward;
+                last = st.reward;
+            }
+        }
+        let (m, _, _) = env.into_backend().finish();
+        assert_eq!(m.scheduled, 100.0);
+        assert!(m.arrived > 10.0, "{}", m.arrived);
+        if name == "throughput" {
+            assert!(sum >= m.arrived && sum <= m.scheduled, "{sum} {m:?}");
+        } else {
+            assert!(
+                (last + (100.0 - m.arrived) / 100.0).abs() < 1e-12,
+                "{last} {m:?}"
+            );
+        }
+    }
 }

@@ -36,7 +36,7 @@ pub struct Args {
     /// State features: paper (counts, historical maxima) or physical (densities, fixed scale) [default: paper]
     #[arg(long)]
     features: Option<vclight_core::state::Features>,
-    /// Reward: paper, diff-waiting, queue, pressure, delay, throughput or network (the testbed's), or a sum (0.5*queue+paper) [default: paper]
+    /// Reward: paper, diff-waiting, queue, pressure, delay, throughput (vehicles into the junction) or network (minus the vehicles on and waiting to enter the network, the same for every light), or a sum (0.5*queue+paper) [default: paper]
     #[arg(long, value_parser = |s: &str| vclight_core::rewards::RewardSpec::parse(s).map_err(|e| e.to_string()))]
     reward: Option<vclight_core::rewards::RewardSpec>,
     /// Feed the networks the phase one-hot, elapsed green and time since each phase was served
