@@ -65,9 +65,6 @@ pub enum NetEnvError<E: std::error::Error + 'static> {
     /// The partition does not fit the range.
     #[error("{0}")]
     Partition(#[from] PartitionError),
-    /// A reward the environment cannot measure.
-    #[error("{0}")]
-    Reward(String),
     /// An action for an agent that is not due, or out of range.
     #[error("agent {agent}: {message}")]
     BadAction {
@@ -516,10 +513,6 @@ mod tests {
         );
     }
 
-    /// Each agent's partition is built over its own light's range: the T junction's
-    /// light with 200 m sensors has a VCL partition ending at 200 m, the same cell
-    /// count as at the default 500 m, and a range too short for the partition (10 VCL
-    /// cells need 7 + 2·7·… > 50 m) is refused naming the partition.
     /// The throughput and network rewards at a scenario's light, by hand. The T
     /// junction's trips depart every 3 s from 0; decisions every 15 s. Over [0, 15):
     /// 2 × 15 = 30 vehicles crossed; 5 departures before 15 s (0, 3, 6, 9, 12), 3
@@ -542,6 +535,10 @@ mod tests {
         }
     }
 
+    /// Each agent's partition is built over its own light's range: the T junction's
+    /// light with 200 m sensors has a VCL partition ending at 200 m, the same cell
+    /// count as at the default 500 m, and a range too short for the partition (10 VCL
+    /// cells need 7 + 2·7·… > 50 m) is refused naming the partition.
     #[test]
     fn each_agent_partitions_its_own_range() {
         let (s, far) = tjunction();
