@@ -223,6 +223,7 @@ impl CompareConfig {
             backend: backend.into(),
             guard: self.guard,
             classical: vclight_core::controllers::ClassicalConfig::for_guard(&self.guard),
+            sim: st.sim,
         }
     }
 }

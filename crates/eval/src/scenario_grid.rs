@@ -95,6 +95,9 @@ pub struct ScenarioEvalConfig {
     /// refused.
     #[serde(default)]
     pub classical: ClassicalConfig,
+    /// The native simulator's settings (`--sim`; only with the native backend).
+    #[serde(default)]
+    pub sim: vclight_sim::SimConfig,
 }
 
 impl ScenarioEvalConfig {
@@ -128,6 +131,8 @@ impl ScenarioEvalConfig {
         if !(self.range_m.is_finite() && self.range_m > 0.0) {
             return bad(format!("--range {}: a positive distance (m)", self.range_m));
         }
+        self.sim.validate().map_err(Error::Input)?;
+        self.sim.only_native(&self.backend).map_err(Error::Input)?;
         Ok(())
     }
 
@@ -161,6 +166,7 @@ impl ScenarioEvalConfig {
             sumo_seed: Some(job.sumo_seed),
             range_m: self.range_m,
             ranges: self.ranges.clone(),
+            sim: self.sim,
         }
     }
 }
@@ -283,6 +289,7 @@ pub fn run_job(cfg: &ScenarioEvalConfig, job: &ScenarioJob) -> Result<ScenarioSu
             ctl,
             &guard,
             window,
+            cfg.sim,
         )?
     } else {
         let tools =
@@ -517,10 +524,10 @@ pub fn write_outputs(
 pub fn markdown(cfg: &ScenarioEvalConfig, table: &ScenarioSummaryTable) -> String {
     let mut s = String::new();
     let guard = cfg.guard;
-    let (on, seeds) = if cfg.backend == "native" {
-        ("the native simulator", "engine")
-    } else {
-        ("SUMO", "SUMO")
+    let (on, seeds) = match cfg.sim.describe() {
+        _ if cfg.backend != "native" => ("SUMO".to_string(), "SUMO"),
+        d if d.is_empty() => ("the native simulator".into(), "engine"),
+        d => (format!("the native simulator ({d})"), "engine"),
     };
     writeln!(
         s,
@@ -588,6 +595,7 @@ mod tests {
             backend: "sumo".into(),
             guard: GuardConfig::comparison(),
             classical: ClassicalConfig::tuned(),
+            sim: Default::default(),
         }
     }
 

@@ -250,6 +250,8 @@ pub struct ScenarioRun {
     pub range_m: f64,
     /// Per traffic light, its sensors' own range (m; the others `range_m`).
     pub ranges: std::collections::BTreeMap<String, f64>,
+    /// The native simulator's settings (`--sim`; SUMO does not read them).
+    pub sim: vclight_sim::SimConfig,
 }
 
 /// A [`ScenarioRun`] loaded and checked: the scenario, every light's layout (those
@@ -316,6 +318,7 @@ pub fn simulate_scenario(
             "unknown backend {backend:?} (native or sumo)"
         )));
     }
+    run.sim.only_native(backend).map_err(Error::Input)?;
     let r = run.resolve()?;
     let guard = PhaseGuard::new(GuardConfig::comparison())?;
     let controls = r
@@ -339,6 +342,7 @@ pub fn simulate_scenario(
             controls,
             &guard,
             window,
+            run.sim,
         );
     }
     let tools = vclight_sumo::locate::SumoTools::find().map_err(|e| Error::Input(e.to_string()))?;
@@ -357,8 +361,9 @@ pub fn simulate_scenario(
     out.map_err(|e| Error::Input(e.to_string()))
 }
 
-/// [`simulate_scenario`] on the native simulator with the controls given (one per light
-/// of `layouts`), reported as `label`; the scenario's seed seeds the engine.
+/// [`simulate_scenario`] on the native simulator with the settings `cfg` and the
+/// controls given (one per light of `layouts`), reported as `label`; the scenario's
+/// seed seeds the engine.
 pub fn simulate_controls_native(
     s: &vclight_net::Scenario,
     layouts: &[JunctionLayout],
@@ -366,13 +371,14 @@ pub fn simulate_controls_native(
     controls: Vec<vclight_core::netcontrol::Control>,
     guard: &PhaseGuard,
     window: Window,
+    cfg: vclight_sim::SimConfig,
 ) -> Result<vclight_sumo::simulate::ScenarioSummary> {
     let mut sim = vclight_sim::NativeRun::start(
         s,
         layouts,
         (window.begin, window.end, window.warmup),
         s.seed,
-        vclight_sim::SimConfig::default(),
+        cfg,
     )
     .map_err(|e| Error::Input(format!("{}: {e}", s.path.display())))?;
     let driven = drive(&mut sim, s, layouts, controls, guard, window)

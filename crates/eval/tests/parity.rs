@@ -47,6 +47,7 @@ fn run(name: &str, scale: f64, seed: u64) -> ScenarioRun {
         sumo_seed: Some(seed),
         range_m: 300.0,
         ranges: Default::default(),
+        sim: Default::default(),
     }
 }
 

@@ -289,6 +289,7 @@ fn evaluate_scenario(
         sumo_seed: seed,
         range_m,
         ranges: Default::default(),
+        sim: Default::default(),
     };
     let s = py.detach(|| {
         guarded(|| vclight_eval::simulate::simulate_scenario(&run, backend, controller))

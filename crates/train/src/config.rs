@@ -172,6 +172,7 @@ impl TrainConfig {
         }
         if let Some(s) = &self.scenario {
             s.validate()?;
+            s.sim.only_native(&self.backend).map_err(Error::Input)?;
             if self.range_interval_m.is_some() {
                 return bad(
                     "range-randomised training (--range-min/--range-max) runs on the testbed only",

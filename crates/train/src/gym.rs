@@ -380,6 +380,7 @@ impl ScenarioEnvConfig {
                 scale: [1.0, 1.0],
                 also: Vec::new(),
                 ranges: Default::default(),
+                sim: Default::default(),
             },
             backend: "native".into(),
             env: t.env,
@@ -393,6 +394,10 @@ impl ScenarioEnvConfig {
     pub fn validate(&self) -> Result<()> {
         check_backend(&self.backend)?;
         self.scenario.validate()?;
+        self.scenario
+            .sim
+            .only_native(&self.backend)
+            .map_err(Error::Input)?;
         if !self.scenario.also.is_empty() {
             return Err(Error::Input(
                 "an environment runs one scenario (make one per scenario)".into(),

@@ -79,6 +79,11 @@ pub struct ScenarioTraining {
     /// the run's `range_m`: each light's rows get the partition of its own range.
     #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
     pub ranges: std::collections::BTreeMap<String, f64>,
+    /// The native simulator's settings (`--sim name=value,…`; SUMO's defaults and the
+    /// rules measured in `docs/native.md`), recorded so a model names the simulator it
+    /// was trained on. A SUMO run does not read them.
+    #[serde(default)]
+    pub sim: vclight_sim::SimConfig,
 }
 
 impl ScenarioTraining {
@@ -100,6 +105,7 @@ impl ScenarioTraining {
                 "--tls-range names lights of one scenario; with several scenarios every light has the run's --range".into(),
             ));
         }
+        self.sim.validate().map_err(Error::Input)?;
         Ok(())
     }
 
@@ -550,8 +556,8 @@ impl vclight_core::netbackend::NetworkBackend for ScenarioRun {
 }
 
 /// Starts `s` (an episode of `prep`) over `prep`'s window: in SUMO (its files in
-/// `dir`) when `tools` are given, else on the native simulator with SUMO's junction
-/// model ([`vclight_sim::SimConfig::default`]).
+/// `dir`) when `tools` are given, else on the native simulator with `prep`'s settings
+/// ([`Prepared::sim`]).
 pub fn start_run(
     tools: Option<&vclight_sumo::locate::SumoTools>,
     s: &Scenario,
@@ -580,18 +586,14 @@ pub fn start_run(
                 .map_err(|x| Error::Other(x.to_string()))?;
             Ok(ScenarioRun::Sumo(Box::new(sim)))
         }
-        None => vclight_sim::NativeRun::start(
-            s,
-            &prep.layouts,
-            (begin, end, 0.0),
-            s.seed,
-            vclight_sim::SimConfig::default(),
-        )
-        // Only the agents' views are read (the other lights replay their programs).
-        .map(|r| {
-            let agents: Vec<bool> = prep.layouts.iter().map(|l| l.controllable).collect();
-            ScenarioRun::Native(Box::new(r.watching(&agents)))
-        })
-        .map_err(|x| Error::Input(format!("{}: {x}", s.path.display()))),
+        None => {
+            vclight_sim::NativeRun::start(s, &prep.layouts, (begin, end, 0.0), s.seed, prep.sim)
+                // Only the agents' views are read (the other lights replay their programs).
+                .map(|r| {
+                    let agents: Vec<bool> = prep.layouts.iter().map(|l| l.controllable).collect();
+                    ScenarioRun::Native(Box::new(r.watching(&agents)))
+                })
+                .map_err(|x| Error::Input(format!("{}: {x}", s.path.display())))
+        }
     }
 }

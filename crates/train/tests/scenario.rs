@@ -40,6 +40,7 @@ fn cfg(algo: Algo, episodes: usize) -> TrainConfig {
         scale: [0.8, 1.5],
         also: Vec::new(),
         ranges: Default::default(),
+        sim: Default::default(),
     });
     c
 }
@@ -66,6 +67,7 @@ fn prepared(path: std::path::PathBuf, end: f64) -> vclight_train::scenario::Prep
         scale: [1.0, 1.0],
         also: Vec::new(),
         ranges: Default::default(),
+        sim: Default::default(),
     };
     vclight_train::scenario::prepare(&st, 500.0, true)
         .unwrap()

@@ -21,6 +21,12 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    if a.scenario.sim.is_some() {
+        return Err(crate::InputError(
+            "--sim: the native simulator's settings; export writes SUMO's files".into(),
+        )
+        .into());
+    }
     if a.scenario.scenario != "testbed" {
         // Any scenario: the run both backends would run (vclight's routed demand,
         // scaled and seeded as asked, the window, programs from additional files).

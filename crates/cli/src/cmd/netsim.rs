@@ -33,6 +33,11 @@ pub struct ScenarioArgs {
     /// own range.
     #[arg(long, value_parser = vclight_core::layout::parse_ranges)]
     pub tls_range: Option<std::collections::BTreeMap<String, f64>>,
+    /// On a scenario, natively: the native simulator's settings, `NAME=VALUE,…`
+    /// (`SimConfig`'s fields, e.g. `sumo_inside_crossings=true`; docs/native.md says
+    /// what each rule changes) [default: SUMO's defaults]
+    #[arg(long, value_parser = vclight_sim::SimConfig::parse)]
+    pub sim: Option<vclight_sim::SimConfig>,
 }
 
 impl ScenarioArgs {
@@ -48,6 +53,7 @@ impl ScenarioArgs {
             sumo_seed: self.sumo_seed,
             range_m: 500.0,
             ranges: self.tls_range.clone().unwrap_or_default(),
+            sim: self.sim.unwrap_or_default(),
         }
     }
 }
@@ -63,10 +69,14 @@ pub fn run(a: &ScenarioArgs, backend: &str, controller: &str, json: bool) -> any
     }
     let m = &out.network;
     let mut t = String::new();
+    let settings = match run.sim.describe() {
+        d if d.is_empty() => d,
+        d => format!(" ({d})"),
+    };
     writeln!(
         t,
-        "{} on sumo, {controller} at every light, [{begin}, {end}) s, warm-up {} s:",
-        a.scenario, a.warmup
+        "{} on {}{settings}, {controller} at every light, [{begin}, {end}) s, warm-up {} s:",
+        a.scenario, out.backend, a.warmup
     )?;
     writeln!(
         t,

@@ -27,6 +27,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if a.scenario.scenario != "testbed" {
         return crate::cmd::netsim::run(&a.scenario, &a.backend, &a.controller, a.json);
     }
+    if a.scenario.sim.is_some() {
+        return Err(crate::InputError("--sim: only with --scenario PATH".into()).into());
+    }
     a.demand.check()?;
     let d = &a.demand;
     let s = simulate_testbed(&a.backend, &a.controller, &d.config(), d.seed, d.duration)?;

@@ -146,6 +146,7 @@ fn scenario(a: &Args, path: &str) -> anyhow::Result<()> {
         backend: a.backend.clone().unwrap_or_else(|| "sumo".into()),
         guard,
         classical,
+        sim: Default::default(),
     };
     base.validate()?;
     let grid = if a.grid.is_empty() {

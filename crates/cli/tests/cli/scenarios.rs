@@ -552,3 +552,146 @@ fn tune_on_a_scenario_natively() {
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("on a scenario only"));
 }
+
+/// `--sim NAME=VALUE,…`: the native simulator's settings reach the engine in
+/// `simulate`, `evaluate` and `train` on a scenario (the saturated T junction under
+/// actuated control with SUMO's inside-crossing rule, and a training episode free of
+/// dawdling, come out otherwise than under the defaults),
+/// are recorded beside the results and the model, and are refused where they cannot
+/// apply: an unknown name, a value of the wrong type, the testbed, SUMO.
+#[test]
+fn native_simulator_settings_on_a_scenario() {
+    let t = scenario_file("tjunction");
+    let x = "sumo_inside_crossings=true";
+    let sim = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "--scenario",
+            &t,
+            "--backend",
+            "native",
+            "--controller",
+            "actuated",
+            "--scale",
+            "2",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let out = vclight(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["mean_delay_s"].as_f64().unwrap()
+    };
+    assert_ne!(sim(&[]), sim(&["--sim", x]));
+
+    let tmp = tempfile::tempdir().unwrap();
+    let ev = tmp.path().join("ev");
+    let out = vclight(&[
+        "evaluate",
+        "--scenario",
+        &t,
+        "--backend",
+        "native",
+        "--controller",
+        "actuated",
+        "--runs",
+        "1",
+        "--end",
+        "600",
+        "--sim",
+        x,
+        "--out",
+        ev.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cfg = std::fs::read_to_string(ev.join("config.json")).unwrap();
+    assert!(cfg.contains("\"sumo_inside_crossings\": true"), "{cfg}");
+    let md = std::fs::read_to_string(ev.join("summary.md")).unwrap();
+    assert!(
+        md.contains("native simulator (sumo_inside_crossings = true)"),
+        "{md}"
+    );
+
+    let train = |name: &str, extra: &[&str]| {
+        let dir = tmp.path().join(name);
+        let mut args = vec![
+            "train",
+            "--scenario",
+            &t,
+            "--episodes",
+            "1",
+            "--end",
+            "600",
+            "--quiet",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let out = vclight(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let curve = std::fs::read_to_string(dir.join("learning_curve.csv")).unwrap();
+        let cfg = std::fs::read_to_string(dir.join("config.toml")).unwrap();
+        (curve, cfg)
+    };
+    let (plain, plain_cfg) = train("plain", &[]);
+    let (switched, switched_cfg) = train("switched", &["--sim", "sigma=0"]);
+    assert!(
+        plain_cfg.contains("[scenario.sim]") && !plain_cfg.contains("\nsigma = "),
+        "{plain_cfg}"
+    );
+    assert!(switched_cfg.contains("sigma = 0.0"), "{switched_cfg}");
+    assert_ne!(plain, switched);
+
+    for (args, says) in [
+        (
+            vec![
+                "simulate",
+                "--scenario",
+                &t,
+                "--sim",
+                "sumo_inside_crosings=true",
+            ],
+            "sumo_inside_crosings",
+        ),
+        (
+            vec!["simulate", "--scenario", &t, "--sim", "sumo_clearing=1"],
+            "sumo_clearing",
+        ),
+        (vec!["simulate", "--sim", x], "--scenario"),
+        (
+            vec![
+                "simulate",
+                "--scenario",
+                &t,
+                "--backend",
+                "sumo",
+                "--sim",
+                x,
+            ],
+            "--backend sumo",
+        ),
+        (vec!["evaluate", "--sim", x], "--sim"),
+        (vec!["train", "--sim", x, "--episodes", "1"], "--sim"),
+        (
+            vec!["export", "--scenario", &t, "--sim", x, "--out", "unused"],
+            "--sim",
+        ),
+    ] {
+        let r = vclight(&args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}

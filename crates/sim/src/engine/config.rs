@@ -143,6 +143,98 @@ pub struct SimConfig {
     pub sumo_inside_crossings: bool,
 }
 
+impl SimConfig {
+    /// These settings with `spec`'s changes: comma-separated `name=value` pairs, each
+    /// name a field of [`SimConfig`] and its value in TOML's syntax
+    /// (`sumo_inside_crossings=true,time_to_teleport_s=200`), as `--sim` takes them, so
+    /// a run can train or evaluate under SUMO's rules that are off by default. An
+    /// unknown name, a value of the wrong type or a setting out of range is an error
+    /// naming it; an empty `spec` changes nothing.
+    pub fn with_settings(&self, spec: &str) -> Result<Self, String> {
+        let mut table = toml::Table::try_from(self).map_err(|e| e.to_string())?;
+        for pair in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            let (name, value) = pair
+                .split_once('=')
+                .ok_or_else(|| format!("simulator setting {pair:?}: expected name=value"))?;
+            let name = name.trim();
+            let value: toml::Value = format!("v = {}", value.trim())
+                .parse::<toml::Table>()
+                .ok()
+                .and_then(|mut t| t.remove("v"))
+                .ok_or_else(|| format!("simulator setting {name}: {value:?} is not a value"))?;
+            table.insert(name.to_string(), value);
+            // Checked pair by pair, so the error names the setting at fault.
+            SimConfig::deserialize(table.clone())
+                .map_err(|e| format!("simulator setting {name}: {}", e.message()))?;
+        }
+        let cfg = SimConfig::deserialize(table).map_err(|e| e.message().to_string())?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// The default settings with `spec`'s changes ([`SimConfig::with_settings`]): what
+    /// `--sim` parses.
+    pub fn parse(spec: &str) -> Result<Self, String> {
+        Self::default().with_settings(spec)
+    }
+
+    /// The settings that differ from the defaults, `name = value` each, comma-separated
+    /// (empty for the defaults): what a report prints so its figures name the rules
+    /// they were measured under.
+    pub fn describe(&self) -> String {
+        let (Ok(mine), Ok(def)) = (
+            toml::Table::try_from(self),
+            toml::Table::try_from(Self::default()),
+        ) else {
+            unreachable!("SimConfig is plain data that TOML represents");
+        };
+        mine.iter()
+            .filter(|(k, v)| def.get(*k) != Some(*v))
+            .map(|(k, v)| format!("{k} = {v}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// Refuses settings other than the defaults for a run on `backend` other than
+    /// `native`: SUMO would not read them, and a flag that does not apply is refused
+    /// rather than ignored.
+    pub fn only_native(&self, backend: &str) -> Result<(), String> {
+        if backend != "native" && *self != Self::default() {
+            return Err(format!(
+                "--sim: the native simulator's settings, not with --backend {backend}"
+            ));
+        }
+        Ok(())
+    }
+
+    /// Checks every setting is in its range (times and distances positive or zero,
+    /// σ in [0, 1]); the first that is not is an error naming it.
+    pub fn validate(&self) -> Result<(), String> {
+        let non_negative = [
+            ("time_to_teleport_s", self.time_to_teleport_s),
+            ("stop_line_gap_m", self.stop_line_gap_m),
+            ("minor_visibility_m", self.minor_visibility_m),
+            ("gap_acceptance_s", self.gap_acceptance_s),
+            ("time_to_impatience_s", self.time_to_impatience_s),
+        ];
+        for (name, v) in non_negative {
+            // The teleport time may be infinite (never teleport), the others not.
+            if !(v >= 0.0 && (v.is_finite() || name == "time_to_teleport_s")) {
+                return Err(format!("simulator setting {name} = {v}: must be 0 or more"));
+            }
+        }
+        if let Some(s) = self.sigma.filter(|s| !(0.0..=1.0).contains(s)) {
+            return Err(format!("simulator setting sigma = {s}: must be in [0, 1]"));
+        }
+        if let Some(d) = self.speed_dev.filter(|d| !(d.is_finite() && *d >= 0.0)) {
+            return Err(format!(
+                "simulator setting speed_dev = {d}: must be 0 or more"
+            ));
+        }
+        Ok(())
+    }
+}
+
 impl Default for SimConfig {
     fn default() -> Self {
         Self {
@@ -167,5 +259,47 @@ impl Default for SimConfig {
             sumo_best_lanes: false,
             sumo_inside_crossings: false,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::SimConfig;
+
+    #[test]
+    fn settings_change_what_they_name() {
+        let d = SimConfig::default();
+        assert_eq!(d.with_settings("").unwrap(), d);
+        let c = d
+            .with_settings("sumo_inside_crossings=true, time_to_teleport_s=200,sigma=0")
+            .unwrap();
+        assert!(c.sumo_inside_crossings);
+        assert_eq!(
+            c.describe(),
+            "sigma = 0.0, sumo_inside_crossings = true, time_to_teleport_s = 200.0"
+        );
+        assert_eq!(d.describe(), "");
+        assert_eq!(c.time_to_teleport_s, 200.0);
+        assert_eq!(c.sigma, Some(0.0));
+        // Everything else as it was.
+        let back = SimConfig {
+            sumo_inside_crossings: false,
+            time_to_teleport_s: d.time_to_teleport_s,
+            sigma: None,
+            ..c
+        };
+        assert_eq!(back, d);
+    }
+
+    #[test]
+    fn bad_settings_are_named() {
+        let d = SimConfig::default();
+        let err = |s: &str| d.with_settings(s).unwrap_err();
+        assert!(err("sumo_inside_crosings=true").contains("sumo_inside_crosings"));
+        assert!(err("sumo_inside_crossings").contains("name=value"));
+        assert!(err("sumo_clearing=yes").contains("sumo_clearing"));
+        assert!(err("time_to_teleport_s=true").contains("time_to_teleport_s"));
+        assert!(err("gap_acceptance_s=-1").contains("gap_acceptance_s"));
+        assert!(err("sigma=1.5").contains("sigma"));
     }
 }

@@ -27,6 +27,8 @@ pub struct Prepared {
     pub phase_obs: bool,
     /// Whether the exit features follow the phase features ([`with_exits`]).
     pub exit_obs: bool,
+    /// The native simulator's settings (the run's [`ScenarioTraining::sim`]).
+    pub sim: vclight_sim::SimConfig,
 }
 
 impl Prepared {
@@ -213,5 +215,6 @@ fn load(path: &Path, t: &ScenarioTraining, range_m: f64) -> Result<Prepared> {
         incidence: Vec::new(),
         phase_obs: false,
         exit_obs: false,
+        sim: t.sim,
     })
 }
