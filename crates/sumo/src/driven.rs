@@ -70,7 +70,8 @@ fn failed(message: impl Into<String>) -> SumoError {
 impl DrivenRun {
     /// Starts SUMO on `scenario` over `[begin, end)` in `dir`, for the traffic lights of
     /// `layouts` (their programs run until a state is set); the queue metric counts from
-    /// `begin + warmup`.
+    /// `begin + warmup`. `dir` may be relative to the caller's folder (SUMO runs inside
+    /// it, so it is made absolute first).
     pub fn start(
         tools: &SumoTools,
         scenario: &Scenario,
@@ -80,6 +81,7 @@ impl DrivenRun {
         end: f64,
         warmup: f64,
     ) -> Result<Self, SumoError> {
+        let dir = &std::path::absolute(dir).map_err(|e| SumoError::io(dir, e))?;
         let files = crate::scenario::write_run(scenario, dir, begin, end)?;
         let running = launch(
             tools,

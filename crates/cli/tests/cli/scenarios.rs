@@ -137,9 +137,10 @@ fn scenario_site_file() {
     assert!(err.contains("no traffic light \"5\" (it has 9)"), "{err}");
 }
 
-/// `evaluate --backend sumo` into a relative `--out`: SUMO runs inside each run's
-/// folder, so the folder must not be handed over relative to the caller's (it was:
-/// every run failed with "Could not access configuration").
+/// `evaluate --backend sumo` and `train --scenario --backend sumo` into a relative
+/// `--out`: SUMO runs inside each run's folder, so the folder must not be handed over
+/// relative to the caller's (it was: every run failed with "Could not access
+/// configuration").
 #[test]
 fn sumo_evaluation_into_a_relative_folder() {
     let tmp = tempfile::tempdir().unwrap();
@@ -156,6 +157,31 @@ fn sumo_evaluation_into_a_relative_folder() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(tmp.path().join("rel/eval/summary.csv").is_file());
+    // Training at a scenario in SUMO, into a relative --out (it failed the same way).
+    let t = scenario_file("tjunction");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_vclight"))
+        .args([
+            "train",
+            "--scenario",
+            &t,
+            "--backend",
+            "sumo",
+            "--episodes",
+            "1",
+        ])
+        .args(["--end", "120", "--quiet", "--out", "rel/train"])
+        .current_dir(tmp.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(tmp
+        .path()
+        .join("rel/train/checkpoint/checkpoint.json")
+        .is_file());
 }
 
 /// A VCL-PPO trained at the T junction in SUMO (2 short episodes) records the
