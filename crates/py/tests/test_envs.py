@@ -71,6 +71,28 @@ def test_per_light_ranges_change_only_that_lights_sensors():
     assert np.array_equal(a["B1"]["observation"], b["B1"]["observation"])
 
 
+def test_native_simulator_settings_reach_the_engine():
+    # The saturated T junction without dawdling (sigma 0) runs otherwise than with the
+    # vTypes' sigma; a setting that does not exist is a ValueError naming it.
+    def rewards(**kw):
+        p = vclight.parallel_env(scenario("tjunction"), end=600, scale=2, seed=0, **kw)
+        p.reset(seed=3)
+        out = []
+        for _ in range(60):
+            _, r, *_ = p.step({a: 0 for a in p.agents})
+            out.append(sum(r.values()))
+        return out
+
+    assert rewards() != rewards(sim={"sigma": 0.0})
+    assert rewards(sim={"sigma": 0.0}) == rewards(sim={"sigma": 0.0})
+    with pytest.raises(ValueError, match="sumo_inside_crosings"):
+        vclight.parallel_env(scenario("tjunction"), sim={"sumo_inside_crosings": True})
+    with pytest.raises(ValueError, match="sumo"):
+        vclight.parallel_env(
+            scenario("tjunction"), backend="sumo", sim={"sumo_inside_crossings": True}
+        )
+
+
 def run_single(env, seed, n=None):
     obs, _ = env.reset(seed=seed)
     out = [obs]

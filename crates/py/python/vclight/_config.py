@@ -156,6 +156,7 @@ def scenario_config(
     end: Optional[Number] = None,
     scale: Union[Number, Sequence[Number], None] = None,
     ranges: Optional[dict] = None,
+    sim: Optional[dict] = None,
     phase_obs: Optional[bool] = None,
     incidence: Optional[bool] = None,
     exit_obs: Optional[bool] = None,
@@ -165,6 +166,8 @@ def scenario_config(
     """A scenario environment's configuration: the vclight preset's environment on
     the ``.sumocfg`` (or ``.net.xml``) at ``path`` with what is named (``ranges``: per
     traffic light id, its sensors' own range in metres; the others ``range_m``;
+    ``sim``: the native simulator's settings, ``SimConfig``'s fields as ``--sim`` takes
+    them, e.g. ``{"sumo_inside_crossings": True}``;
     ``incidence``: each observation ends with the light's phase–row incidence, the
     input of a phase-scoring model; ``exit_obs``: per action, how full the lanes it
     sends vehicles into are, after the phase features, for a model trained with
@@ -187,6 +190,10 @@ def scenario_config(
         if not isinstance(ranges, dict):
             raise ValueError(f"ranges {ranges!r}: a dict of traffic light id → metres")
         c["scenario"]["ranges"] = {str(k): float(v) for k, v in ranges.items()}
+    if sim is not None:
+        if not isinstance(sim, dict):
+            raise ValueError(f"sim {sim!r}: a dict of the native simulator's settings")
+        c["scenario"]["sim"].update(sim)
     return _finish(c, phase_obs, shared, config)
 
 
