@@ -79,7 +79,7 @@ pub struct ScenarioTraining {
     /// the run's `range_m`: each light's rows get the partition of its own range.
     #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
     pub ranges: std::collections::BTreeMap<String, f64>,
-    /// The native simulator's settings (`--sim name=value,…`; SUMO's defaults and the
+    /// The native simulator's settings (`--sim name=value,…`; its defaults and the
     /// rules measured in `docs/native.md`), recorded so a model names the simulator it
     /// was trained on. A SUMO run does not read them.
     #[serde(default)]

@@ -49,7 +49,7 @@ pub struct Args {
     tls_range: Option<std::collections::BTreeMap<String, f64>>,
     /// On a scenario, natively: the native simulator's settings, `NAME=VALUE,…`
     /// (`SimConfig`'s fields, e.g. `sumo_inside_crossings=true`; docs/native.md says
-    /// what each rule changes) [default: SUMO's defaults]
+    /// what each rule changes) [default: `SimConfig::default`]
     #[arg(long, value_parser = vclight_sim::SimConfig::parse)]
     sim: Option<vclight_sim::SimConfig>,
     /// On a scenario: begin (s; default: the file's).

@@ -35,7 +35,7 @@ pub struct ScenarioArgs {
     pub tls_range: Option<std::collections::BTreeMap<String, f64>>,
     /// On a scenario, natively: the native simulator's settings, `NAME=VALUE,…`
     /// (`SimConfig`'s fields, e.g. `sumo_inside_crossings=true`; docs/native.md says
-    /// what each rule changes) [default: SUMO's defaults]
+    /// what each rule changes) [default: `SimConfig::default`]
     #[arg(long, value_parser = vclight_sim::SimConfig::parse)]
     pub sim: Option<vclight_sim::SimConfig>,
 }
