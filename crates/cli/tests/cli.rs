@@ -12,6 +12,16 @@ mod scenarios;
 #[path = "cli/sites.rs"]
 mod sites;
 
+/// What a run of the binary wrote to standard error.
+fn err(out: &std::process::Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// Asserts the run succeeded, showing its standard error if not.
+fn ok(out: &std::process::Output) {
+    assert!(out.status.success(), "{}", err(out));
+}
+
 fn vclight(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_vclight"))
         .args(args)
@@ -104,11 +114,7 @@ fn simulate_json_is_deterministic_and_seeds_differ() {
             seed,
             "--json",
         ]);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        ok(&out);
         let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         for key in [
             "departed",
@@ -164,11 +170,7 @@ fn evaluate_small_grid_writes_everything_and_shards_merge_to_the_same() {
     ];
     let full = tmp.path().join("full");
     let out = vclight(&[&base[..], &["--out", full.to_str().unwrap()]].concat());
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     for f in [
         "config.toml",
         "runs.csv",
@@ -206,22 +208,14 @@ fn evaluate_small_grid_writes_everything_and_shards_merge_to_the_same() {
             ]
             .concat(),
         );
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        ok(&out);
         dirs.push(d);
     }
     let merged = tmp.path().join("merged");
     let mut args = vec!["merge", "--out", merged.to_str().unwrap()];
     args.extend(dirs.iter().map(|d| d.to_str().unwrap()));
     let out = vclight(&args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     assert_eq!(read(&merged.join("runs.csv")), runs);
     assert_eq!(read(&merged.join("summary.csv")), summary);
     // A rerun resumes: nothing is redone, the outputs stay the same.
@@ -266,11 +260,7 @@ fn train_smoke_writes_every_output_and_resume_continues_exactly() {
     let run = |args: Vec<String>| {
         let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
         let out = vclight(&a);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        ok(&out);
     };
     let full = tmp.path().join("full");
     run(base(&full, "3"));
@@ -322,11 +312,7 @@ fn train_smoke_writes_every_output_and_resume_continues_exactly() {
         "--out",
         ev.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     assert!(read(&ev.join("runs.csv")).contains("model:"));
     // A truncated weights file is refused with a clear message.
     let w = full.join("checkpoint/weights.safetensors");
@@ -371,11 +357,7 @@ fn train_dqn_smoke() {
         "--out",
         out_dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     assert!(out_dir.join("checkpoint/replay.safetensors").is_file());
     assert!(out_dir.join("checkpoint/target.safetensors").is_file());
     let out = vclight(&["train", "--algo", "a2c", "--out", out_dir.to_str().unwrap()]);
@@ -438,11 +420,7 @@ env = { horizon_s = 300.0 }
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let report = read(&dir.join("report.md"));
     assert!(
         report.contains("VCL-PPO vs fixed") && report.contains("VCL-PPO 2, VCL-DQN 1"),
@@ -479,11 +457,7 @@ env = { horizon_s = 300.0 }
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let sumo = read(&dir.join("report-sumo.md"));
     assert!(
         sumo.contains("sumo backend") && sumo.contains("VCL-DQN"),
@@ -523,11 +497,7 @@ env = { horizon_s = 300.0 }
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let report = read(&dir.join("report.md"));
     assert!(
         report.contains("PPO-300m at 500m")
@@ -588,11 +558,7 @@ fn evaluate_with_sensor_noise_changes_what_controllers_see() {
             args.extend(["--sensor-noise", n]);
         }
         let out = vclight(&args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        ok(&out);
         read(&dir.join("runs.csv"))
     };
     let exact = run(None, "exact");
@@ -627,11 +593,7 @@ fn control_drives_live_sumo_and_native_through_the_frame_path() {
         "--out",
         m.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let curve = read(&m.join("learning_curve.csv"));
     let row: Vec<&str> = curve
         .lines()
@@ -684,11 +646,7 @@ fn serve_names_the_bad_setting_and_the_busy_address() {
         "--out",
         m.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     // A zero watchdog is the flag's fault, not the model's.
     let out = vclight(&["serve", "--model", m.to_str().unwrap(), "--watchdog", "0"]);
     assert_eq!(out.status.code(), Some(2));

@@ -47,11 +47,8 @@ pub struct Args {
     /// --range).
     #[arg(long, value_parser = vclight_core::layout::parse_ranges)]
     tls_range: Option<std::collections::BTreeMap<String, f64>>,
-    /// On a scenario, natively: the native simulator's settings, `NAME=VALUE,…`
-    /// (`SimConfig`'s fields, e.g. `sumo_inside_crossings=true`; docs/native.md says
-    /// what each rule changes) [default: `SimConfig::default`]
-    #[arg(long, value_parser = vclight_sim::SimConfig::parse)]
-    sim: Option<vclight_sim::SimConfig>,
+    #[command(flatten)]
+    native: crate::cmd::netsim::SimArgs,
     /// On a scenario: begin (s; default: the file's).
     #[arg(long)]
     begin: Option<f64>,
@@ -117,7 +114,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     for (given, flag) in [
         (!a.tls.is_empty(), "--tls"),
         (a.tls_range.is_some(), "--tls-range"),
-        (a.sim.is_some(), "--sim"),
+        (a.native.sim.is_some(), "--sim"),
         (a.begin.is_some(), "--begin"),
         (a.end.is_some(), "--end"),
         (!a.scale.is_empty(), "--scale"),
@@ -245,7 +242,7 @@ fn scenario(a: Args) -> anyhow::Result<()> {
             Some(p) => vclight_eval::experiments::read_toml(p)?,
             None => vclight_core::controllers::ClassicalConfig::for_guard(&guard),
         },
-        sim: a.sim.unwrap_or_default(),
+        sim: a.native.sim.unwrap_or_default(),
     };
     cfg.validate().map_err(|e| InputError(e.to_string()))?;
     let t = std::time::Instant::now();

@@ -181,7 +181,7 @@ fn run_scenario_compare(a: &Args, out: &Path) -> Result<()> {
         scale: [sa.scale, sa.scale],
         also: Vec::new(),
         ranges: sa.tls_range.clone().unwrap_or_default(),
-        sim: sa.sim.unwrap_or_default(),
+        sim: sa.native.sim.unwrap_or_default(),
     };
     let models_dir = save_experiment(a, out, &cfg)?;
     let t0 = std::time::Instant::now();

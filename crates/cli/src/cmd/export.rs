@@ -21,7 +21,7 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(a: Args) -> anyhow::Result<()> {
-    if a.scenario.sim.is_some() {
+    if a.scenario.native.sim.is_some() {
         return Err(crate::InputError(
             "--sim: the native simulator's settings; export writes SUMO's files".into(),
         )

@@ -33,6 +33,14 @@ pub struct ScenarioArgs {
     /// own range.
     #[arg(long, value_parser = vclight_core::layout::parse_ranges)]
     pub tls_range: Option<std::collections::BTreeMap<String, f64>>,
+    #[command(flatten)]
+    pub native: SimArgs,
+}
+
+/// `--sim`, the native simulator's settings on a scenario: one flag, one help text, for
+/// every command that takes it.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct SimArgs {
     /// On a scenario, natively: the native simulator's settings, `NAME=VALUE,…`
     /// (`SimConfig`'s fields, e.g. `sumo_inside_crossings=true`; docs/native.md says
     /// what each rule changes) [default: `SimConfig::default`]
@@ -53,7 +61,7 @@ impl ScenarioArgs {
             sumo_seed: self.sumo_seed,
             range_m: 500.0,
             ranges: self.tls_range.clone().unwrap_or_default(),
-            sim: self.sim.unwrap_or_default(),
+            sim: self.native.sim.unwrap_or_default(),
         }
     }
 }

@@ -27,7 +27,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if a.scenario.scenario != "testbed" {
         return crate::cmd::netsim::run(&a.scenario, &a.backend, &a.controller, a.json);
     }
-    if a.scenario.sim.is_some() {
+    if a.scenario.native.sim.is_some() {
         return Err(crate::InputError("--sim: only with --scenario PATH".into()).into());
     }
     a.demand.check()?;

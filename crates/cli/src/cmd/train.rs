@@ -125,11 +125,8 @@ pub struct Args {
     /// --range); each light's rows get the partition of its own range.
     #[arg(long, value_parser = vclight_core::layout::parse_ranges)]
     tls_range: Option<std::collections::BTreeMap<String, f64>>,
-    /// On a scenario, natively: the native simulator's settings, `NAME=VALUE,…`
-    /// (`SimConfig`'s fields, e.g. `sumo_inside_crossings=true`; docs/native.md says
-    /// what each rule changes) [default: `SimConfig::default`]
-    #[arg(long, value_parser = vclight_sim::SimConfig::parse)]
-    sim: Option<vclight_sim::SimConfig>,
+    #[command(flatten)]
+    native: crate::cmd::netsim::SimArgs,
 }
 
 fn parse_algo(s: &str) -> Result<Algo, String> {
@@ -189,7 +186,7 @@ impl Args {
             vec![
                 (!self.tls.is_empty(), "--tls"),
                 (self.tls_range.is_some(), "--tls-range"),
-                (self.sim.is_some(), "--sim"),
+                (self.native.sim.is_some(), "--sim"),
                 (self.begin.is_some(), "--begin"),
                 (self.end.is_some(), "--end"),
                 (!self.scale.is_empty(), "--scale"),
@@ -225,7 +222,7 @@ impl Args {
             scale,
             also: also.iter().map(Into::into).collect(),
             ranges: self.tls_range.clone().unwrap_or_default(),
-            sim: self.sim.unwrap_or_default(),
+            sim: self.native.sim.unwrap_or_default(),
         })
     }
 }

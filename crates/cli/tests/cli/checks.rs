@@ -1,17 +1,9 @@
 //! End-to-end checks that vclight refuses what would give wrong numbers, refuses
 //! absurd input instead of crashing, and loses no work (issue 13).
 
-use super::{read, vclight};
+use super::{err, ok, read, vclight};
 use std::path::Path;
 use std::process::Command;
-
-fn err(out: &std::process::Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn ok(out: &std::process::Output) {
-    assert!(out.status.success(), "{}", err(out));
-}
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()

@@ -2,11 +2,7 @@
 //! physical state, the phase features and a reward by name, through train, evaluate
 //! and the deployment path (`control`).
 
-use super::vclight;
-
-fn stderr(o: &std::process::Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use super::{err, ok, vclight};
 
 #[test]
 fn range_randomised_physical_phase_model_trains_evaluates_and_deploys() {
@@ -34,7 +30,7 @@ fn range_randomised_physical_phase_model_trains_evaluates_and_deploys() {
         "--out",
         m,
     ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    ok(&out);
     let cfg = std::fs::read_to_string(tmp.path().join("m/config.toml")).unwrap();
     for want in [
         "range_interval_m = [",
@@ -66,8 +62,8 @@ fn range_randomised_physical_phase_model_trains_evaluates_and_deploys() {
             "--out",
             e.to_str().unwrap(),
         ]);
-        assert!(out.status.success(), "{}", stderr(&out));
-        let err = stderr(&out);
+        ok(&out);
+        let err = err(&out);
         assert_eq!(
             err.contains("trained on detection ranges 150–600 m"),
             warns,
@@ -88,7 +84,7 @@ fn range_randomised_physical_phase_model_trains_evaluates_and_deploys() {
         "--range",
         "300",
     ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    ok(&out);
     assert!(String::from_utf8_lossy(&out.stdout).contains("decisions"));
 }
 
@@ -116,8 +112,8 @@ fn training_options_refuse_bad_values() {
         let mut a = vec!["train", "--episodes", "1", "--quiet", "--out", m];
         a.extend(&args);
         let out = vclight(&a);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
-        assert!(stderr(&out).contains(says), "{args:?}: {}", stderr(&out));
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", err(&out));
+        assert!(err(&out).contains(says), "{args:?}: {}", err(&out));
     }
 }
 
@@ -153,7 +149,7 @@ fn range_study_trains_each_seed_and_reports_per_seed_gaps() {
         "--jobs",
         "1",
     ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    ok(&out);
     // Two ranges and the randomised model, two seeds each.
     for (dir, episodes, seed) in [
         ("ppo-250m", 1, 0),

@@ -1,6 +1,6 @@
 //! The `vclight` commands on SUMO scenarios: `simulate --scenario`, `scenario site`.
 
-use super::vclight;
+use super::{ok, vclight};
 
 fn scenario_file(name: &str) -> String {
     format!(
@@ -29,11 +29,7 @@ fn simulate_a_scenario_in_sumo() {
         "100",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for k in [
         "mean_delay_s",
@@ -74,11 +70,7 @@ fn simulate_a_scenario_in_sumo() {
         "--json",
     ]);
     let out = vclight(&a);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let n: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(n["backend"], "native");
     assert_eq!(n["scheduled"], v["scheduled"]);
@@ -121,11 +113,7 @@ fn scenario_site_file() {
         "--out",
         f.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&f).unwrap()).unwrap();
     assert_eq!(v["layout"]["id"], "C");
     assert_eq!(v["layout"]["rows"][0]["lane"], "EC_1");
@@ -151,11 +139,7 @@ fn sumo_evaluation_into_a_relative_folder() {
         .current_dir(tmp.path())
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     assert!(tmp.path().join("rel/eval/summary.csv").is_file());
     // Training at a scenario in SUMO, into a relative --out (it failed the same way).
     let t = scenario_file("tjunction");
@@ -173,11 +157,7 @@ fn sumo_evaluation_into_a_relative_folder() {
         .current_dir(tmp.path())
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     assert!(tmp
         .path()
         .join("rel/train/checkpoint/checkpoint.json")
@@ -211,11 +191,7 @@ fn learned_controller_on_a_scenario() {
         m,
         "--quiet",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let meta: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(model.join("checkpoint/checkpoint.json")).unwrap(),
     )
@@ -245,11 +221,7 @@ fn learned_controller_on_a_scenario() {
         "1",
     ];
     let out = vclight(&args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let summary = std::fs::read_to_string(ev.join("summary.csv")).unwrap();
     let head = summary.lines().next().unwrap();
     assert!(
@@ -398,11 +370,7 @@ fn learned_controller_on_a_scenario() {
         "--out",
         ex.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let cfg = std::fs::read_to_string(ex.join("run.sumocfg")).unwrap();
     assert!(
         cfg.contains("<begin value=\"100\"/>") && cfg.contains("<end value=\"400\"/>"),
@@ -438,7 +406,7 @@ fn tune_on_a_scenario() {
     let mut args = base.to_vec();
     args.extend(["--controller", "max-pressure", "--grid", "interval_s=5,15"]);
     let r = vclight(&args);
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    ok(&r);
     let csv = std::fs::read_to_string(out.join("tune_max-pressure.csv")).unwrap();
     assert!(
         csv.starts_with("rank,interval_s,score,delay_x1,teleports\n"),
@@ -481,7 +449,7 @@ fn tune_on_a_scenario() {
         "--out",
         ev.to_str().unwrap(),
     ]);
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    ok(&r);
     let cfg = std::fs::read_to_string(ev.join("config.json")).unwrap();
     assert!(cfg.contains(&format!("\"interval_s\": {best:?}")), "{cfg}");
     for (extra, want) in [
@@ -532,11 +500,7 @@ fn native_scenario_evaluation_without_sumo() {
         .env("PATH", "/usr/bin:/bin")
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let summary = std::fs::read_to_string(out_dir.join("summary.csv")).unwrap();
     assert_eq!(summary.lines().count(), 3, "{summary}");
     assert!(summary.lines().nth(1).unwrap().starts_with("fixed,1,2,"));
@@ -569,7 +533,7 @@ fn tune_on_a_scenario_natively() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    ok(&r);
     assert!(String::from_utf8_lossy(&r.stdout).contains("natively"));
     let csv = std::fs::read_to_string(out.join("tune_max-pressure.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3, "{csv}");
@@ -604,11 +568,7 @@ fn native_simulator_settings_on_a_scenario() {
         ];
         args.extend_from_slice(extra);
         let out = vclight(&args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        ok(&out);
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         v["mean_delay_s"].as_f64().unwrap()
     };
@@ -633,11 +593,7 @@ fn native_simulator_settings_on_a_scenario() {
         "--out",
         ev.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let cfg = std::fs::read_to_string(ev.join("config.json")).unwrap();
     assert!(cfg.contains("\"sumo_inside_crossings\": true"), "{cfg}");
     let md = std::fs::read_to_string(ev.join("summary.md")).unwrap();
@@ -662,11 +618,7 @@ fn native_simulator_settings_on_a_scenario() {
         ];
         args.extend_from_slice(extra);
         let out = vclight(&args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        ok(&out);
         let curve = std::fs::read_to_string(dir.join("learning_curve.csv")).unwrap();
         let cfg = std::fs::read_to_string(dir.join("config.toml")).unwrap();
         (curve, cfg)

@@ -1,7 +1,7 @@
 //! `vclight serve --site` and `vclight decide --site`: site files read and checked
 //! against the model at start-up.
 
-use super::vclight;
+use super::{ok, vclight};
 
 /// A testbed model given the T junction's site (written by `vclight scenario site`)
 /// is refused at start-up, by `serve` and by `decide` (`INTERSECTION=FILE` form),
@@ -22,11 +22,7 @@ fn serve_checks_its_sites_against_the_model() {
         "--out",
         m.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let site = tmp.path().join("c.site.json");
     let t = format!(
         "{}/../../scenarios/tjunction/tjunction.sumocfg",
@@ -41,11 +37,7 @@ fn serve_checks_its_sites_against_the_model() {
         "--out",
         site.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let m = m.to_str().unwrap();
     let s = site.to_str().unwrap();
     let out = vclight(&["serve", "--model", m, "--site", s, "--addr", "127.0.0.1:0"]);
